@@ -1,0 +1,90 @@
+cmake_minimum_required(VERSION 3.18...3.31)
+# C is enabled because PCL's CMake config pulls in VTK, whose MPI target needs it.
+project(rvc VERSION 0.1.0 LANGUAGES C CXX)
+# PCL's config reads EIGEN_ROOT and calls FindBoost: take the newer behaviour of both.
+# (PCLConfig sets its own policy scope, so the defaults are set too.)
+foreach(policy CMP0144 CMP0167)
+  if(POLICY ${policy})
+    cmake_policy(SET ${policy} NEW)
+    set(CMAKE_POLICY_DEFAULT_${policy} NEW)
+  endif()
+endforeach()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(DEFINED SKBUILD)
+  set(_rvc_python_default ON)
+else()
+  set(_rvc_python_default OFF)
+endif()
+option(RVC_BUILD_PYTHON "Build the pybind11 extension rvc._rvc" ${_rvc_python_default})
+option(RVC_BUILD_TESTS "Build the GoogleTest suites and the demo apps" OFF)
+option(RVC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(RVC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(RVC_SANITIZED=1)
+endif()
+
+# --- dependencies: all four are found up front; each module links only what it needs.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(orocos_kdl REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d aruco)
+find_package(PCL REQUIRED COMPONENTS common)
+message(STATUS "rvc: Eigen ${Eigen3_VERSION}, KDL ${orocos_kdl_VERSION}, OpenCV ${OpenCV_VERSION}, PCL ${PCL_VERSION}")
+
+# rvc_add_module(<name> SOURCES ... LINK ...): a static library rvc_<name> (alias rvc::<name>)
+# built from cpp/src/<name>, with the public headers of cpp/include.
+function(rvc_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
+  add_library(rvc_${name} STATIC ${ARG_SOURCES})
+  add_library(rvc::${name} ALIAS rvc_${name})
+  target_include_directories(rvc_${name} PUBLIC ${PROJECT_SOURCE_DIR}/cpp/include)
+  target_link_libraries(rvc_${name} PUBLIC ${ARG_LINK})
+  target_compile_options(rvc_${name} PRIVATE -Wall -Wextra -Wpedantic)
+endfunction()
+
+rvc_add_module(traj
+  SOURCES
+    cpp/src/traj/piecewise_polynomial.cpp
+    cpp/src/traj/evaluate.cpp
+    cpp/src/traj/polynomial.cpp
+    cpp/src/traj/trapezoidal_profile.cpp
+    cpp/src/traj/trapezoidal.cpp
+    cpp/src/traj/multipoint_trapezoidal.cpp
+  LINK Eigen3::Eigen)
+
+if(RVC_BUILD_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(_rvc MODULE
+    cpp/bindings/module.cpp
+    cpp/bindings/traj.cpp)
+  target_link_libraries(_rvc PRIVATE rvc::traj)
+  install(TARGETS _rvc LIBRARY DESTINATION rvc)
+endif()
+
+if(RVC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(rvc_traj_tests
+    tests/cpp/traj/test_piecewise_polynomial.cpp
+    tests/cpp/traj/test_polynomial.cpp
+    tests/cpp/traj/test_trapezoidal.cpp)
+  target_link_libraries(rvc_traj_tests PRIVATE rvc::traj GTest::gtest_main)
+  gtest_discover_tests(rvc_traj_tests DISCOVERY_MODE PRE_TEST)
+
+  add_executable(rvc_traj_demo apps/traj_demo.cpp)
+  target_link_libraries(rvc_traj_demo PRIVATE rvc::traj)
+  add_test(NAME apps.traj_demo COMMAND rvc_traj_demo)
+  set_tests_properties(apps.traj_demo PROPERTIES PASS_REGULAR_EXPRESSION "septic")
+endif()

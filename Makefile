@@ -1,0 +1,72 @@
+# rvc developer commands. `make demo` and `make test` work from a fresh clone on Debian 12:
+# they install deps/apt.txt (what is missing), create .venv, build and install rvc into it.
+PYTHON ?= python3
+JOBS ?= 2
+VENV := .venv
+PY := $(VENV)/bin/python
+BUILD_PY := build/py
+BUILD_ASAN := build/asan
+OUT ?= out
+export CMAKE_BUILD_PARALLEL_LEVEL := $(JOBS)
+
+.PHONY: all deps venv build test test-cpp test-asan test-python check-stubs stubs demo bench clean
+
+all: build
+
+deps:
+	@missing=$$(grep -v -e '^\s*#' -e '^\s*$$' deps/apt.txt | while read -r p; do \
+	  dpkg-query -W -f='$${Status}' "$$p" 2>/dev/null | grep -q 'ok installed' || echo "$$p"; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "deps: installing" $$missing; \
+	  SUDO=; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+
+# The virtualenv holds the build requirements, the runtime and the test dependencies, all
+# read from pyproject.toml.
+$(VENV)/.stamp: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q ninja $$($(PY) tools/requirements.py build runtime test)
+	touch $@
+
+venv: deps $(VENV)/.stamp
+
+# Non-editable install with a persistent build directory: CMake and Ninja rebuild only
+# what changed.
+build: venv
+	$(PY) -m pip install -q --no-build-isolation --no-deps \
+	  -Cbuild-dir=$(BUILD_PY) -Ccmake.define.RVC_BUILD_TESTS=ON .
+
+test-cpp: build
+	ctest --test-dir $(BUILD_PY) --output-on-failure -j$(JOBS)
+
+# The C++ tests once more under AddressSanitizer + UndefinedBehaviorSanitizer.
+test-asan: venv
+	cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_MAKE_PROGRAM=$(abspath $(VENV)/bin/ninja) \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRVC_SANITIZE=ON -DRVC_BUILD_TESTS=ON -DRVC_BUILD_PYTHON=OFF > /dev/null
+	cmake --build $(BUILD_ASAN) -j$(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir $(BUILD_ASAN) --output-on-failure -j$(JOBS)
+
+# Type stubs are generated from the built module; the committed ones must not drift.
+stubs: build
+	$(PY) tools/stubs.py write
+
+check-stubs: build
+	$(PY) tools/stubs.py check
+
+test-python: build
+	$(PY) -m pytest -q
+
+test: test-cpp test-asan check-stubs test-python
+
+demo: build
+	$(VENV)/bin/rvc demo --out $(OUT)
+
+bench: build
+	$(PY) -m pip install -q $$($(PY) tools/requirements.py bench)
+	$(PY) bench/run.py
+
+clean:
+	rm -rf build $(OUT)

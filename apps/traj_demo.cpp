@@ -1,0 +1,35 @@
+// Plans a trapezoid and a septic polynomial with rvc::traj and prints a few samples.
+#include <cstdio>
+
+#include "rvc/traj/polynomial.hpp"
+#include "rvc/traj/trapezoidal.hpp"
+
+using namespace rvc::traj;
+
+static void print(const char* name, const PiecewisePolynomial& tr) {
+  std::printf("%s: %d piece(s), degree %d, duration %.4f s\n", name, tr.pieces(), tr.degree(),
+              tr.duration());
+  std::printf("%8s %12s %12s %12s %12s\n", "t", "q", "qd", "qdd", "qddd");
+  for (int i = 0; i <= 8; ++i) {
+    const double t = tr.t0() + tr.duration() * i / 8.0;
+    std::printf("%8.4f %12.6f %12.6f %12.6f %12.6f\n", t, tr(t, 0)[0], tr(t, 1)[0], tr(t, 2)[0],
+                tr(t, 3)[0]);
+  }
+}
+
+int main() {
+  TrapezoidalRequest r;
+  r.amax = Eigen::VectorXd::Constant(1, 3.0);
+  r.vmax = Eigen::VectorXd::Constant(1, 4.0);
+  r.v0 = Eigen::VectorXd::Constant(1, -3.0);
+  r.v1 = Eigen::VectorXd::Constant(1, 2.0);
+  print("trapezoid 5 -> -5 (amax=3, vmax=4, v0=-3, v1=2)",
+        trapezoidal(Eigen::VectorXd::Constant(1, 5.0), Eigen::VectorXd::Constant(1, -5.0), r));
+
+  PolynomialEnd start{Eigen::VectorXd::Constant(1, 2.0), Eigen::VectorXd::Constant(1, 1.0),
+                      Eigen::VectorXd::Constant(1, 2.0), Eigen::VectorXd::Constant(1, 2.0)};
+  PolynomialEnd end{Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd(), Eigen::VectorXd::Constant(1, 2.0),
+                    Eigen::VectorXd()};
+  print("septic 2 -> 1 on [1, 2]", polynomial(start, end, 1.0, 2.0, 7));
+  return 0;
+}

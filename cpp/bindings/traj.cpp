@@ -1,0 +1,290 @@
+// Bindings of rvc::traj: Trajectory (PiecewisePolynomial), its samples and the planners.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <optional>
+
+#include "rvc/error.hpp"
+#include "rvc/traj/piecewise_polynomial.hpp"
+#include "rvc/traj/polynomial.hpp"
+#include "rvc/traj/trapezoidal.hpp"
+
+namespace py = pybind11;
+using rvc::InvalidInput;
+using rvc::str;
+using rvc::traj::PiecewisePolynomial;
+
+namespace {
+
+using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// Below this many samples the GIL is kept: releasing it costs more than the work.
+constexpr std::size_t kReleaseGil = 4096;
+
+bool is_number(py::handle h) { return PyFloat_Check(h.ptr()) || PyLong_Check(h.ptr()); }
+
+double as_double(py::handle h, const char* name) {
+  if (PyFloat_Check(h.ptr())) return PyFloat_AS_DOUBLE(h.ptr());
+  if (PyLong_Check(h.ptr())) return PyLong_AsDouble(h.ptr());
+  DoubleArray a = DoubleArray::ensure(h);
+  if (!a) PyErr_Clear();
+  if (!a || a.size() != 1) throw InvalidInput(str(name, " must be a number"));
+  return *a.data();
+}
+
+std::optional<double> as_optional(py::handle h, const char* name) {
+  if (h.is_none()) return std::nullopt;
+  return as_double(h, name);
+}
+
+DoubleArray as_array(py::handle h, const char* name) {
+  DoubleArray a = DoubleArray::ensure(h);
+  if (!a) {
+    PyErr_Clear();
+    throw InvalidInput(str(name, " must be a number or an array of numbers"));
+  }
+  return a;
+}
+
+// A number or 1-D array for `dof` axes (a number is broadcast).
+Eigen::VectorXd as_vector(py::handle h, Eigen::Index dof, const char* name) {
+  if (is_number(h)) return Eigen::VectorXd::Constant(dof, as_double(h, name));
+  const DoubleArray a = as_array(h, name);
+  if (a.ndim() == 0) return Eigen::VectorXd::Constant(dof, *a.data());
+  if (a.ndim() != 1 || a.shape(0) != dof)
+    throw InvalidInput(str(name, " must be a number or have shape (", dof, ",), got ",
+                           a.ndim() == 1 ? str("(", a.shape(0), ",)") : str(a.ndim(), "-D")));
+  return Eigen::Map<const Eigen::VectorXd>(a.data(), dof);
+}
+
+// The positions q0 (number or 1-D array) that decide the dof.
+Eigen::VectorXd as_positions(py::handle h, const char* name) {
+  if (is_number(h)) return Eigen::VectorXd::Constant(1, as_double(h, name));
+  const DoubleArray a = as_array(h, name);
+  if (a.ndim() > 1) throw InvalidInput(str(name, " must be a number or a 1-D array, got ", a.ndim(), "-D"));
+  if (a.size() == 0) throw InvalidInput(str(name, " is empty"));
+  return Eigen::Map<const Eigen::VectorXd>(a.data(), a.size());
+}
+
+struct Sample {
+  py::array t, q, qd, qdd, qddd;
+};
+
+// Output shape for times of shape `tshape`: tshape for 1 dof, tshape + (dof,) otherwise.
+std::vector<py::ssize_t> out_shape(const DoubleArray& t, int dof) {
+  std::vector<py::ssize_t> s(t.shape(), t.shape() + t.ndim());
+  if (dof > 1) s.push_back(dof);
+  return s;
+}
+
+void evaluate(const PiecewisePolynomial& pp, const DoubleArray& t, int max_derivative,
+              double* const* outs) {
+  const std::size_t n = static_cast<std::size_t>(t.size());
+  if (n >= kReleaseGil) {
+    py::gil_scoped_release release;
+    pp.evaluate(t.data(), n, max_derivative, outs);
+  } else {
+    pp.evaluate(t.data(), n, max_derivative, outs);
+  }
+}
+
+py::object call(const PiecewisePolynomial& pp, py::handle t_obj, int derivative) {
+  if (derivative < 0 || derivative > PiecewisePolynomial::kMaxDerivative)
+    throw InvalidInput(str("derivative=", derivative, " must be in [0, ",
+                           PiecewisePolynomial::kMaxDerivative, "]"));
+  double* outs[PiecewisePolynomial::kMaxDerivative + 1] = {};
+  if (is_number(t_obj)) {
+    const Eigen::VectorXd v = pp(as_double(t_obj, "t"), derivative);
+    if (pp.dof() == 1) return py::float_(v[0]);
+    return py::array_t<double>(v.size(), v.data());
+  }
+  const DoubleArray t = as_array(t_obj, "t");
+  py::array_t<double> out(out_shape(t, pp.dof()));
+  outs[derivative] = out.mutable_data();
+  evaluate(pp, t, derivative, outs);
+  return std::move(out);
+}
+
+Sample sample(const PiecewisePolynomial& pp, py::handle t_obj, int n) {
+  DoubleArray t;
+  if (t_obj.is_none()) {
+    if (n < 2) throw InvalidInput(str("n=", n, " must be at least 2"));
+    t = DoubleArray(n);
+    double* p = t.mutable_data();
+    for (int i = 0; i < n; ++i) p[i] = pp.t0() + pp.duration() * i / (n - 1);
+  } else {
+    t = as_array(t_obj, "t");
+  }
+  const auto shape = out_shape(t, pp.dof());
+  py::array_t<double> q(shape), qd(shape), qdd(shape), qddd(shape);
+  double* outs[PiecewisePolynomial::kMaxDerivative + 1] = {q.mutable_data(), qd.mutable_data(),
+                                                          qdd.mutable_data(), qddd.mutable_data()};
+  evaluate(pp, t, 3, outs);
+  return Sample{t, q, qd, qdd, qddd};
+}
+
+PiecewisePolynomial from_arrays(py::handle breaks_obj, py::handle coeffs_obj) {
+  const DoubleArray b = as_array(breaks_obj, "breaks");
+  const DoubleArray c = as_array(coeffs_obj, "coefficients");
+  if (b.ndim() != 1) throw InvalidInput(str("breaks must be 1-D, got ", b.ndim(), "-D"));
+  if (c.ndim() != 2 && c.ndim() != 3)
+    throw InvalidInput(str("coefficients must have shape (pieces, degree+1) or (pieces, dof, degree+1), got ",
+                           c.ndim(), "-D"));
+  const int dof = c.ndim() == 3 ? static_cast<int>(c.shape(1)) : 1;
+  const py::ssize_t width = c.shape(c.ndim() - 1);
+  if (c.shape(0) != b.shape(0) - 1)
+    throw InvalidInput(str("coefficients has ", c.shape(0), " pieces but breaks defines ", b.shape(0) - 1));
+  if (width < 1 || width > PiecewisePolynomial::kMaxDegree + 1)
+    throw InvalidInput(str("coefficients has ", width, " powers; 1 to ", PiecewisePolynomial::kMaxDegree + 1,
+                           " are supported"));
+  return PiecewisePolynomial(std::vector<double>(b.data(), b.data() + b.size()), dof,
+                             static_cast<int>(width) - 1,
+                             std::vector<double>(c.data(), c.data() + c.size()));
+}
+
+py::array readonly(py::array a) {
+  a.attr("flags").attr("writeable") = false;
+  return a;
+}
+
+}  // namespace
+
+void bind_traj(py::module_& m) {
+  py::class_<Sample>(m, "Sample", "Samples of a trajectory: times and q, qd, qdd, qddd.")
+      .def_readonly("t", &Sample::t, "Times, shape (N,).")
+      .def_readonly("q", &Sample::q, "Position, shape (N,) for 1 dof, (N, dof) otherwise.")
+      .def_readonly("qd", &Sample::qd, "Velocity.")
+      .def_readonly("qdd", &Sample::qdd, "Acceleration.")
+      .def_readonly("qddd", &Sample::qddd, "Jerk.");
+
+  py::class_<PiecewisePolynomial>(m, "Trajectory", R"doc(
+A piecewise polynomial joint-space trajectory (1..N dof, degree <= 7).
+
+Piece k covers [breaks[k], breaks[k+1]] with q(t) = sum_j coefficients[k, axis, j] (t - breaks[k])^j.
+Outside [t0, t1] the trajectory holds its end position with zero derivatives.
+)doc")
+      .def(py::init(&from_arrays), py::arg("breaks"), py::arg("coefficients"),
+           "From breaks (n+1,) and coefficients (n, dof, degree+1) or (n, degree+1), ascending powers.")
+      .def_property_readonly("dof", &PiecewisePolynomial::dof)
+      .def_property_readonly("degree", &PiecewisePolynomial::degree)
+      .def_property_readonly("pieces", &PiecewisePolynomial::pieces)
+      .def_property_readonly("t0", &PiecewisePolynomial::t0)
+      .def_property_readonly("t1", &PiecewisePolynomial::t1)
+      .def_property_readonly("duration", &PiecewisePolynomial::duration)
+      .def_property_readonly(
+          "breaks",
+          [](const PiecewisePolynomial& p) {
+            return readonly(py::array_t<double>(p.breaks().size(), p.breaks().data()));
+          },
+          "Break times t_0 < ... < t_n, shape (n+1,).")
+      .def_property_readonly(
+          "coefficients",
+          [](const PiecewisePolynomial& p) {
+            std::vector<py::ssize_t> shape{p.pieces(), p.dof(), p.degree() + 1};
+            return readonly(py::array_t<double>(shape, p.coefficients().data()));
+          },
+          "Coefficients, shape (pieces, dof, degree+1), ascending powers of (t - breaks[k]).")
+      .def("__call__", &call, py::arg("t"), py::arg("derivative") = 0,
+           "Derivative `derivative` (0 position .. 4 snap) at t (a number or an array of any shape).")
+      .def("sample", &sample, py::arg("t") = py::none(), py::kw_only(), py::arg("n") = 501,
+           "q, qd, qdd, qddd at times t (default: n times evenly spaced on [t0, t1]).")
+      .def("shifted", &PiecewisePolynomial::shifted, py::arg("dt"), "The trajectory delayed by dt.")
+      .def_static("concatenate", &PiecewisePolynomial::concatenate, py::arg("parts"),
+                  "Joins trajectories end to end, shifting each to start where the previous ends.")
+      .def_static("stack", &PiecewisePolynomial::stack, py::arg("axes"),
+                  "Stacks trajectories on the same interval into one with the sum of their dofs.")
+      .def("__repr__", [](const PiecewisePolynomial& p) {
+        return str("Trajectory(dof=", p.dof(), ", degree=", p.degree(), ", pieces=", p.pieces(),
+                   ", t0=", p.t0(), ", t1=", p.t1(), ")");
+      });
+
+  m.def(
+      "polynomial",
+      [](py::handle q0_obj, py::handle q1_obj, double t0, py::handle t1_obj, py::handle duration_obj,
+         int order, py::handle v0, py::handle v1, py::handle a0, py::handle a1, py::handle j0,
+         py::handle j1) {
+        const auto t1 = as_optional(t1_obj, "t1"), duration = as_optional(duration_obj, "duration");
+        if (t1.has_value() == duration.has_value())
+          throw InvalidInput(t1 ? "polynomial: give t1 or duration, not both"
+                                : "polynomial: give t1 or duration");
+        if (duration && !(*duration > 0.0))
+          throw InvalidInput(str("duration=", *duration, " must be positive"));
+        rvc::traj::PolynomialEnd s, e;
+        s.q = as_positions(q0_obj, "q0");
+        const Eigen::Index dof = s.q.size();
+        e.q = as_vector(q1_obj, dof, "q1");
+        s.v = as_vector(v0, dof, "v0"), e.v = as_vector(v1, dof, "v1");
+        s.a = as_vector(a0, dof, "a0"), e.a = as_vector(a1, dof, "a1");
+        s.j = as_vector(j0, dof, "j0"), e.j = as_vector(j1, dof, "j1");
+        return rvc::traj::polynomial(s, e, t0, t1 ? *t1 : t0 + *duration, order);
+      },
+      py::arg("q0"), py::arg("q1"), py::kw_only(), py::arg("t0") = 0.0, py::arg("t1") = py::none(),
+      py::arg("duration") = py::none(), py::arg("order") = 5, py::arg("v0") = 0.0,
+      py::arg("v1") = 0.0, py::arg("a0") = 0.0, py::arg("a1") = 0.0, py::arg("j0") = 0.0,
+      py::arg("j1") = 0.0, R"doc(
+Point-to-point polynomial of order 3, 5 or 7 on [t0, t1] (or [t0, t0 + duration]).
+
+Order 3 meets positions and velocities, 5 also accelerations, 7 also jerks (B&M 2.1).
+q0, q1 are numbers or arrays (one entry per dof); the derivatives are numbers or arrays.
+)doc");
+
+  m.def(
+      "trapezoidal",
+      [](py::handle q0_obj, py::handle q1_obj, double t0, py::handle duration, py::handle tc,
+         py::handle amax, py::handle vmax, py::handle v0, py::handle v1) {
+        rvc::traj::TrapezoidalRequest r;
+        const Eigen::VectorXd q0 = as_positions(q0_obj, "q0");
+        const Eigen::Index dof = q0.size();
+        const Eigen::VectorXd q1 = as_vector(q1_obj, dof, "q1");
+        r.duration = as_optional(duration, "duration");
+        r.tc = as_optional(tc, "tc");
+        if (!amax.is_none()) r.amax = as_vector(amax, dof, "amax");
+        if (!vmax.is_none()) r.vmax = as_vector(vmax, dof, "vmax");
+        r.v0 = as_vector(v0, dof, "v0");
+        r.v1 = as_vector(v1, dof, "v1");
+        return rvc::traj::trapezoidal(q0, q1, r, t0);
+      },
+      py::arg("q0"), py::arg("q1"), py::kw_only(), py::arg("t0") = 0.0,
+      py::arg("duration") = py::none(), py::arg("tc") = py::none(), py::arg("amax") = py::none(),
+      py::arg("vmax") = py::none(), py::arg("v0") = 0.0, py::arg("v1") = 0.0, R"doc(
+Trapezoidal velocity profile from q0 to q1 starting at t0 (B&M 3.2, report 1.2).
+
+Give exactly one of (duration, tc), (duration, amax), (duration, vmax), (amax, vmax);
+v0, v1 are the end velocities. tc is the acceleration time; with duration, amax and vmax
+are the acceleration and cruise velocity the profile uses; with (amax, vmax) it is the
+minimum-time profile under those limits (triangular when vmax is not reached). For several
+dof with (amax, vmax) all axes take the duration of the slowest. Infeasible requests raise
+rvc.InfeasibleTrajectoryError naming the violated condition and the limiting value.
+)doc");
+
+  m.def(
+      "multipoint_trapezoidal",
+      [](py::handle q_obj, py::handle amax, py::handle vmax, py::handle v0, py::handle vn,
+         bool heuristic, double t0) {
+        const DoubleArray q = as_array(q_obj, "q");
+        if (q.ndim() != 1 && q.ndim() != 2)
+          throw InvalidInput(str("q must have shape (n,) or (n, dof), got ", q.ndim(), "-D"));
+        const Eigen::Index n = q.shape(0), dof = q.ndim() == 2 ? q.shape(1) : 1;
+        Eigen::MatrixXd Q = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic,
+                                                           Eigen::RowMajor>>(q.data(), n, dof);
+        return rvc::traj::multipoint_trapezoidal(Q, as_vector(amax, dof, "amax"),
+                                                 as_vector(vmax, dof, "vmax"),
+                                                 as_vector(v0, dof, "v0"),
+                                                 as_vector(vn, dof, "vn"), heuristic, t0);
+      },
+      py::arg("q"), py::kw_only(), py::arg("amax"), py::arg("vmax"), py::arg("v0") = 0.0,
+      py::arg("vn") = 0.0, py::arg("heuristic") = true, py::arg("t0") = 0.0, R"doc(
+Trapezoidal segments through the waypoints q, shape (n,) or (n, dof) (report 1.2).
+
+Waypoint velocities are zero, or with heuristic=True sign(dq) * vmax where the motion keeps
+its direction and zero where it reverses; v0, vn are imposed at the ends. Each segment is
+the minimum-time profile under amax, vmax, synchronised across axes. A heuristic velocity
+that would make a segment infeasible is halved until it is feasible (down to zero).
+)doc");
+
+  m.def("concatenate", &PiecewisePolynomial::concatenate, py::arg("parts"),
+        "Joins trajectories end to end, shifting each to start where the previous ends.");
+}

@@ -1,0 +1,166 @@
+// Vectorised evaluation of PiecewisePolynomial: the hot path of every trajectory.
+//
+// Times are processed in chunks. For each chunk the piece index and local time
+// tau = t - t_k are found once (a cached index makes sorted input O(1) per time),
+// then every requested derivative of every axis is a Horner sweep over the chunk.
+// When the whole chunk falls in one piece (the common case) the sweep has constant
+// coefficients and a compile-time degree, so it vectorises.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "rvc/error.hpp"
+#include "rvc/traj/piecewise_polynomial.hpp"
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(RVC_SANITIZED)
+#define RVC_CLONES __attribute__((target_clones("arch=haswell", "default")))
+#else
+#define RVC_CLONES
+#endif
+
+namespace rvc::traj {
+namespace {
+
+constexpr int kChunk = 512;
+constexpr int kW = PiecewisePolynomial::kMaxDegree + 1;
+
+// kFactor[k][j] = (j + k)! / j!: the k-th derivative of c_{j+k} tau^{j+k} has
+// coefficient c_{j+k} kFactor[k][j] on tau^j.
+struct FactorTable {
+  double f[PiecewisePolynomial::kMaxDerivative + 1][kW];
+  constexpr FactorTable() : f{} {
+    for (int k = 0; k <= PiecewisePolynomial::kMaxDerivative; ++k)
+      for (int j = 0; j < kW; ++j) {
+        double r = 1.0;
+        for (int m = j + 1; m <= j + k; ++m) r *= m;
+        f[k][j] = r;
+      }
+  }
+};
+constexpr FactorTable kFactor;
+
+template <int D>
+inline __attribute__((always_inline)) void horner(const double* __restrict c,
+                                                  const double* __restrict tau,
+                                                  double* __restrict y, int n) {
+  for (int i = 0; i < n; ++i) {
+    double acc = c[D];
+    for (int j = D - 1; j >= 0; --j) acc = acc * tau[i] + c[j];
+    y[i] = acc;
+  }
+}
+
+inline __attribute__((always_inline)) void horner_dispatch(int d, const double* c,
+                                                           const double* tau, double* y, int n) {
+  switch (d) {
+    case 0: horner<0>(c, tau, y, n); break;
+    case 1: horner<1>(c, tau, y, n); break;
+    case 2: horner<2>(c, tau, y, n); break;
+    case 3: horner<3>(c, tau, y, n); break;
+    case 4: horner<4>(c, tau, y, n); break;
+    case 5: horner<5>(c, tau, y, n); break;
+    case 6: horner<6>(c, tau, y, n); break;
+    default: horner<7>(c, tau, y, n); break;
+  }
+}
+
+struct Chunk {
+  int idx[kChunk];
+  double tau[kChunk];
+  double live[kChunk];  // 1 inside [t0, t1], 0 outside (derivatives vanish there)
+  bool uniform;         // every time of the chunk is in piece idx[0]
+  bool outside;         // some time of the chunk is outside [t0, t1]
+};
+
+// Finds piece index and local time for n <= kChunk times; `cache` carries the last
+// piece between chunks so that sorted times cost O(1) each. Returns the index of the
+// first non-finite time, or -1. (No throw here: exceptions do not cross ifunc clones.)
+RVC_CLONES int locate(const std::vector<double>& breaks, const double* t, int n, int& cache,
+                      Chunk& ch) {
+  const int pieces = static_cast<int>(breaks.size()) - 1;
+  const double* b = breaks.data();
+  const double t0 = b[0], t1 = b[pieces];
+  ch.uniform = true;
+  ch.outside = false;
+  for (int i = 0; i < n; ++i) {
+    const double ti = t[i];
+    if (!std::isfinite(ti)) return i;
+    int k;
+    double live = 1.0, tau;
+    if (ti < t0) {
+      k = 0, tau = 0.0, live = 0.0;
+    } else if (ti > t1) {
+      k = pieces - 1, tau = t1 - b[k], live = 0.0;
+    } else {
+      k = cache;
+      if (!(b[k] <= ti && (ti < b[k + 1] || k == pieces - 1))) {
+        if (k + 1 < pieces && b[k + 1] <= ti && (ti < b[k + 2] || k + 1 == pieces - 1))
+          k = k + 1;
+        else
+          k = std::min(static_cast<int>(std::upper_bound(b, b + pieces, ti) - b) - 1, pieces - 1);
+      }
+      tau = ti - b[k];
+    }
+    cache = k;
+    ch.idx[i] = k;
+    ch.tau[i] = tau;
+    ch.live[i] = live;
+    ch.uniform &= (k == ch.idx[0]);
+    ch.outside |= (live == 0.0);
+  }
+  return -1;
+}
+
+RVC_CLONES void sweep(const PiecewisePolynomial& pp, const Chunk& ch, int n, int max_derivative,
+                      double* const* out, std::size_t start) {
+  const int dof = pp.dof(), degree = pp.degree(), width = degree + 1;
+  const double* coeffs = pp.coefficients().data();
+  alignas(64) double buf[kChunk];
+  for (int k = 0; k <= max_derivative; ++k) {
+    if (!out[k]) continue;
+    const int dk = degree - k;
+    const double* fk = kFactor.f[k];
+    for (int a = 0; a < dof; ++a) {
+      double* y = dof == 1 ? out[k] + start : buf;
+      if (dk < 0) {
+        std::memset(y, 0, sizeof(double) * n);
+      } else if (ch.uniform) {
+        const double* c = coeffs + (static_cast<std::size_t>(ch.idx[0]) * dof + a) * width;
+        double dc[kW];
+        for (int j = 0; j <= dk; ++j) dc[j] = c[j + k] * fk[j];
+        horner_dispatch(dk, dc, ch.tau, y, n);
+      } else {
+        for (int i = 0; i < n; ++i) {
+          const double* c = coeffs + (static_cast<std::size_t>(ch.idx[i]) * dof + a) * width;
+          double acc = c[degree] * fk[dk];
+          for (int j = dk - 1; j >= 0; --j) acc = acc * ch.tau[i] + c[j + k] * fk[j];
+          y[i] = acc;
+        }
+      }
+      if (k > 0 && ch.outside)
+        for (int i = 0; i < n; ++i) y[i] *= ch.live[i];
+      if (dof > 1) {
+        double* o = out[k] + start * dof + a;
+        for (int i = 0; i < n; ++i) o[static_cast<std::size_t>(i) * dof] = y[i];
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void PiecewisePolynomial::evaluate(const double* t, std::size_t n, int max_derivative,
+                                   double* const* out) const {
+  if (max_derivative < 0 || max_derivative > kMaxDerivative)
+    throw InvalidInput(str("max_derivative=", max_derivative, " must be in [0, ", kMaxDerivative, "]"));
+  Chunk ch;
+  int cache = 0;
+  for (std::size_t start = 0; start < n; start += kChunk) {
+    const int m = static_cast<int>(std::min<std::size_t>(kChunk, n - start));
+    const int bad = locate(breaks_, t + start, m, cache, ch);
+    if (bad >= 0) throw InvalidInput(str("t[", start + bad, "]=", t[start + bad], " is not finite"));
+    sweep(*this, ch, m, max_derivative, out, start);
+  }
+}
+
+}  // namespace rvc::traj

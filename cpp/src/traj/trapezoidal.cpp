@@ -1,0 +1,128 @@
+// From trapezoidal profiles to PiecewisePolynomial, and synchronised multi-axis requests.
+#include <algorithm>
+#include <cmath>
+
+#include "rvc/error.hpp"
+#include "rvc/traj/trapezoidal.hpp"
+
+namespace rvc::traj {
+namespace {
+
+struct Phase {
+  double start, end;   // time relative to t0
+  double p, v, acc;    // position, velocity, acceleration at `start` (real frame)
+};
+
+// The three phases of a profile that starts at time `ts`, in the real frame.
+void append_phases(const TrapezoidProfile& pr, double ts, std::vector<Phase>& out) {
+  const double s = pr.sigma;
+  const double p1 = pr.v0 * pr.ta + 0.5 * pr.a_acc * pr.ta * pr.ta;  // planning frame
+  const double p2 = p1 + pr.vc * (pr.T - pr.ta - pr.td);
+  const double b1 = ts + pr.ta, b2 = ts + pr.T - pr.td, b3 = ts + pr.T;
+  out.push_back({ts, b1, pr.q0, s * pr.v0, s * pr.a_acc});
+  out.push_back({b1, b2, pr.q0 + s * p1, s * pr.vc, 0.0});
+  out.push_back({b2, b3, pr.q0 + s * p2, s * pr.vc, s * pr.a_dec});
+}
+
+}  // namespace
+
+PiecewisePolynomial to_trajectory(const std::vector<TrapezoidProfile>& segments, double t0) {
+  if (segments.empty()) throw InvalidInput("to_trajectory needs at least one profile");
+  if (!std::isfinite(t0)) throw InvalidInput(str("t0=", t0, " is not finite"));
+  std::vector<Phase> phases;
+  phases.reserve(3 * segments.size());
+  double ts = 0.0;
+  for (const auto& seg : segments) {
+    append_phases(seg, ts, phases);
+    ts += seg.T;
+  }
+  const double total = ts;
+  const double min_len = 1e-12 * std::max(1.0, total);
+  std::vector<double> breaks{t0}, coeffs;
+  double cursor = 0.0;  // end of the last kept phase
+  for (const Phase& ph : phases) {
+    if (ph.end - ph.start <= min_len) continue;
+    // A dropped sliver before this phase is absorbed: re-expand about `cursor`.
+    const double d = cursor - ph.start;
+    coeffs.push_back(ph.p + ph.v * d + 0.5 * ph.acc * d * d);
+    coeffs.push_back(ph.v + ph.acc * d);
+    coeffs.push_back(0.5 * ph.acc);
+    breaks.push_back(t0 + ph.end);
+    cursor = ph.end;
+  }
+  if (coeffs.empty()) {  // no motion at all
+    const auto& last = segments.back();
+    const double q_end = last.q0 + last.sigma * last.h;
+    return PiecewisePolynomial({t0, t0 + total}, 1, 2, {q_end, 0.0, 0.0});
+  }
+  breaks.back() = t0 + total;
+  return PiecewisePolynomial(std::move(breaks), 1, 2, std::move(coeffs));
+}
+
+PiecewisePolynomial trapezoidal(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                                const TrapezoidalRequest& r, double t0) {
+  const Eigen::Index dof = q0.size();
+  if (dof < 1) throw InvalidInput("q0 is empty");
+  auto check_size = [dof](const Eigen::VectorXd& v, const char* name) {
+    if (v.size() != 0 && v.size() != dof)
+      throw InvalidInput(str(name, " has ", v.size(), " entries but q0 has ", dof));
+  };
+  check_size(q1, "q1");
+  if (q1.size() == 0) throw InvalidInput("q1 is empty");
+  check_size(r.v0, "v0");
+  check_size(r.v1, "v1");
+  if (r.amax) check_size(*r.amax, "amax");
+  if (r.vmax) check_size(*r.vmax, "vmax");
+
+  auto spec_for = [&](Eigen::Index i) {
+    TrapezoidSpec s;
+    s.duration = r.duration;
+    s.tc = r.tc;
+    if (r.amax) s.amax = (*r.amax)[i];
+    if (r.vmax) s.vmax = (*r.vmax)[i];
+    s.v0 = r.v0.size() ? r.v0[i] : 0.0;
+    s.v1 = r.v1.size() ? r.v1[i] : 0.0;
+    return s;
+  };
+  auto with_axis = [dof](Eigen::Index i, const Infeasible& e) {
+    return dof == 1 ? Infeasible(e.what()) : Infeasible(str("axis ", i, ": ", e.what()));
+  };
+
+  std::vector<TrapezoidProfile> prof(dof);
+  for (Eigen::Index i = 0; i < dof; ++i) {
+    try {
+      prof[i] = plan_trapezoid(q0[i], q1[i], spec_for(i));
+    } catch (const Infeasible& e) {
+      throw with_axis(i, e);
+    }
+  }
+  if (!r.duration && dof > 1) {
+    // (amax, vmax): every axis takes the duration of the slowest one.
+    Eigen::Index slow = 0;
+    for (Eigen::Index i = 1; i < dof; ++i)
+      if (prof[i].T > prof[slow].T) slow = i;
+    const double T = prof[slow].T;
+    for (Eigen::Index i = 0; i < dof; ++i) {
+      if (i == slow || prof[i].T == T) continue;
+      TrapezoidSpec s = spec_for(i);
+      s.duration = T;
+      s.vmax.reset();
+      try {
+        prof[i] = plan_trapezoid(q0[i], q1[i], s);
+      } catch (const Infeasible& e) {
+        throw Infeasible(str("axis ", i, ": synchronised to the duration T=", T, " of axis ", slow,
+                             ": ", e.what()));
+      }
+      if (std::abs(prof[i].vc) > (*r.vmax)[i] * (1.0 + 1e-12))
+        throw Infeasible(str("axis ", i, ": synchronised to the duration T=", T, " of axis ", slow,
+                             ", its cruise velocity |vc|=", std::abs(prof[i].vc),
+                             " exceeds vmax=", (*r.vmax)[i]));
+    }
+  }
+  std::vector<PiecewisePolynomial> axes;
+  axes.reserve(dof);
+  for (const auto& p : prof) axes.push_back(to_trajectory({p}, t0));
+  return PiecewisePolynomial::stack(axes);
+}
+
+}  // namespace rvc::traj
