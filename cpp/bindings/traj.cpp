@@ -196,6 +196,13 @@ Outside [t0, t1] the trajectory holds its end position with zero derivatives.
                   "Joins trajectories end to end, shifting each to start where the previous ends.")
       .def_static("stack", &PiecewisePolynomial::stack, py::arg("axes"),
                   "Stacks trajectories on the same interval into one with the sum of their dofs.")
+      .def(
+          "plot",
+          [](py::object self, py::args args, py::kwargs kwargs) {
+            return py::module_::import("rvc.traj.plot").attr("plot_trajectory")(self, *args, **kwargs);
+          },
+          "Plots q, qd, qdd, qddd in four stacked axes (matplotlib) and returns the figure;\n"
+          "arguments as rvc.traj.plot.plot_trajectory (n, fig=, label=, labels=, title=, breaks=).")
       .def("__repr__", [](const PiecewisePolynomial& p) {
         return str("Trajectory(dof=", p.dof(), ", degree=", p.degree(), ", pieces=", p.pieces(),
                    ", t0=", p.t0(), ", t1=", p.t1(), ")");

@@ -19,8 +19,6 @@ from rvc._rvc.traj import (
 )
 from rvc.traj.plot import plot_trajectory
 
-Trajectory.plot = plot_trajectory  # type: ignore[attr-defined]
-
 __all__ = [
     "Sample",
     "Trajectory",

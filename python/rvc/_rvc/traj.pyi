@@ -1,0 +1,137 @@
+"""
+Joint-space trajectories.
+"""
+from __future__ import annotations
+import collections.abc
+import numpy
+import typing
+__all__: list[str] = ['Sample', 'Trajectory', 'concatenate', 'multipoint_trapezoidal', 'polynomial', 'trapezoidal']
+class Sample:
+    """
+    Samples of a trajectory: times and q, qd, qdd, qddd.
+    """
+    @property
+    def q(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Position, shape (N,) for 1 dof, (N, dof) otherwise.
+        """
+    @property
+    def qd(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Velocity.
+        """
+    @property
+    def qdd(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Acceleration.
+        """
+    @property
+    def qddd(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Jerk.
+        """
+    @property
+    def t(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Times, shape (N,).
+        """
+class Trajectory:
+    """
+    
+    A piecewise polynomial joint-space trajectory (1..N dof, degree <= 7).
+    
+    Piece k covers [breaks[k], breaks[k+1]] with q(t) = sum_j coefficients[k, axis, j] (t - breaks[k])^j.
+    Outside [t0, t1] the trajectory holds its end position with zero derivatives.
+    """
+    @staticmethod
+    def concatenate(parts: collections.abc.Sequence[Trajectory]) -> Trajectory:
+        """
+        Joins trajectories end to end, shifting each to start where the previous ends.
+        """
+    @staticmethod
+    def stack(axes: collections.abc.Sequence[Trajectory]) -> Trajectory:
+        """
+        Stacks trajectories on the same interval into one with the sum of their dofs.
+        """
+    def __call__(self, t: typing.Any, derivative: typing.SupportsInt | typing.SupportsIndex = 0) -> typing.Any:
+        """
+        Derivative `derivative` (0 position .. 4 snap) at t (a number or an array of any shape).
+        """
+    def __init__(self, breaks: typing.Any, coefficients: typing.Any) -> None:
+        """
+        From breaks (n+1,) and coefficients (n, dof, degree+1) or (n, degree+1), ascending powers.
+        """
+    def __repr__(self) -> str:
+        ...
+    def plot(self, *args, **kwargs) -> typing.Any:
+        """
+        Plots q, qd, qdd, qddd in four stacked axes (matplotlib) and returns the figure;
+        arguments as rvc.traj.plot.plot_trajectory (n, fig=, label=, labels=, title=, breaks=).
+        """
+    def sample(self, t: typing.Any = None, *, n: typing.SupportsInt | typing.SupportsIndex = 501) -> Sample:
+        """
+        q, qd, qdd, qddd at times t (default: n times evenly spaced on [t0, t1]).
+        """
+    def shifted(self, dt: typing.SupportsFloat | typing.SupportsIndex) -> Trajectory:
+        """
+        The trajectory delayed by dt.
+        """
+    @property
+    def breaks(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Break times t_0 < ... < t_n, shape (n+1,).
+        """
+    @property
+    def coefficients(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Coefficients, shape (pieces, dof, degree+1), ascending powers of (t - breaks[k]).
+        """
+    @property
+    def degree(self) -> int:
+        ...
+    @property
+    def dof(self) -> int:
+        ...
+    @property
+    def duration(self) -> float:
+        ...
+    @property
+    def pieces(self) -> int:
+        ...
+    @property
+    def t0(self) -> float:
+        ...
+    @property
+    def t1(self) -> float:
+        ...
+def concatenate(parts: collections.abc.Sequence[Trajectory]) -> Trajectory:
+    """
+    Joins trajectories end to end, shifting each to start where the previous ends.
+    """
+def multipoint_trapezoidal(q: typing.Any, *, amax: typing.Any, vmax: typing.Any, v0: typing.Any = 0.0, vn: typing.Any = 0.0, heuristic: bool = True, t0: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Trajectory:
+    """
+    Trapezoidal segments through the waypoints q, shape (n,) or (n, dof) (report 1.2).
+    
+    Waypoint velocities are zero, or with heuristic=True sign(dq) * vmax where the motion keeps
+    its direction and zero where it reverses; v0, vn are imposed at the ends. Each segment is
+    the minimum-time profile under amax, vmax, synchronised across axes. A heuristic velocity
+    that would make a segment infeasible is halved until it is feasible (down to zero).
+    """
+def polynomial(q0: typing.Any, q1: typing.Any, *, t0: typing.SupportsFloat | typing.SupportsIndex = 0.0, t1: typing.Any = None, duration: typing.Any = None, order: typing.SupportsInt | typing.SupportsIndex = 5, v0: typing.Any = 0.0, v1: typing.Any = 0.0, a0: typing.Any = 0.0, a1: typing.Any = 0.0, j0: typing.Any = 0.0, j1: typing.Any = 0.0) -> Trajectory:
+    """
+    Point-to-point polynomial of order 3, 5 or 7 on [t0, t1] (or [t0, t0 + duration]).
+    
+    Order 3 meets positions and velocities, 5 also accelerations, 7 also jerks (B&M 2.1).
+    q0, q1 are numbers or arrays (one entry per dof); the derivatives are numbers or arrays.
+    """
+def trapezoidal(q0: typing.Any, q1: typing.Any, *, t0: typing.SupportsFloat | typing.SupportsIndex = 0.0, duration: typing.Any = None, tc: typing.Any = None, amax: typing.Any = None, vmax: typing.Any = None, v0: typing.Any = 0.0, v1: typing.Any = 0.0) -> Trajectory:
+    """
+    Trapezoidal velocity profile from q0 to q1 starting at t0 (B&M 3.2, report 1.2).
+    
+    Give exactly one of (duration, tc), (duration, amax), (duration, vmax), (amax, vmax);
+    v0, v1 are the end velocities. tc is the acceleration time; with duration, amax and vmax
+    are the acceleration and cruise velocity the profile uses; with (amax, vmax) it is the
+    minimum-time profile under those limits (triangular when vmax is not reached). For several
+    dof with (amax, vmax) all axes take the duration of the slowest. Infeasible requests raise
+    rvc.InfeasibleTrajectoryError naming the violated condition and the limiting value.
+    """
