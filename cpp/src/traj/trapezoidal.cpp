@@ -9,19 +9,19 @@ namespace rvc::traj {
 namespace {
 
 struct Phase {
-  double start, end;   // time relative to t0
-  double p, v, acc;    // position, velocity, acceleration at `start` (real frame)
+  double start, end;  // time relative to t0
+  double p, v, acc;   // position and velocity at `start` (or at `end` when from_end), acceleration
+  bool from_end;
 };
 
 // The three phases of a profile that starts at time `ts`, in the real frame.
 void append_phases(const TrapezoidProfile& pr, double ts, std::vector<Phase>& out) {
   const double s = pr.sigma;
   const double p1 = pr.v0 * pr.ta + 0.5 * pr.a_acc * pr.ta * pr.ta;  // planning frame
-  const double p2 = p1 + pr.vc * (pr.T - pr.ta - pr.td);
   const double b1 = ts + pr.ta, b2 = ts + pr.T - pr.td, b3 = ts + pr.T;
-  out.push_back({ts, b1, pr.q0, s * pr.v0, s * pr.a_acc});
-  out.push_back({b1, b2, pr.q0 + s * p1, s * pr.vc, 0.0});
-  out.push_back({b2, b3, pr.q0 + s * p2, s * pr.vc, s * pr.a_dec});
+  out.push_back({ts, b1, pr.q0, s * pr.v0, s * pr.a_acc, false});
+  out.push_back({b1, b2, pr.q0 + s * p1, s * pr.vc, 0.0, false});
+  out.push_back({b2, b3, pr.q1, s * pr.v1, s * pr.a_dec, true});
 }
 
 }  // namespace
@@ -38,24 +38,31 @@ PiecewisePolynomial to_trajectory(const std::vector<TrapezoidProfile>& segments,
   }
   const double total = ts;
   const double min_len = 1e-12 * std::max(1.0, total);
+  std::vector<const Phase*> kept;
+  for (const Phase& ph : phases)
+    if (ph.end - ph.start > min_len) kept.push_back(&ph);
+  if (kept.empty()) {  // no motion at all
+    return PiecewisePolynomial({t0, t0 + total}, 1, 2, {segments.back().q1, 0.0, 0.0});
+  }
+  // Breaks: each kept phase ends at its own end, the last one at t0 + total; a dropped
+  // sliver is absorbed by the phase after it.
   std::vector<double> breaks{t0}, coeffs;
-  double cursor = 0.0;  // end of the last kept phase
-  for (const Phase& ph : phases) {
-    if (ph.end - ph.start <= min_len) continue;
-    // A dropped sliver before this phase is absorbed: re-expand about `cursor`.
-    const double d = cursor - ph.start;
-    coeffs.push_back(ph.p + ph.v * d + 0.5 * ph.acc * d * d);
-    coeffs.push_back(ph.v + ph.acc * d);
-    coeffs.push_back(0.5 * ph.acc);
-    breaks.push_back(t0 + ph.end);
-    cursor = ph.end;
+  breaks.reserve(kept.size() + 1);
+  coeffs.reserve(3 * kept.size());
+  for (std::size_t k = 0; k < kept.size(); ++k)
+    breaks.push_back(k + 1 == kept.size() ? t0 + total : t0 + kept[k]->end);
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const Phase& ph = *kept[k];
+    const double c2 = 0.5 * ph.acc;
+    if (ph.from_end) {
+      // q(L) = p, q'(L) = v with L the piece length as the evaluator will see it.
+      const double L = breaks[k + 1] - breaks[k];
+      coeffs.insert(coeffs.end(), {ph.p - ph.v * L + c2 * L * L, ph.v - ph.acc * L, c2});
+    } else {
+      const double d = (breaks[k] - t0) - ph.start;  // < 0 only after an absorbed sliver
+      coeffs.insert(coeffs.end(), {ph.p + ph.v * d + c2 * d * d, ph.v + ph.acc * d, c2});
+    }
   }
-  if (coeffs.empty()) {  // no motion at all
-    const auto& last = segments.back();
-    const double q_end = last.q0 + last.sigma * last.h;
-    return PiecewisePolynomial({t0, t0 + total}, 1, 2, {q_end, 0.0, 0.0});
-  }
-  breaks.back() = t0 + total;
   return PiecewisePolynomial(std::move(breaks), 1, 2, std::move(coeffs));
 }
 

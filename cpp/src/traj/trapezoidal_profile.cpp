@@ -195,6 +195,7 @@ TrapezoidProfile plan_trapezoid(double q0, double q1, const TrapezoidSpec& spec)
     p = profile::amax_vmax(h, *spec.amax, *spec.vmax, v0, v1);
   }
   p.q0 = q0;
+  p.q1 = q1;
   p.sigma = sigma;
   return p;
 }

@@ -15,7 +15,7 @@ namespace rvc::traj {
 /// are sigma times the real ones. Phases: [0, ta] with acceleration a_acc, cruise at vc,
 /// [T - td, T] with acceleration a_dec.
 struct TrapezoidProfile {
-  double q0 = 0.0, h = 0.0, sigma = 1.0;
+  double q0 = 0.0, q1 = 0.0, h = 0.0, sigma = 1.0;
   double v0 = 0.0, vc = 0.0, v1 = 0.0;
   double ta = 0.0, td = 0.0, T = 0.0;
   double a_acc = 0.0, a_dec = 0.0;
@@ -45,8 +45,10 @@ TrapezoidProfile duration_vmax(double h, double T, double vc, double v0, double 
 TrapezoidProfile amax_vmax(double h, double amax, double vmax, double v0, double v1);
 }  // namespace profile
 
-/// The trajectory of consecutive profiles of one axis, starting at t0; phases shorter
-/// than 1e-12 of the segment are dropped.
+/// The trajectory of consecutive profiles of one axis, starting at t0. Acceleration and
+/// cruise phases are written from their start state, deceleration phases from their end
+/// state (q1, v1), so that both ends hold to rounding at the trajectory's own break times.
+/// Phases shorter than 1e-12 of the total are absorbed by their neighbours.
 PiecewisePolynomial to_trajectory(const std::vector<TrapezoidProfile>& segments, double t0);
 
 /// Per-axis request for N axes. Vectors have one entry per axis; amax/vmax/duration/tc
