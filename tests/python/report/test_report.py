@@ -1,0 +1,27 @@
+"""`rvc demo` writes every figure of the report with its caption and parameters."""
+
+import io
+import os
+import re
+
+from rvc.cli import main
+from rvc.report import build_report
+
+
+def test_report_has_every_trajectory_figure(tmp_path):
+    log = io.StringIO()
+    path = build_report(str(tmp_path), stream=log)
+    page = open(path, encoding="utf-8").read()
+    numbers = re.findall(r"<b>Figure (1\.\d+)\.</b>", page)
+    assert numbers == [f"1.{i}" for i in range(1, 18)]
+    for n in numbers:
+        png = tmp_path / "figures" / f"fig_{n.replace('.', '_')}.png"
+        assert png.stat().st_size > 10_000, png
+    assert "amax" in page and "duration [s]" in page
+    assert "17/17" in log.getvalue()  # the progress bar reached the end
+
+
+def test_cli_demo_only_one_section(tmp_path, capsys):
+    assert main(["demo", "--out", str(tmp_path), "--only", "polynomial"]) == 0
+    assert "report written to" in capsys.readouterr().out
+    assert sorted(os.listdir(tmp_path / "figures")) == [f"fig_1_{i}.png" for i in range(1, 5)]
