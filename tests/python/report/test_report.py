@@ -11,7 +11,8 @@ from rvc.report import build_report
 def test_report_has_every_trajectory_figure(tmp_path):
     log = io.StringIO()
     path = build_report(str(tmp_path), stream=log)
-    page = open(path, encoding="utf-8").read()
+    with open(path, encoding="utf-8") as fh:
+        page = fh.read()
     numbers = re.findall(r"<b>Figure (1\.\d+)\.</b>", page)
     assert numbers == [f"1.{i}" for i in range(1, 18)]
     for n in numbers:
