@@ -5,6 +5,9 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <map>
+#include <mutex>
 #include <optional>
 
 #include "rvc/error.hpp"
@@ -23,6 +26,76 @@ using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecas
 
 // Below this many samples the GIL is kept: releasing it costs more than the work.
 constexpr std::size_t kReleaseGil = 4096;
+
+// Large output arrays come from a small cache of freed blocks. A fresh block costs the
+// kernel's page zeroing on first touch (about 4 ms for the 24 MB of q, qd, qdd at 10^6
+// times), more than the evaluation itself; blocks returned by arrays that died are reused.
+class BufferPool {
+ public:
+  static constexpr std::size_t kMinBytes = std::size_t{1} << 20;  // smaller: numpy's allocator
+  static constexpr std::size_t kCapBytes = std::size_t{256} << 20;  // most bytes kept cached
+  static constexpr std::size_t kHeader = 64;                        // stores the size; keeps alignment
+
+  static BufferPool& instance() {
+    static BufferPool* pool = new BufferPool();  // never destroyed: arrays may outlive statics
+    return *pool;
+  }
+
+  // A numpy array of `shape` whose data lives in a pooled block.
+  py::array_t<double> array(const std::vector<py::ssize_t>& shape) {
+    std::size_t count = 1;
+    for (py::ssize_t d : shape) count *= static_cast<std::size_t>(d);
+    const std::size_t bytes = count * sizeof(double);
+    if (bytes < kMinBytes) return py::array_t<double>(shape);
+    double* data = static_cast<double*>(take(bytes));
+    py::capsule owner(data, [](void* p) { BufferPool::instance().give(p); });
+    return py::array_t<double>(shape, data, owner);
+  }
+
+ private:
+  void* take(std::size_t bytes) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      auto it = free_.lower_bound(bytes);
+      if (it != free_.end() && it->first <= bytes + bytes / 4) {
+        char* block = it->second;
+        cached_ -= it->first;
+        free_.erase(it);
+        return block + kHeader;
+      }
+    }
+    char* block = static_cast<char*>(std::aligned_alloc(kHeader, kHeader + ((bytes + 63) / 64) * 64));
+    if (!block) throw std::bad_alloc();
+    *reinterpret_cast<std::size_t*>(block) = bytes;
+    return block + kHeader;
+  }
+
+  void give(void* data) {
+    char* block = static_cast<char*>(data) - kHeader;
+    const std::size_t bytes = *reinterpret_cast<std::size_t*>(block);
+    std::lock_guard<std::mutex> lock(mutex_);
+    while (cached_ + bytes > kCapBytes && !free_.empty()) {  // evict the largest
+      auto last = std::prev(free_.end());
+      cached_ -= last->first;
+      std::free(last->second);
+      free_.erase(last);
+    }
+    if (cached_ + bytes > kCapBytes) {
+      std::free(block);
+      return;
+    }
+    free_.emplace(bytes, block);
+    cached_ += bytes;
+  }
+
+  std::mutex mutex_;
+  std::multimap<std::size_t, char*> free_;
+  std::size_t cached_ = 0;
+};
+
+py::array_t<double> new_array(const std::vector<py::ssize_t>& shape) {
+  return BufferPool::instance().array(shape);
+}
 
 bool is_number(py::handle h) { return PyFloat_Check(h.ptr()) || PyLong_Check(h.ptr()); }
 
@@ -102,7 +175,7 @@ py::object call(const PiecewisePolynomial& pp, py::handle t_obj, int derivative)
     return py::array_t<double>(v.size(), v.data());
   }
   const DoubleArray t = as_array(t_obj, "t");
-  py::array_t<double> out(out_shape(t, pp.dof()));
+  py::array_t<double> out = new_array(out_shape(t, pp.dof()));
   outs[derivative] = out.mutable_data();
   evaluate(pp, t, derivative, outs);
   return std::move(out);
@@ -119,11 +192,46 @@ Sample sample(const PiecewisePolynomial& pp, py::handle t_obj, int n) {
     t = as_array(t_obj, "t");
   }
   const auto shape = out_shape(t, pp.dof());
-  py::array_t<double> q(shape), qd(shape), qdd(shape), qddd(shape);
+  py::array_t<double> q = new_array(shape), qd = new_array(shape), qdd = new_array(shape),
+                      qddd = new_array(shape);
   double* outs[PiecewisePolynomial::kMaxDerivative + 1] = {q.mutable_data(), qd.mutable_data(),
                                                           qdd.mutable_data(), qddd.mutable_data()};
   evaluate(pp, t, 3, outs);
   return Sample{t, q, qd, qdd, qddd};
+}
+
+// Derivatives 0..up_to in one pass, into new arrays or into the caller's `out` arrays
+// (float64, C-contiguous, writeable, of the output shape), which are then returned.
+py::tuple evaluate_up_to(const PiecewisePolynomial& pp, py::handle t_obj, int up_to, py::handle out_obj) {
+  if (up_to < 0 || up_to > PiecewisePolynomial::kMaxDerivative)
+    throw InvalidInput(str("up_to=", up_to, " must be in [0, ", PiecewisePolynomial::kMaxDerivative, "]"));
+  const DoubleArray t = as_array(t_obj, "t");
+  const auto shape = out_shape(t, pp.dof());
+  py::tuple result(up_to + 1);
+  double* outs[PiecewisePolynomial::kMaxDerivative + 1] = {};
+  if (out_obj.is_none()) {
+    for (int k = 0; k <= up_to; ++k) {
+      py::array_t<double> a = new_array(shape);
+      outs[k] = a.mutable_data();
+      result[k] = a;
+    }
+  } else {
+    const py::sequence seq = py::reinterpret_borrow<py::sequence>(out_obj);
+    if (!PySequence_Check(out_obj.ptr()) || static_cast<int>(py::len(seq)) != up_to + 1)
+      throw InvalidInput(str("out must be a sequence of ", up_to + 1, " arrays (derivatives 0..", up_to, ")"));
+    for (int k = 0; k <= up_to; ++k) {
+      py::object item = seq[k];
+      auto a = py::array_t<double>::ensure(item);
+      const bool ok = a && a.ptr() == item.ptr() && (a.flags() & py::array::c_style) && a.writeable() &&
+                      std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()) == shape;
+      if (!a) PyErr_Clear();
+      if (!ok) throw InvalidInput(str("out[", k, "] must be a writeable C-contiguous float64 array of the output shape"));
+      outs[k] = a.mutable_data();
+      result[k] = a;
+    }
+  }
+  evaluate(pp, t, up_to, outs);
+  return result;
 }
 
 PiecewisePolynomial from_arrays(py::handle breaks_obj, py::handle coeffs_obj) {
@@ -189,6 +297,10 @@ Outside [t0, t1] the trajectory holds its end position with zero derivatives.
           "Coefficients, shape (pieces, dof, degree+1), ascending powers of (t - breaks[k]).")
       .def("__call__", &call, py::arg("t"), py::arg("derivative") = 0,
            "Derivative `derivative` (0 position .. 4 snap) at t (a number or an array of any shape).")
+      .def("evaluate", &evaluate_up_to, py::arg("t"), py::kw_only(), py::arg("up_to") = 2,
+           py::arg("out") = py::none(),
+           "Derivatives 0..up_to at times t in one pass, as a tuple (q, qd, ...); with out=, written\n"
+           "into those arrays (float64, C-contiguous, of the output shape) and returned.")
       .def("sample", &sample, py::arg("t") = py::none(), py::kw_only(), py::arg("n") = 501,
            "q, qd, qdd, qddd at times t (default: n times evenly spaced on [t0, t1]).")
       .def("shifted", &PiecewisePolynomial::shifted, py::arg("dt"), "The trajectory delayed by dt.")

@@ -72,6 +72,29 @@ struct Chunk {
   bool outside;         // some time of the chunk is outside [t0, t1]
 };
 
+// Fast path: when the first and the last time of the chunk lie in the same piece and every
+// time lies in it too (sorted input, or any input on a single-piece trajectory), the chunk
+// is uniform and tau = t - t_k is one vectorised subtraction. NaN fails the range test and
+// goes to the general path.
+RVC_CLONES bool locate_uniform(const double* b, int k, const double* __restrict t, int n, Chunk& ch) {
+  const double lo = b[k], hi = b[k + 1];
+  int inside = 0;
+  for (int i = 0; i < n; ++i) inside += (t[i] >= lo) & (t[i] <= hi);
+  if (inside != n) return false;
+  for (int i = 0; i < n; ++i) ch.tau[i] = t[i] - lo;
+  ch.idx[0] = k;  // uniform: the other entries are not read
+  ch.uniform = true;
+  ch.outside = false;
+  return true;
+}
+
+int find_piece(const double* b, int pieces, double ti, int cache) {
+  if (b[cache] <= ti && (ti < b[cache + 1] || cache == pieces - 1)) return cache;
+  if (cache + 1 < pieces && b[cache + 1] <= ti && (ti < b[cache + 2] || cache + 1 == pieces - 1))
+    return cache + 1;
+  return std::min(static_cast<int>(std::upper_bound(b, b + pieces, ti) - b) - 1, pieces - 1);
+}
+
 // Finds piece index and local time for n <= kChunk times; `cache` carries the last
 // piece between chunks so that sorted times cost O(1) each. Returns the index of the
 // first non-finite time, or -1. (No throw here: exceptions do not cross ifunc clones.)
@@ -80,6 +103,13 @@ RVC_CLONES int locate(const std::vector<double>& breaks, const double* t, int n,
   const int pieces = static_cast<int>(breaks.size()) - 1;
   const double* b = breaks.data();
   const double t0 = b[0], t1 = b[pieces];
+  if (t[0] >= t0 && t[0] <= t1 && t[n - 1] >= t0 && t[n - 1] <= t1) {
+    const int k = find_piece(b, pieces, t[0], cache);
+    if (find_piece(b, pieces, t[n - 1], k) == k && locate_uniform(b, k, t, n, ch)) {
+      cache = k;
+      return -1;
+    }
+  }
   ch.uniform = true;
   ch.outside = false;
   for (int i = 0; i < n; ++i) {
@@ -92,13 +122,7 @@ RVC_CLONES int locate(const std::vector<double>& breaks, const double* t, int n,
     } else if (ti > t1) {
       k = pieces - 1, tau = t1 - b[k], live = 0.0;
     } else {
-      k = cache;
-      if (!(b[k] <= ti && (ti < b[k + 1] || k == pieces - 1))) {
-        if (k + 1 < pieces && b[k + 1] <= ti && (ti < b[k + 2] || k + 1 == pieces - 1))
-          k = k + 1;
-        else
-          k = std::min(static_cast<int>(std::upper_bound(b, b + pieces, ti) - b) - 1, pieces - 1);
-      }
+      k = find_piece(b, pieces, ti, cache);
       tau = ti - b[k];
     }
     cache = k;

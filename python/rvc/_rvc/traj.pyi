@@ -63,6 +63,11 @@ class Trajectory:
         """
     def __repr__(self) -> str:
         ...
+    def evaluate(self, t: typing.Any, *, up_to: typing.SupportsInt | typing.SupportsIndex = 2, out: typing.Any = None) -> tuple:
+        """
+        Derivatives 0..up_to at times t in one pass, as a tuple (q, qd, ...); with out=, written
+        into those arrays (float64, C-contiguous, of the output shape) and returned.
+        """
     def plot(self, *args, **kwargs) -> typing.Any:
         """
         Plots q, qd, qdd, qddd in four stacked axes (matplotlib) and returns the figure;

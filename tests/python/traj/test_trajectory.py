@@ -119,3 +119,34 @@ def test_plot_returns_four_stacked_axes():
     import matplotlib.pyplot as plt
 
     plt.close(fig)
+
+
+def test_evaluate_in_one_pass_and_into_out_arrays():
+    tr = traj.multipoint_trapezoidal([[0, 0], [1, 2], [3, 1]], amax=2.0, vmax=1.0)
+    t = np.linspace(-1, tr.t1 + 1, 3001)
+    q, qd, qdd = tr.evaluate(t)
+    np.testing.assert_array_equal(q, tr(t))
+    np.testing.assert_array_equal(qdd, tr(t, derivative=2))
+    out = tuple(np.full((len(t), 2), np.nan) for _ in range(4))
+    res = tr.evaluate(t, up_to=3, out=out)
+    assert all(r is o for r, o in zip(res, out))
+    np.testing.assert_array_equal(out[1], qd)
+    with pytest.raises(rvc.InvalidInputError, match="out must be a sequence of 3"):
+        tr.evaluate(t, out=out)
+    with pytest.raises(rvc.InvalidInputError, match=r"out\[0\]"):
+        tr.evaluate(t, up_to=0, out=[np.empty((len(t), 2), dtype=np.float32)])
+    with pytest.raises(rvc.InvalidInputError, match=r"out\[0\]"):
+        tr.evaluate(t, up_to=0, out=[np.empty((len(t), 3))])
+
+
+def test_large_outputs_are_independent_and_survive_their_trajectory():
+    # Large outputs come from a pool of reused blocks: they must stay independent.
+    t = np.linspace(0, 1, 300_000)
+    a = traj.polynomial(0.0, 1.0, duration=1.0)(t)
+    b = traj.polynomial(0.0, 2.0, duration=1.0)(t)
+    np.testing.assert_allclose(b, 2 * a, rtol=1e-15)
+    del b
+    c = traj.polynomial(0.0, 3.0, duration=1.0)(t)
+    np.testing.assert_allclose(c, 3 * a, rtol=1e-15)
+    a[:] = 0.0
+    assert c[-1] == pytest.approx(3.0) and c.flags.writeable and c.base is not None

@@ -1,0 +1,104 @@
+"""Benchmarks of rvc.traj against peers measured in the same run (make bench).
+
+Each line prints rvc's best time over repeats and the ratio peer/rvc (> 1: rvc faster).
+rtb's trapezoidal_func only builds a closure (its work happens per evaluation), so the
+construction lines compare rvc's full planning with that closure.
+Single-threaded: rvc evaluates on one core; numpy's elementwise kernels do too.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+import timeit
+from typing import Callable
+
+import numpy as np
+
+from rvc import traj
+
+
+def best(fn: Callable[[], object], repeat: int = 15, number: int = 1) -> float:
+    """Best wall time of `number` calls, over `repeat` repeats, per call (seconds)."""
+    fn()  # warm up (page faults, caches, imports)
+    return min(timeit.repeat(fn, repeat=repeat, number=number)) / number
+
+
+def numpy_horner(c: np.ndarray, t: np.ndarray, out=None):
+    """q, qd, qdd of a polynomial (ascending c) with in-place numpy Horner sweeps."""
+    ys = []
+    for k in range(3):
+        d = np.polynomial.polynomial.polyder(c, k) if k else c
+        y = np.full_like(t, d[-1]) if out is None else out[k]
+        if out is not None:
+            y.fill(d[-1])
+        for cj in d[-2::-1]:
+            y *= t
+            y += cj
+        ys.append(y)
+    return ys
+
+
+def fmt(seconds: float) -> str:
+    return f"{seconds * 1e3:8.3f} ms" if seconds >= 1e-4 else f"{seconds * 1e6:8.3f} us"
+
+
+def row(name: str, ours: float, peers: dict) -> None:
+    ratios = "  ".join(f"{p}: {fmt(t)} = {t / ours:5.2f}x" for p, t in peers.items())
+    print(f"{name:<48} rvc {fmt(ours)}   {ratios}")
+
+
+def main() -> int:
+    try:
+        import roboticstoolbox as rtb
+        from roboticstoolbox.tools.trajectory import trapezoidal_func
+    except ImportError:  # pragma: no cover
+        print("roboticstoolbox-python is not installed: `make bench` installs it", file=sys.stderr)
+        return 1
+
+    # 1. q, qd, qdd of a quintic at 1,000,000 times: into new arrays (both sides pay the
+    # kernel's page zeroing of 24 MB), and into preallocated arrays.
+    n = 1_000_000
+    t = np.linspace(0.0, 1.0, n)
+    quintic = traj.polynomial(0.0, 1.0, duration=1.0, order=5)
+    c = quintic.coefficients[0, 0]
+    for ours_k, theirs_k in zip(quintic.evaluate(t), numpy_horner(c, t)):
+        np.testing.assert_allclose(ours_k, theirs_k, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(rtb.quintic(0.0, 1.0, t).q, quintic(t), atol=1e-12)
+    ours = best(lambda: quintic.evaluate(t, up_to=2))
+    row("quintic q,qd,qdd at 1e6 times, new arrays", ours, {
+        "numpy Horner": best(lambda: numpy_horner(c, t)),
+        "rtb.quintic": best(lambda: rtb.quintic(0.0, 1.0, t), repeat=5),
+    })
+    bufs = (np.empty(n), np.empty(n), np.empty(n))
+    ours = best(lambda: quintic.evaluate(t, up_to=2, out=bufs))
+    row("quintic q,qd,qdd at 1e6 times, out= arrays", ours, {
+        "numpy Horner in place": best(lambda: numpy_horner(c, t, out=bufs)),
+    })
+
+    # 2. A trapezoid at 100,000 times (rtb: trapezoidal with the same duration and cruise velocity).
+    m = 100_000
+    trap = traj.trapezoidal(0.0, 1.0, duration=2.0, vmax=0.75)
+    tt = np.linspace(0.0, 2.0, m)
+    np.testing.assert_allclose(rtb.trapezoidal(0.0, 1.0, tt, V=0.75).q, trap(tt), atol=1e-9)
+    ours = best(lambda: trap.evaluate(tt, up_to=2), repeat=50)
+    row("trapezoid q,qd,qdd at 1e5 times", ours, {
+        "rtb.trapezoidal": best(lambda: rtb.trapezoidal(0.0, 1.0, tt, V=0.75), repeat=5),
+    })
+
+    # 3. Constructing a trapezoid from Python.
+    k = 20_000
+    ours = best(lambda: traj.trapezoidal(0.0, 1.0, amax=2.0, vmax=1.0), repeat=7, number=k)
+    row("construct trapezoid (amax, vmax), per call", ours, {
+        "rtb trapezoidal_func": best(lambda: trapezoidal_func(0.0, 1.0, 2.0), repeat=7, number=k),
+    })
+    ours = best(lambda: traj.trapezoidal(0.0, 1.0, duration=2.0, vmax=0.75), repeat=7, number=k)
+    row("construct trapezoid (duration, vmax), per call", ours, {
+        "rtb trapezoidal_func": best(lambda: trapezoidal_func(0.0, 1.0, 2.0, V=0.75), repeat=7, number=k),
+    })
+    print(f"(best of repeats; {time.strftime('%Y-%m-%d %H:%M')}; numpy {np.__version__})")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
