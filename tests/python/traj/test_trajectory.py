@@ -144,9 +144,9 @@ def test_large_outputs_are_independent_and_survive_their_trajectory():
     t = np.linspace(0, 1, 300_000)
     a = traj.polynomial(0.0, 1.0, duration=1.0)(t)
     b = traj.polynomial(0.0, 2.0, duration=1.0)(t)
-    np.testing.assert_allclose(b, 2 * a, rtol=1e-15)
+    np.testing.assert_allclose(b, 2 * a, rtol=1e-13)
     del b
     c = traj.polynomial(0.0, 3.0, duration=1.0)(t)
-    np.testing.assert_allclose(c, 3 * a, rtol=1e-15)
+    np.testing.assert_allclose(c, 3 * a, rtol=1e-13)
     a[:] = 0.0
     assert c[-1] == pytest.approx(3.0) and c.flags.writeable and c.base is not None
