@@ -56,6 +56,24 @@ PiecewisePolynomial::PiecewisePolynomial(std::vector<double> breaks, int dof, in
   for (std::size_t k = 0; k < coeffs_.size(); ++k)
     if (!std::isfinite(coeffs_[k]))
       throw InvalidInput(str("coefficients[", k, "]=", coeffs_[k], " is not finite"));
+  // Every derivative up to snap must stay finite on its piece: sum_j |c_j| j!/(j-r)! L^(j-r)
+  // bounds it (and every Horner partial sum) for 0 <= tau <= L.
+  for (int k = 0; k < pieces(); ++k) {
+    const double L = breaks_[k + 1] - breaks_[k];
+    for (int a = 0; a < dof_; ++a)
+      for (int r = 0; r <= kMaxDerivative && r <= degree_; ++r) {
+        double bound = 0.0, Lp = 1.0;
+        for (int j = r; j <= degree_; ++j) {
+          double f = 1.0;
+          for (int m = j - r + 1; m <= j; ++m) f *= m;
+          bound += std::abs(coefficient(k, a, j)) * f * Lp;
+          Lp *= L;
+        }
+        if (!std::isfinite(bound))
+          throw InvalidInput(str("piece ", k, ", axis ", a, ": derivative ", r,
+                                 " overflows double precision on [", breaks_[k], ", ", breaks_[k + 1], "]"));
+      }
+  }
 }
 
 Eigen::VectorXd PiecewisePolynomial::operator()(double t, int derivative) const {

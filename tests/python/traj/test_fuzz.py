@@ -1,0 +1,54 @@
+"""Fuzzing the public planners: any numbers in, a Trajectory or an rvc.Error out."""
+
+import numpy as np
+from hypothesis import given
+from hypothesis import strategies as st
+
+import rvc
+from rvc import traj
+
+anything = st.floats(allow_nan=True, allow_infinity=True)
+
+
+def check(fn):
+    try:
+        tr = fn()
+    except rvc.Error as e:
+        assert str(e)  # every error says what is wrong
+        return None
+    s = tr.sample(n=21)
+    assert np.all(np.isfinite(s.q)) and np.all(np.isfinite(s.qddd))
+    return tr
+
+
+@given(q0=anything, q1=anything, t0=anything, T=anything, d=st.lists(anything, min_size=6, max_size=6),
+       order=st.sampled_from([1, 3, 5, 7, 9]))
+def test_polynomial(q0, q1, t0, T, d, order):
+    names = ["v0", "v1", "a0", "a1", "j0", "j1"][: max(0, order - 1)]
+    check(lambda: traj.polynomial(q0, q1, t0=t0, duration=T, order=order, **dict(zip(names, d))))
+
+
+@given(q=st.lists(st.lists(anything, min_size=2, max_size=2), min_size=0, max_size=6),
+       amax=anything, vmax=anything, v0=anything, heuristic=st.booleans())
+def test_multipoint(q, amax, vmax, v0, heuristic):
+    check(lambda: traj.multipoint_trapezoidal(np.array(q).reshape(len(q), 2), amax=amax, vmax=vmax,
+                                              v0=v0, heuristic=heuristic))
+
+
+@given(breaks=st.lists(anything, min_size=0, max_size=5), c=st.lists(anything, min_size=0, max_size=12),
+       t=st.lists(anything, min_size=1, max_size=8))
+def test_trajectory_from_arrays_and_evaluation(breaks, c, t):
+    pieces = max(len(breaks) - 1, 1)
+    width = max(len(c) // pieces, 1)
+    coeffs = np.resize(np.array(c or [0.0]), (pieces, width))
+
+    def build():
+        return traj.Trajectory(breaks, coeffs)
+
+    tr = check(build)
+    if tr is not None:
+        try:
+            y = tr(np.array(t))
+            assert np.all(np.isfinite(y))
+        except rvc.InvalidInputError as e:
+            assert "not finite" in str(e)
