@@ -187,7 +187,9 @@ Sample sample(const PiecewisePolynomial& pp, py::handle t_obj, int n) {
     if (n < 2) throw InvalidInput(str("n=", n, " must be at least 2"));
     t = DoubleArray(n);
     double* p = t.mutable_data();
-    for (int i = 0; i < n; ++i) p[i] = pp.t0() + pp.duration() * i / (n - 1);
+    const double step = pp.duration() / (n - 1);
+    for (int i = 0; i < n - 1; ++i) p[i] = pp.t0() + step * i;
+    p[n - 1] = pp.t1();
   } else {
     t = as_array(t_obj, "t");
   }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "rvc/error.hpp"
 
@@ -49,6 +50,9 @@ PiecewisePolynomial::PiecewisePolynomial(std::vector<double> breaks, int dof, in
       if (!(breaks_[k] > breaks_[k - 1]))
         throw InvalidInput(str("breaks must be strictly increasing: breaks[", k, "]=", breaks_[k],
                                " <= breaks[", k - 1, "]=", breaks_[k - 1]));
+  if (!std::isfinite(breaks_.back() - breaks_.front()))
+    throw InvalidInput(str("breaks span [", breaks_.front(), ", ", breaks_.back(),
+                           "]: the duration overflows double precision"));
   const std::size_t expected = static_cast<std::size_t>(pieces()) * dof_ * (degree_ + 1);
   if (coeffs_.size() != expected)
     throw InvalidInput(str("coefficients has ", coeffs_.size(), " entries; ", pieces(), " pieces x ",
@@ -146,8 +150,9 @@ PiecewisePolynomial PiecewisePolynomial::stack(const std::vector<PiecewisePolyno
     all.insert(all.end(), a.breaks().begin() + 1, a.breaks().end() - 1);
   }
   std::sort(all.begin(), all.end());
-  // Merge breaks closer than a relative 1e-10: they come from the same instant computed twice.
-  const double merge = 1e-10 * time_scale(t0, t1);
+  // Merge breaks a few ulps apart: they are one instant computed twice. (A wider merge
+  // would stretch a piece over another axis's break and break its continuity there.)
+  const double merge = 16 * std::numeric_limits<double>::epsilon() * time_scale(t0, t1);
   std::vector<double> breaks{t0};
   for (double b : all)
     if (b - breaks.back() > merge && t1 - b > merge) breaks.push_back(b);

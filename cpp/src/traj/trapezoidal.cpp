@@ -1,6 +1,7 @@
 // From trapezoidal profiles to PiecewisePolynomial, and synchronised multi-axis requests.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "rvc/error.hpp"
 #include "rvc/traj/trapezoidal.hpp"
@@ -37,7 +38,9 @@ PiecewisePolynomial to_trajectory(const std::vector<TrapezoidProfile>& segments,
     ts += seg.T;
   }
   const double total = ts;
-  const double min_len = 1e-12 * std::max(1.0, total);
+  // Only phases a few ulps long are absorbed (they would give equal breaks); anything
+  // longer stays a piece, so continuity holds to rounding.
+  const double min_len = 16 * std::numeric_limits<double>::epsilon() * (std::abs(t0) + std::max(1.0, total));
   std::vector<const Phase*> kept;
   for (const Phase& ph : phases)
     if (ph.end - ph.start > min_len) kept.push_back(&ph);

@@ -114,3 +114,11 @@ def test_property_waypoints_and_limits(data, n, dof, heuristic):
     np.testing.assert_allclose(np.atleast_1d(tr(tr.t1)), q[-1], atol=1e-10)
     assert np.all(np.abs(s.qd).reshape(-1, dof) <= vmax * (1 + 1e-9))
     assert np.all(np.abs(s.qdd).reshape(-1, dof) <= amax * (1 + 1e-9))
+    # position and velocity are continuous at every break: the left piece's end value
+    # equals the right piece's start value
+    b, c = tr.breaks, tr.coefficients
+    L = np.diff(b)[:-1, None]
+    left_q = c[:-1, :, 0] + c[:-1, :, 1] * L + c[:-1, :, 2] * L**2
+    left_v = c[:-1, :, 1] + 2 * c[:-1, :, 2] * L
+    np.testing.assert_allclose(left_q, c[1:, :, 0], rtol=1e-10, atol=1e-10)
+    np.testing.assert_allclose(left_v, c[1:, :, 1], rtol=1e-10, atol=1e-10)

@@ -48,7 +48,7 @@ TrapezoidProfile amax_vmax(double h, double amax, double vmax, double v0, double
 /// The trajectory of consecutive profiles of one axis, starting at t0. Acceleration and
 /// cruise phases are written from their start state, deceleration phases from their end
 /// state (q1, v1), so that both ends hold to rounding at the trajectory's own break times.
-/// Phases shorter than 1e-12 of the total are absorbed by their neighbours.
+/// Phases only a few ulps long are absorbed by their neighbours.
 PiecewisePolynomial to_trajectory(const std::vector<TrapezoidProfile>& segments, double t0);
 
 /// Per-axis request for N axes. Vectors have one entry per axis; amax/vmax/duration/tc
