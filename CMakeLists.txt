@@ -60,6 +60,10 @@ rvc_add_module(traj
     cpp/src/traj/trapezoidal_profile.cpp
     cpp/src/traj/trapezoidal.cpp
     cpp/src/traj/multipoint_trapezoidal.cpp
+    cpp/src/traj/linear_solvers.cpp
+    cpp/src/traj/spline_support.cpp
+    cpp/src/traj/cubic_spline.cpp
+    cpp/src/traj/smoothing_spline.cpp
   LINK Eigen3::Eigen)
 
 if(RVC_BUILD_PYTHON)
@@ -79,7 +83,9 @@ if(RVC_BUILD_TESTS)
   add_executable(rvc_traj_tests
     tests/cpp/traj/test_piecewise_polynomial.cpp
     tests/cpp/traj/test_polynomial.cpp
-    tests/cpp/traj/test_trapezoidal.cpp)
+    tests/cpp/traj/test_trapezoidal.cpp
+    tests/cpp/traj/test_linear_solvers.cpp
+    tests/cpp/traj/test_cubic_spline.cpp)
   target_link_libraries(rvc_traj_tests PRIVATE rvc::traj GTest::gtest_main)
   gtest_discover_tests(rvc_traj_tests DISCOVERY_MODE PRE_TEST)
 

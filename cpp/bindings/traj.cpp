@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "rvc/error.hpp"
+#include "rvc/traj/cubic_spline.hpp"
 #include "rvc/traj/piecewise_polynomial.hpp"
 #include "rvc/traj/polynomial.hpp"
 #include "rvc/traj/trapezoidal.hpp"
@@ -255,6 +256,68 @@ PiecewisePolynomial from_arrays(py::handle breaks_obj, py::handle coeffs_obj) {
                              std::vector<double>(c.data(), c.data() + c.size()));
 }
 
+// Waypoint times (n,) and positions (n,) or (n, dof).
+std::pair<Eigen::VectorXd, rvc::traj::RowMatrix> as_waypoints(py::handle t_obj, py::handle q_obj) {
+  const DoubleArray t = as_array(t_obj, "t"), q = as_array(q_obj, "q");
+  if (t.ndim() != 1) throw InvalidInput(str("t must be 1-D, got ", t.ndim(), "-D"));
+  if (q.ndim() != 1 && q.ndim() != 2)
+    throw InvalidInput(str("q must have shape (n,) or (n, dof), got ", q.ndim(), "-D"));
+  if (q.shape(0) != t.shape(0))
+    throw InvalidInput(str("q has ", q.shape(0), " waypoints but t has ", t.shape(0)));
+  const Eigen::Index n = q.shape(0), dof = q.ndim() == 2 ? q.shape(1) : 1;
+  rvc::traj::RowMatrix Q = Eigen::Map<const rvc::traj::RowMatrix>(q.data(), n, dof);
+  return {Eigen::Map<const Eigen::VectorXd>(t.data(), t.shape(0)), std::move(Q)};
+}
+
+bool is_zero(const Eigen::VectorXd& v) { return (v.array() == 0.0).all(); }
+
+PiecewisePolynomial cubic_spline(py::handle t_obj, py::handle q_obj, py::handle velocities, py::handle v0_obj,
+                                 py::handle vn_obj, const std::string& method, py::handle a0_obj,
+                                 py::handle an_obj, py::handle bc_obj) {
+  using namespace rvc::traj;
+  auto [t, q] = as_waypoints(t_obj, q_obj);
+  const Eigen::Index dof = q.cols();
+  const Eigen::VectorXd v0 = as_vector(v0_obj, dof, "v0"), vn = as_vector(vn_obj, dof, "vn");
+  const bool has_acc = !a0_obj.is_none() || !an_obj.is_none();
+  const Eigen::VectorXd a0 = a0_obj.is_none() ? Eigen::VectorXd::Zero(dof) : as_vector(a0_obj, dof, "a0");
+  const Eigen::VectorXd an = an_obj.is_none() ? Eigen::VectorXd::Zero(dof) : as_vector(an_obj, dof, "an");
+  const std::string bc = bc_obj.is_none() ? "clamped" : py::cast<std::string>(bc_obj);
+  if (method != "velocities" && method != "accelerations")
+    throw InvalidInput(str("method='", method, "' must be 'velocities' or 'accelerations'"));
+  if (bc != "clamped" && bc != "natural" && bc != "periodic")
+    throw InvalidInput(str("bc='", bc, "' must be 'clamped', 'natural' or 'periodic'"));
+
+  if (!velocities.is_none()) {
+    if (bc != "clamped" || has_acc)
+      throw InvalidInput("velocities= fixes every waypoint velocity: bc, a0 and an do not apply");
+    if (py::isinstance<py::str>(velocities)) {
+      if (py::cast<std::string>(velocities) != "heuristic")
+        throw InvalidInput(str("velocities='", py::cast<std::string>(velocities),
+                               "' must be 'heuristic' or an array"));
+      return cubic_hermite(t, q, heuristic_velocities(t, q, v0, vn));
+    }
+    if (!is_zero(v0) || !is_zero(vn))
+      throw InvalidInput("velocities= gives the end velocities too: leave v0 and vn at 0");
+    const DoubleArray v = as_array(velocities, "velocities");
+    if (v.size() != q.size() || (v.ndim() == 2 ? v.shape(1) : 1) != dof || v.ndim() > 2)
+      throw InvalidInput(str("velocities must have the shape of q, (", q.rows(), dof > 1 ? str(", ", dof) : "",
+                             ")"));
+    return cubic_hermite(t, q, Eigen::Map<const RowMatrix>(v.data(), q.rows(), dof));
+  }
+  if (bc == "periodic") {
+    if (has_acc || !is_zero(v0) || !is_zero(vn))
+      throw InvalidInput("bc='periodic' wraps velocity and acceleration around: v0, vn, a0, an do not apply");
+    return cubic_spline_periodic(t, q);
+  }
+  if (bc == "natural") {
+    if (!is_zero(v0) || !is_zero(vn))
+      throw InvalidInput("bc='natural' imposes the end accelerations (a0, an, default 0), not v0, vn");
+    return cubic_spline_end_accelerations(t, q, a0, an);
+  }
+  if (has_acc) return cubic_spline_velocities_accelerations(t, q, v0, vn, a0, an);
+  return method == "velocities" ? cubic_spline_velocities(t, q, v0, vn) : cubic_spline_accelerations(t, q, v0, vn);
+}
+
 py::array readonly(py::array a) {
   a.attr("flags").attr("writeable") = false;
   return a;
@@ -404,6 +467,50 @@ Waypoint velocities are zero, or with heuristic=True sign(dq) * vmax where the m
 its direction and zero where it reverses; v0, vn are imposed at the ends. Each segment is
 the minimum-time profile under amax, vmax, synchronised across axes. A heuristic velocity
 that would make a segment infeasible is halved until it is feasible (down to zero).
+)doc");
+
+  m.def("cubic_spline", &cubic_spline, py::arg("t"), py::arg("q"), py::kw_only(),
+        py::arg("velocities") = py::none(), py::arg("v0") = 0.0, py::arg("vn") = 0.0,
+        py::arg("method") = "velocities", py::arg("a0") = py::none(), py::arg("an") = py::none(),
+        py::arg("bc") = py::none(), R"doc(
+Cubic spline through the waypoints (t, q), q of shape (n,) or (n, dof) (report 1.3, 1.4).
+
+- velocities=array: the given waypoint velocities (Hermite pieces);
+- velocities="heuristic": the report's Euler-approximation velocities, v0 and vn at the ends;
+- default (bc="clamped"): continuous accelerations with end velocities v0, vn, solved on
+  the velocities by the Thomas algorithm, or with method="accelerations" on the accelerations
+  (the same curve); with a0 and/or an also the end accelerations (two free points are
+  added in the first and last segments, B&M 4.4.4);
+- bc="natural": end accelerations a0, an (default 0);
+- bc="periodic": q[0] == q[-1], velocity and acceleration wrap around.
+)doc");
+
+  m.def(
+      "smoothing_spline",
+      [](py::handle t_obj, py::handle q_obj, double mu, py::handle weights, py::handle v0, py::handle vn) {
+        auto [t, q] = as_waypoints(t_obj, q_obj);
+        Eigen::VectorXd w = Eigen::VectorXd::Ones(t.size());
+        if (!weights.is_none()) {
+          const DoubleArray a = as_array(weights, "weights");
+          if (a.ndim() != 1 || a.shape(0) != t.size())
+            throw InvalidInput(str("weights must have shape (", t.size(), ",)"));
+          w = Eigen::Map<const Eigen::VectorXd>(a.data(), t.size());
+        }
+        const Eigen::Index dof = q.cols();
+        if (t.size() >= kReleaseGil / 4) {
+          const Eigen::VectorXd a = as_vector(v0, dof, "v0"), b = as_vector(vn, dof, "vn");
+          py::gil_scoped_release release;
+          return rvc::traj::smoothing_spline(t, q, mu, w, a, b);
+        }
+        return rvc::traj::smoothing_spline(t, q, mu, w, as_vector(v0, dof, "v0"), as_vector(vn, dof, "vn"));
+      },
+      py::arg("t"), py::arg("q"), py::kw_only(), py::arg("mu"), py::arg("weights") = py::none(),
+      py::arg("v0") = 0.0, py::arg("vn") = 0.0, R"doc(
+Smoothing cubic spline (B&M 4.4.5): minimises mu * sum w_k (q_k - s(t_k))^2 +
+(1 - mu) * integral s''(t)^2 dt with s'(t_0) = v0, s'(t_n) = vn imposed.
+
+A larger weight fits its point more closely; inf makes the spline pass through it, 0
+ignores it. mu in (0, 1]: mu = 1 interpolates. O(n): one banded system.
 )doc");
 
   m.def("concatenate", &PiecewisePolynomial::concatenate, py::arg("parts"),

@@ -13,8 +13,10 @@ from rvc._rvc.traj import (
     Sample,
     Trajectory,
     concatenate,
+    cubic_spline,
     multipoint_trapezoidal,
     polynomial,
+    smoothing_spline,
     trapezoidal,
 )
 from rvc.traj.plot import plot_trajectory
@@ -23,8 +25,10 @@ __all__ = [
     "Sample",
     "Trajectory",
     "concatenate",
+    "cubic_spline",
     "multipoint_trapezoidal",
     "plot_trajectory",
     "polynomial",
+    "smoothing_spline",
     "trapezoidal",
 ]

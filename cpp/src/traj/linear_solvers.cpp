@@ -1,0 +1,99 @@
+// Thomas algorithm, its cyclic variant, and a band LU with partial pivoting.
+#include "rvc/traj/linear_solvers.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rvc/error.hpp"
+
+namespace rvc::traj {
+
+void thomas(const double* sub, double* diag, const double* sup, double* rhs, std::size_t n,
+            std::size_t nrhs) {
+  if (n == 0) return;
+  // Forward elimination: row k loses its sub-diagonal entry.
+  for (std::size_t k = 1; k < n; ++k) {
+    if (diag[k - 1] == 0.0) throw InvalidInput(str("tridiagonal system: zero pivot at row ", k - 1));
+    const double m = sub[k] / diag[k - 1];
+    diag[k] -= m * sup[k - 1];
+    double* r = rhs + k * nrhs;
+    const double* rp = rhs + (k - 1) * nrhs;
+    for (std::size_t c = 0; c < nrhs; ++c) r[c] -= m * rp[c];
+  }
+  if (diag[n - 1] == 0.0) throw InvalidInput(str("tridiagonal system: zero pivot at row ", n - 1));
+  // Backward substitution, k from n-1 down to 0.
+  for (std::size_t c = 0; c < nrhs; ++c) rhs[(n - 1) * nrhs + c] /= diag[n - 1];
+  for (std::size_t k = n - 1; k-- > 0;) {
+    double* r = rhs + k * nrhs;
+    const double* rn = rhs + (k + 1) * nrhs;
+    for (std::size_t c = 0; c < nrhs; ++c) r[c] = (r[c] - sup[k] * rn[c]) / diag[k];
+  }
+}
+
+void cyclic_thomas(const double* sub, const double* diag, const double* sup, double* rhs,
+                   std::size_t n, std::size_t nrhs) {
+  if (n < 3) throw InvalidInput(str("cyclic tridiagonal system needs n >= 3, got ", n));
+  // A = B + u v^T with u = (gamma, 0, ..., 0, sup[n-1]), v = (1, 0, ..., 0, sub[0]/gamma):
+  // B differs from A only in its first and last diagonal entries.
+  const double alpha = sup[n - 1], beta = sub[0];  // A[n-1][0], A[0][n-1]
+  const double gamma = -diag[0] == 0.0 ? 1.0 : -diag[0];
+  std::vector<double> d(diag, diag + n), d2;
+  d[0] -= gamma;
+  d[n - 1] -= alpha * beta / gamma;
+  d2 = d;
+  thomas(sub, d.data(), sup, rhs, n, nrhs);  // y = B^-1 rhs
+  std::vector<double> z(n, 0.0);
+  z[0] = gamma;
+  z[n - 1] = alpha;
+  thomas(sub, d2.data(), sup, z.data(), n, 1);  // z = B^-1 u
+  const double denom = 1.0 + z[0] + beta / gamma * z[n - 1];
+  if (denom == 0.0) throw InvalidInput("cyclic tridiagonal system is singular");
+  for (std::size_t c = 0; c < nrhs; ++c) {
+    const double f = (rhs[c] + beta / gamma * rhs[(n - 1) * nrhs + c]) / denom;
+    for (std::size_t k = 0; k < n; ++k) rhs[k * nrhs + c] -= f * z[k];
+  }
+}
+
+BandMatrix::BandMatrix(std::size_t n, int kl, int ku)
+    : n_(n), kl_(kl), ku_(ku), ld_(2 * kl + ku + 1), ab_(n * (2 * kl + ku + 1), 0.0) {}
+
+double& BandMatrix::operator()(std::size_t i, std::size_t j) {
+  // Row i stores columns i - kl .. i + ku + kl at offsets 0 .. ld - 1.
+  return ab_[i * ld_ + (j + kl_ - i)];
+}
+
+void BandMatrix::solve(double* rhs, std::size_t nrhs) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(n_), kl = kl_, ld = ld_;
+  auto at = [&](std::ptrdiff_t i, std::ptrdiff_t j) -> double& { return ab_[i * ld + (j + kl - i)]; };
+  // Elimination with row interchanges; after a swap the upper band reaches ku + kl.
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const std::ptrdiff_t last = std::min(n - 1, k + kl);
+    std::ptrdiff_t p = k;
+    for (std::ptrdiff_t i = k + 1; i <= last; ++i)
+      if (std::abs(at(i, k)) > std::abs(at(p, k))) p = i;
+    if (at(p, k) == 0.0) throw InvalidInput(str("banded system is singular at row ", k));
+    const std::ptrdiff_t right = std::min(n - 1, k + kl_ + ku_);
+    if (p != k) {
+      for (std::ptrdiff_t j = k; j <= right; ++j) std::swap(at(k, j), at(p, j));
+      for (std::size_t c = 0; c < nrhs; ++c) std::swap(rhs[k * nrhs + c], rhs[p * nrhs + c]);
+    }
+    const double inv = 1.0 / at(k, k);
+    for (std::ptrdiff_t i = k + 1; i <= last; ++i) {
+      const double m = at(i, k) * inv;
+      if (m == 0.0) continue;
+      at(i, k) = 0.0;
+      for (std::ptrdiff_t j = k + 1; j <= right; ++j) at(i, j) -= m * at(k, j);
+      for (std::size_t c = 0; c < nrhs; ++c) rhs[i * nrhs + c] -= m * rhs[k * nrhs + c];
+    }
+  }
+  for (std::ptrdiff_t k = n - 1; k >= 0; --k) {
+    const std::ptrdiff_t right = std::min(n - 1, k + kl_ + ku_);
+    for (std::size_t c = 0; c < nrhs; ++c) {
+      double s = rhs[k * nrhs + c];
+      for (std::ptrdiff_t j = k + 1; j <= right; ++j) s -= at(k, j) * rhs[j * nrhs + c];
+      rhs[k * nrhs + c] = s / at(k, k);
+    }
+  }
+}
+
+}  // namespace rvc::traj
