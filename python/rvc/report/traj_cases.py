@@ -74,3 +74,34 @@ def polynomial_kwargs(case: Case, order: int) -> Dict[str, Any]:
     kw = {k: v for k, v in case.kwargs.items() if k in ("q0", "q1", "t0", "t1", "duration") or k in keep}
     kw["order"] = order
     return kw
+
+
+T_SPLINE = [0.0, 2.0, 4.0, 8.0, 10.0]
+Q_SPLINE = [10.0, 20.0, 30.0, 0.0, 40.0]
+
+SPLINES: List[Case] = [
+    Case("1.18", "Cubic pieces through the waypoints with given velocities", "spline",
+         dict(t=T_SPLINE, q=Q_SPLINE, velocities=[0.0, 0.0, 0.0, 5.2, 0.0])),
+    Case("1.19", "Waypoint velocities by Euler's approximation (the heuristic)", "spline",
+         dict(t=T_SPLINE, q=Q_SPLINE, velocities="heuristic", v0=0.0, vn=0.0)),
+    Case("1.20", "Continuous accelerations, imposed end velocities (Thomas algorithm on the velocities)",
+         "spline", dict(t=T_SPLINE, q=Q_SPLINE, v0=0.0, vn=0.0)),
+    Case("1.21", "Spline computed on the accelerations, q = [10 20 0 30 40], v0 = 5, vn = 2", "spline",
+         dict(t=T_SPLINE, q=[10.0, 20.0, 0.0, 30.0, 40.0], v0=5.0, vn=2.0)),
+]
+
+
+@dataclass(frozen=True)
+class SmoothingCase(Case):
+    weights: tuple = ()
+
+
+INF = float("inf")
+SMOOTHING: List[SmoothingCase] = [
+    SmoothingCase(
+        "1.22", "Smoothing cubic splines with weights w1 = [inf 1 1 1 1 1 inf] and w2 = [inf 1 5 1 1 1 inf] "
+        "(a larger weight fits its point more closely; inf passes through it)", "smoothing",
+        dict(t=[0.0, 1.0, 2.0, 4.0, 5.0, 6.5, 8.0], q=[0.0, 1.5, 0.4, 3.0, 2.2, 3.6, 4.0], mu=0.6),
+        weights=([INF, 1, 1, 1, 1, 1, INF], [INF, 1, 5, 1, 1, 1, INF]),
+    ),
+]
