@@ -48,6 +48,36 @@ def row(name: str, ours: float, peers: dict) -> None:
     print(f"{name:<48} rvc {fmt(ours)}   {ratios}")
 
 
+def splines(rtb) -> None:
+    from scipy.interpolate import CubicSpline, make_smoothing_spline
+
+    rng = np.random.default_rng(0)
+    # 4. A clamped spline through 100,000 waypoints.
+    n = 100_000
+    t = np.cumsum(rng.uniform(0.5, 1.5, n))
+    q = np.cumsum(rng.normal(size=n))
+    sp = traj.cubic_spline(t, q, v0=0.0, vn=0.0)
+    ref = CubicSpline(t, q, bc_type="clamped")
+    x = np.linspace(t[0], t[-1], 1_000_000)
+    np.testing.assert_allclose(sp(x[:1000]), ref(x[:1000]), atol=1e-8)
+    row("clamped cubic spline, build, 1e5 waypoints", best(lambda: traj.cubic_spline(t, q), repeat=20), {
+        "scipy CubicSpline": best(lambda: CubicSpline(t, q, bc_type="clamped"), repeat=20),
+    })
+    # 5. q, qd, qdd of that spline at 1,000,000 sorted times.
+    row("spline q,qd,qdd at 1e6 sorted times", best(lambda: sp.evaluate(x, up_to=2)), {
+        "scipy CubicSpline": best(lambda: (ref(x), ref(x, 1), ref(x, 2)), repeat=5),
+    })
+    # 6. Smoothing splines. scipy's make_smoothing_spline has natural ends (rvc imposes v0, vn),
+    # lam = (1 - mu) / mu makes the two functionals the same up to the end conditions.
+    for m, reps in ((10_000, 20), (1_000_000, 3)):
+        ts = np.cumsum(rng.uniform(0.5, 1.5, m))
+        ys = np.sin(ts / 50.0) + 0.1 * rng.normal(size=m)
+        mu = 0.5
+        ours = best(lambda: traj.smoothing_spline(ts, ys, mu=mu), repeat=reps)
+        theirs = best(lambda: make_smoothing_spline(ts, ys, lam=(1 - mu) / mu), repeat=reps)
+        row(f"smoothing spline, {m:,} points", ours, {"scipy make_smoothing_spline": theirs})
+
+
 def main() -> int:
     try:
         import roboticstoolbox as rtb
@@ -96,6 +126,7 @@ def main() -> int:
     row("construct trapezoid (duration, vmax), per call", ours, {
         "rtb trapezoidal_func": best(lambda: trapezoidal_func(0.0, 1.0, 2.0, V=0.75), repeat=7, number=k),
     })
+    splines(rtb)
     print(f"(best of repeats; {time.strftime('%Y-%m-%d %H:%M')}; numpy {np.__version__})")
     return 0
 

@@ -256,17 +256,25 @@ PiecewisePolynomial from_arrays(py::handle breaks_obj, py::handle coeffs_obj) {
                              std::vector<double>(c.data(), c.data() + c.size()));
 }
 
-// Waypoint times (n,) and positions (n,) or (n, dof).
-std::pair<Eigen::VectorXd, rvc::traj::RowMatrix> as_waypoints(py::handle t_obj, py::handle q_obj) {
-  const DoubleArray t = as_array(t_obj, "t"), q = as_array(q_obj, "q");
+// Waypoint times (n,) and positions (n,) or (n, dof), viewed in place (float64 input is
+// not copied).
+struct Waypoints {
+  DoubleArray t_arr, q_arr;
+  Eigen::Map<const Eigen::VectorXd> t;
+  Eigen::Map<const rvc::traj::RowMatrix> q;
+  Waypoints(DoubleArray ta, DoubleArray qa)
+      : t_arr(std::move(ta)), q_arr(std::move(qa)), t(t_arr.data(), t_arr.shape(0)),
+        q(q_arr.data(), q_arr.shape(0), q_arr.ndim() == 2 ? q_arr.shape(1) : 1) {}
+};
+
+Waypoints as_waypoints(py::handle t_obj, py::handle q_obj) {
+  DoubleArray t = as_array(t_obj, "t"), q = as_array(q_obj, "q");
   if (t.ndim() != 1) throw InvalidInput(str("t must be 1-D, got ", t.ndim(), "-D"));
   if (q.ndim() != 1 && q.ndim() != 2)
     throw InvalidInput(str("q must have shape (n,) or (n, dof), got ", q.ndim(), "-D"));
   if (q.shape(0) != t.shape(0))
     throw InvalidInput(str("q has ", q.shape(0), " waypoints but t has ", t.shape(0)));
-  const Eigen::Index n = q.shape(0), dof = q.ndim() == 2 ? q.shape(1) : 1;
-  rvc::traj::RowMatrix Q = Eigen::Map<const rvc::traj::RowMatrix>(q.data(), n, dof);
-  return {Eigen::Map<const Eigen::VectorXd>(t.data(), t.shape(0)), std::move(Q)};
+  return Waypoints(std::move(t), std::move(q));
 }
 
 bool is_zero(const Eigen::VectorXd& v) { return (v.array() == 0.0).all(); }
@@ -275,7 +283,9 @@ PiecewisePolynomial cubic_spline(py::handle t_obj, py::handle q_obj, py::handle 
                                  py::handle vn_obj, const std::string& method, py::handle a0_obj,
                                  py::handle an_obj, py::handle bc_obj) {
   using namespace rvc::traj;
-  auto [t, q] = as_waypoints(t_obj, q_obj);
+  const Waypoints wp = as_waypoints(t_obj, q_obj);
+  const auto& t = wp.t;
+  const auto& q = wp.q;
   const Eigen::Index dof = q.cols();
   const Eigen::VectorXd v0 = as_vector(v0_obj, dof, "v0"), vn = as_vector(vn_obj, dof, "vn");
   const bool has_acc = !a0_obj.is_none() || !an_obj.is_none();
@@ -488,7 +498,9 @@ Cubic spline through the waypoints (t, q), q of shape (n,) or (n, dof) (report 1
   m.def(
       "smoothing_spline",
       [](py::handle t_obj, py::handle q_obj, double mu, py::handle weights, py::handle v0, py::handle vn) {
-        auto [t, q] = as_waypoints(t_obj, q_obj);
+        const Waypoints wp = as_waypoints(t_obj, q_obj);
+        const auto& t = wp.t;
+  const auto& q = wp.q;
         Eigen::VectorXd w = Eigen::VectorXd::Ones(t.size());
         if (!weights.is_none()) {
           const DoubleArray a = as_array(weights, "weights");

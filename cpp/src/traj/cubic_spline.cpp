@@ -31,8 +31,8 @@ double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
 // Velocity-continuity rows for knots 1..n-2 (and the clamped end rows when `clamped`):
 // returns w (n, dof). Knowns w_0 = a0, w_{n-1} = an are used when !clamped.
-RowMatrix solve_accelerations(const Eigen::VectorXd& t, const RowMatrix& q, bool clamped,
-                              const Eigen::VectorXd& e0, const Eigen::VectorXd& e1) {
+RowMatrix solve_accelerations(Times t, Points q, bool clamped,
+                              AxisValues e0, AxisValues e1) {
   const Eigen::Index n = t.size(), dof = q.cols();
   RowMatrix w(n, dof);
   const Eigen::Index first = clamped ? 0 : 1, last = clamped ? n - 1 : n - 2;
@@ -66,7 +66,7 @@ RowMatrix solve_accelerations(const Eigen::VectorXd& t, const RowMatrix& q, bool
 
 }  // namespace
 
-PiecewisePolynomial cubic_hermite(const Eigen::VectorXd& t, const RowMatrix& q, const RowMatrix& v) {
+PiecewisePolynomial cubic_hermite(Times t, Points q, Points v) {
   check_waypoints(t, q);
   if (v.rows() != q.rows() || v.cols() != q.cols())
     throw InvalidInput(str("velocities has shape (", v.rows(), ", ", v.cols(), ") but q has (", q.rows(), ", ",
@@ -77,8 +77,8 @@ PiecewisePolynomial cubic_hermite(const Eigen::VectorXd& t, const RowMatrix& q, 
   return from_velocities(t, q, v);
 }
 
-RowMatrix heuristic_velocities(const Eigen::VectorXd& t, const RowMatrix& q, const Eigen::VectorXd& v0,
-                               const Eigen::VectorXd& vn) {
+RowMatrix heuristic_velocities(Times t, Points q, AxisValues v0,
+                               AxisValues vn) {
   check_waypoints(t, q);
   const Eigen::Index n = t.size(), dof = q.cols();
   check_axis_vector(v0, dof, "v0");
@@ -95,8 +95,8 @@ RowMatrix heuristic_velocities(const Eigen::VectorXd& t, const RowMatrix& q, con
   return v;
 }
 
-PiecewisePolynomial cubic_spline_velocities(const Eigen::VectorXd& t, const RowMatrix& q,
-                                            const Eigen::VectorXd& v0, const Eigen::VectorXd& vn) {
+PiecewisePolynomial cubic_spline_velocities(Times t, Points q,
+                                            AxisValues v0, AxisValues vn) {
   check_waypoints(t, q);
   const Eigen::Index n = t.size(), dof = q.cols();
   check_axis_vector(v0, dof, "v0");
@@ -106,44 +106,48 @@ PiecewisePolynomial cubic_spline_velocities(const Eigen::VectorXd& t, const RowM
   v.row(n - 1) = vn.transpose();
   const std::size_t m = static_cast<std::size_t>(n - 2);  // unknowns v_1 .. v_{n-2}
   if (m > 0) {
-    std::vector<double> sub(m), diag(m), sup(m);
+    std::vector<double> band(3 * m);
+    double *sub = band.data(), *diag = sub + m, *sup = diag + m;
     RowMatrix rhs(static_cast<Eigen::Index>(m), dof);
+    double Tl = t[1] - t[0];
     for (Eigen::Index k = 1; k + 1 < n; ++k) {
       const std::size_t r = static_cast<std::size_t>(k - 1);
-      const double Tl = t[k] - t[k - 1], Tr = t[k + 1] - t[k];
+      const double Tr = t[k + 1] - t[k];
       sub[r] = Tr;
       diag[r] = 2.0 * (Tl + Tr);
       sup[r] = Tl;
-      for (Eigen::Index a = 0; a < dof; ++a) {
-        double b = 3.0 * (Tl * (q(k + 1, a) - q(k, a)) / Tr + Tr * (q(k, a) - q(k - 1, a)) / Tl);
-        if (k == 1) b -= Tr * v0[a];
-        if (k == n - 2) b -= Tl * vn[a];
-        rhs(static_cast<Eigen::Index>(r), a) = b;
-      }
+      const double fl = 3.0 * Tl / Tr, fr = 3.0 * Tr / Tl;
+      for (Eigen::Index a = 0; a < dof; ++a)
+        rhs(static_cast<Eigen::Index>(r), a) = fl * (q(k + 1, a) - q(k, a)) + fr * (q(k, a) - q(k - 1, a));
+      Tl = Tr;
     }
-    thomas(sub.data(), diag.data(), sup.data(), rhs.data(), m, static_cast<std::size_t>(dof));
+    for (Eigen::Index a = 0; a < dof; ++a) {
+      rhs(0, a) -= sub[0] * v0[a];
+      rhs(static_cast<Eigen::Index>(m) - 1, a) -= sup[m - 1] * vn[a];
+    }
+    thomas(sub, diag, sup, rhs.data(), m, static_cast<std::size_t>(dof));
     v.middleRows(1, static_cast<Eigen::Index>(m)) = rhs;
   }
   return from_velocities(t, q, v);
 }
 
-PiecewisePolynomial cubic_spline_accelerations(const Eigen::VectorXd& t, const RowMatrix& q,
-                                               const Eigen::VectorXd& v0, const Eigen::VectorXd& vn) {
+PiecewisePolynomial cubic_spline_accelerations(Times t, Points q,
+                                               AxisValues v0, AxisValues vn) {
   check_waypoints(t, q);
   check_axis_vector(v0, q.cols(), "v0");
   check_axis_vector(vn, q.cols(), "vn");
   return from_accelerations(t, q, solve_accelerations(t, q, true, v0, vn));
 }
 
-PiecewisePolynomial cubic_spline_end_accelerations(const Eigen::VectorXd& t, const RowMatrix& q,
-                                                   const Eigen::VectorXd& a0, const Eigen::VectorXd& an) {
+PiecewisePolynomial cubic_spline_end_accelerations(Times t, Points q,
+                                                   AxisValues a0, AxisValues an) {
   check_waypoints(t, q);
   check_axis_vector(a0, q.cols(), "a0");
   check_axis_vector(an, q.cols(), "an");
   return from_accelerations(t, q, solve_accelerations(t, q, false, a0, an));
 }
 
-PiecewisePolynomial cubic_spline_periodic(const Eigen::VectorXd& t, const RowMatrix& q) {
+PiecewisePolynomial cubic_spline_periodic(Times t, Points q) {
   check_waypoints(t, q);
   const Eigen::Index n = t.size(), dof = q.cols(), m = n - 1;  // unknowns w_0 .. w_{n-2}
   for (Eigen::Index a = 0; a < dof; ++a) {
@@ -185,9 +189,9 @@ PiecewisePolynomial cubic_spline_periodic(const Eigen::VectorXd& t, const RowMat
   return from_accelerations(t, qp, w);
 }
 
-PiecewisePolynomial cubic_spline_velocities_accelerations(const Eigen::VectorXd& t, const RowMatrix& q,
-                                                          const Eigen::VectorXd& v0, const Eigen::VectorXd& vn,
-                                                          const Eigen::VectorXd& a0, const Eigen::VectorXd& an) {
+PiecewisePolynomial cubic_spline_velocities_accelerations(Times t, Points q,
+                                                          AxisValues v0, AxisValues vn,
+                                                          AxisValues a0, AxisValues an) {
   check_waypoints(t, q);
   const Eigen::Index n = t.size(), dof = q.cols();
   check_axis_vector(v0, dof, "v0");

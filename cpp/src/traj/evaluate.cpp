@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "rvc/error.hpp"
 #include "rvc/traj/piecewise_polynomial.hpp"
@@ -38,6 +39,38 @@ struct FactorTable {
   }
 };
 constexpr FactorTable kFactor;
+
+// Horner with each time's own piece: c points at power k of piece 0 (of one axis), pieces
+// are `stride` apart; y_i = sum_j c[idx_i stride + j] fk[j] tau_i^j. Independent across i,
+// so the out-of-order core overlaps the chains.
+template <int D>
+inline __attribute__((always_inline)) void horner_idx(const double* __restrict c, int stride,
+                                                      const double* fk, const int* __restrict idx,
+                                                      const double* __restrict tau, double* __restrict y,
+                                                      int n) {
+  double f[D + 1];
+  for (int j = 0; j <= D; ++j) f[j] = fk[j];
+  for (int i = 0; i < n; ++i) {
+    const double* ci = c + static_cast<std::ptrdiff_t>(idx[i]) * stride;
+    double acc = ci[D] * f[D];
+    for (int j = D - 1; j >= 0; --j) acc = acc * tau[i] + ci[j] * f[j];
+    y[i] = acc;
+  }
+}
+
+inline __attribute__((always_inline)) void horner_indexed(int d, const double* c, int stride, const double* fk,
+                                                          const int* idx, const double* tau, double* y, int n) {
+  switch (d) {
+    case 0: horner_idx<0>(c, stride, fk, idx, tau, y, n); break;
+    case 1: horner_idx<1>(c, stride, fk, idx, tau, y, n); break;
+    case 2: horner_idx<2>(c, stride, fk, idx, tau, y, n); break;
+    case 3: horner_idx<3>(c, stride, fk, idx, tau, y, n); break;
+    case 4: horner_idx<4>(c, stride, fk, idx, tau, y, n); break;
+    case 5: horner_idx<5>(c, stride, fk, idx, tau, y, n); break;
+    case 6: horner_idx<6>(c, stride, fk, idx, tau, y, n); break;
+    default: horner_idx<7>(c, stride, fk, idx, tau, y, n); break;
+  }
+}
 
 template <int D>
 inline __attribute__((always_inline)) void horner(const double* __restrict c,
@@ -88,7 +121,7 @@ RVC_CLONES bool locate_uniform(const double* b, int k, const double* __restrict 
   return true;
 }
 
-int find_piece(const double* b, int pieces, double ti, int cache) {
+inline __attribute__((always_inline)) int find_piece(const double* b, int pieces, double ti, int cache) {
   if (b[cache] <= ti && (ti < b[cache + 1] || cache == pieces - 1)) return cache;
   if (cache + 1 < pieces && b[cache + 1] <= ti && (ti < b[cache + 2] || cache + 1 == pieces - 1))
     return cache + 1;
@@ -107,6 +140,33 @@ RVC_CLONES int locate(const std::vector<double>& breaks, const double* t, int n,
     const int k = find_piece(b, pieces, t[0], cache);
     if (find_piece(b, pieces, t[n - 1], k) == k && locate_uniform(b, k, t, n, ch)) {
       cache = k;
+      return -1;
+    }
+  }
+  // Sorted and inside (NaN fails the comparisons): one merge pass with the breaks.
+  if (t[0] >= t0) {
+    int sorted = 0;
+    for (int i = 1; i < n; ++i) sorted += (t[i] >= t[i - 1]) & (t[i] <= t1);
+    if (sorted == n - 1 && t[0] <= t1) {
+      // Piece by piece: scan the run of times below the piece's end, then fill.
+      int k = find_piece(b, pieces, t[0], cache);
+      for (int i = 0; i < n;) {
+        const double hi = k < pieces - 1 ? b[k + 1] : std::numeric_limits<double>::infinity();
+        int j = i;
+        while (j < n && t[j] < hi) ++j;
+        if (j == i) {  // t[i] is beyond this piece: jump to its own
+          k = static_cast<int>(std::upper_bound(b + k + 1, b + pieces, t[i]) - b) - 1;
+          continue;
+        }
+        for (int m = i; m < j; ++m) {
+          ch.idx[m] = k;
+          ch.tau[m] = t[m] - b[k];
+        }
+        i = j;
+      }
+      ch.uniform = ch.idx[n - 1] == ch.idx[0];
+      ch.outside = false;
+      cache = ch.idx[n - 1];
       return -1;
     }
   }
@@ -140,11 +200,11 @@ RVC_CLONES void sweep(const PiecewisePolynomial& pp, const Chunk& ch, int n, int
   const int dof = pp.dof(), degree = pp.degree(), width = degree + 1;
   const double* coeffs = pp.coefficients().data();
   alignas(64) double buf[kChunk];
-  for (int k = 0; k <= max_derivative; ++k) {
-    if (!out[k]) continue;
-    const int dk = degree - k;
-    const double* fk = kFactor.f[k];
-    for (int a = 0; a < dof; ++a) {
+  for (int a = 0; a < dof; ++a) {
+    for (int k = 0; k <= max_derivative; ++k) {
+      if (!out[k]) continue;
+      const int dk = degree - k;
+      const double* fk = kFactor.f[k];
       double* y = dof == 1 ? out[k] + start : buf;
       if (dk < 0) {
         std::memset(y, 0, sizeof(double) * n);
@@ -154,12 +214,7 @@ RVC_CLONES void sweep(const PiecewisePolynomial& pp, const Chunk& ch, int n, int
         for (int j = 0; j <= dk; ++j) dc[j] = c[j + k] * fk[j];
         horner_dispatch(dk, dc, ch.tau, y, n);
       } else {
-        for (int i = 0; i < n; ++i) {
-          const double* c = coeffs + (static_cast<std::size_t>(ch.idx[i]) * dof + a) * width;
-          double acc = c[degree] * fk[dk];
-          for (int j = dk - 1; j >= 0; --j) acc = acc * ch.tau[i] + c[j + k] * fk[j];
-          y[i] = acc;
-        }
+        horner_indexed(dk, coeffs + a * width + k, dof * width, fk, ch.idx, ch.tau, y, n);
       }
       if (k > 0 && ch.outside)
         for (int i = 0; i < n; ++i) y[i] *= ch.live[i];

@@ -8,25 +8,51 @@
 
 namespace rvc::traj {
 
-void thomas(const double* sub, double* diag, const double* sup, double* rhs, std::size_t n,
-            std::size_t nrhs) {
+void thomas(const double* __restrict sub, double* __restrict diag, const double* __restrict sup,
+            double* __restrict rhs, std::size_t n, std::size_t nrhs) {
   if (n == 0) return;
-  // Forward elimination: row k loses its sub-diagonal entry.
+  // Forward elimination: row k loses its sub-diagonal entry; diag keeps the reciprocal
+  // pivots for the backward pass (one division per row). The previous pivot and right-hand
+  // side travel in registers: the loop is a latency chain, and a trip through memory
+  // would lengthen it.
+  bool zero = diag[0] == 0.0;
+  double inv = 1.0 / diag[0];
+  diag[0] = inv;
+  if (nrhs == 1) {
+    double r = rhs[0];
+    for (std::size_t k = 1; k < n; ++k) {
+      const double m = sub[k] * inv, d = diag[k] - m * sup[k - 1];
+      zero |= d == 0.0;
+      inv = 1.0 / d;
+      diag[k] = inv;
+      r = rhs[k] - m * r;
+      rhs[k] = r;
+    }
+    if (zero) throw InvalidInput("tridiagonal system: zero pivot");
+    double x = rhs[n - 1] * diag[n - 1];
+    rhs[n - 1] = x;
+    for (std::size_t k = n - 1; k-- > 0;) {
+      x = (rhs[k] - sup[k] * x) * diag[k];
+      rhs[k] = x;
+    }
+    return;
+  }
   for (std::size_t k = 1; k < n; ++k) {
-    if (diag[k - 1] == 0.0) throw InvalidInput(str("tridiagonal system: zero pivot at row ", k - 1));
-    const double m = sub[k] / diag[k - 1];
-    diag[k] -= m * sup[k - 1];
+    const double m = sub[k] * inv, d = diag[k] - m * sup[k - 1];
+    zero |= d == 0.0;
+    inv = 1.0 / d;
+    diag[k] = inv;
     double* r = rhs + k * nrhs;
-    const double* rp = rhs + (k - 1) * nrhs;
+    const double* rp = r - nrhs;
     for (std::size_t c = 0; c < nrhs; ++c) r[c] -= m * rp[c];
   }
-  if (diag[n - 1] == 0.0) throw InvalidInput(str("tridiagonal system: zero pivot at row ", n - 1));
+  if (zero) throw InvalidInput("tridiagonal system: zero pivot");
   // Backward substitution, k from n-1 down to 0.
-  for (std::size_t c = 0; c < nrhs; ++c) rhs[(n - 1) * nrhs + c] /= diag[n - 1];
+  for (std::size_t c = 0; c < nrhs; ++c) rhs[(n - 1) * nrhs + c] *= diag[n - 1];
   for (std::size_t k = n - 1; k-- > 0;) {
     double* r = rhs + k * nrhs;
-    const double* rn = rhs + (k + 1) * nrhs;
-    for (std::size_t c = 0; c < nrhs; ++c) r[c] = (r[c] - sup[k] * rn[c]) / diag[k];
+    const double* rn = r + nrhs;
+    for (std::size_t c = 0; c < nrhs; ++c) r[c] = (r[c] - sup[k] * rn[c]) * diag[k];
   }
 }
 

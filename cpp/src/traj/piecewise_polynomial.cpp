@@ -42,14 +42,18 @@ PiecewisePolynomial::PiecewisePolynomial(std::vector<double> breaks, int dof, in
     throw InvalidInput(str("degree=", degree_, " must be in [0, ", kMaxDegree, "]"));
   if (breaks_.size() < 2)
     throw InvalidInput(str("breaks has ", breaks_.size(), " entries; at least 2 are needed"));
-  for (std::size_t k = 0; k < breaks_.size(); ++k)
-    if (!std::isfinite(breaks_[k])) throw InvalidInput(str("breaks[", k, "]=", breaks_[k], " is not finite"));
   const bool point = breaks_.size() == 2 && breaks_[0] == breaks_[1];
-  if (!point)
+  bool ok = std::isfinite(breaks_[0]);  // one branch-free pass; details only on failure
+  for (std::size_t k = 1; k < breaks_.size(); ++k)
+    ok &= (point || breaks_[k] > breaks_[k - 1]) & (breaks_[k] - breaks_[k] == 0.0);
+  if (!ok) {
+    for (std::size_t k = 0; k < breaks_.size(); ++k)
+      if (!std::isfinite(breaks_[k])) throw InvalidInput(str("breaks[", k, "]=", breaks_[k], " is not finite"));
     for (std::size_t k = 1; k < breaks_.size(); ++k)
       if (!(breaks_[k] > breaks_[k - 1]))
         throw InvalidInput(str("breaks must be strictly increasing: breaks[", k, "]=", breaks_[k],
                                " <= breaks[", k - 1, "]=", breaks_[k - 1]));
+  }
   if (!std::isfinite(breaks_.back() - breaks_.front()))
     throw InvalidInput(str("breaks span [", breaks_.front(), ", ", breaks_.back(),
                            "]: the duration overflows double precision"));
@@ -57,27 +61,36 @@ PiecewisePolynomial::PiecewisePolynomial(std::vector<double> breaks, int dof, in
   if (coeffs_.size() != expected)
     throw InvalidInput(str("coefficients has ", coeffs_.size(), " entries; ", pieces(), " pieces x ",
                            dof_, " dof x ", degree_ + 1, " powers = ", expected, " expected"));
-  for (std::size_t k = 0; k < coeffs_.size(); ++k)
-    if (!std::isfinite(coeffs_[k]))
-      throw InvalidInput(str("coefficients[", k, "]=", coeffs_[k], " is not finite"));
-  // Every derivative up to snap must stay finite on its piece: sum_j |c_j| j!/(j-r)! L^(j-r)
-  // bounds it (and every Horner partial sum) for 0 <= tau <= L.
+  // Every derivative up to snap must stay finite on its piece. With M = max(1, L),
+  // sum_j |c_j| j!/(j-r)! L^(j-r) <= degree^r sum_j |c_j| M^j bounds derivative r (and every
+  // Horner partial sum) for 0 <= tau <= L; one pass checks them all (a NaN or inf
+  // coefficient makes the bound non-finite too).
+  const double dmax = degree_ > 0 ? std::pow(static_cast<double>(degree_), kMaxDerivative) : 1.0;
+  const std::size_t width = static_cast<std::size_t>(degree_) + 1;
   for (int k = 0; k < pieces(); ++k) {
-    const double L = breaks_[k + 1] - breaks_[k];
-    for (int a = 0; a < dof_; ++a)
-      for (int r = 0; r <= kMaxDerivative && r <= degree_; ++r) {
-        double bound = 0.0, Lp = 1.0;
-        for (int j = r; j <= degree_; ++j) {
-          double f = 1.0;
-          for (int m = j - r + 1; m <= j; ++m) f *= m;
-          bound += std::abs(coefficient(k, a, j)) * f * Lp;
-          Lp *= L;
-        }
-        if (!std::isfinite(bound))
-          throw InvalidInput(str("piece ", k, ", axis ", a, ": derivative ", r,
-                                 " overflows double precision on [", breaks_[k], ", ", breaks_[k + 1], "]"));
+    const double M = std::max(1.0, breaks_[k + 1] - breaks_[k]);
+    for (int a = 0; a < dof_; ++a) {
+      const double* c = &coeffs_[(static_cast<std::size_t>(k) * dof_ + a) * width];
+      double bound = 0.0;
+      for (int j = degree_; j >= 0; --j) bound = bound * M + std::abs(c[j]);
+      if (!std::isfinite(bound * dmax)) {
+        for (std::size_t j = 0; j < width; ++j)
+          if (!std::isfinite(c[j]))
+            throw InvalidInput(str("coefficients[", k, ", ", a, ", ", j, "]=", c[j], " is not finite"));
+        throw InvalidInput(str("piece ", k, ", axis ", a, ": the polynomial overflows double precision on [",
+                               breaks_[k], ", ", breaks_[k + 1], "]"));
       }
+    }
   }
+}
+
+PiecewisePolynomial::PiecewisePolynomial(Unchecked, std::vector<double> breaks, int dof, int degree,
+                                         std::vector<double> coefficients)
+    : breaks_(std::move(breaks)), coeffs_(std::move(coefficients)), dof_(dof), degree_(degree) {}
+
+PiecewisePolynomial PiecewisePolynomial::unchecked(std::vector<double> breaks, int dof, int degree,
+                                                   std::vector<double> coefficients) {
+  return PiecewisePolynomial(Unchecked{}, std::move(breaks), dof, degree, std::move(coefficients));
 }
 
 Eigen::VectorXd PiecewisePolynomial::operator()(double t, int derivative) const {

@@ -17,9 +17,9 @@
 
 namespace rvc::traj {
 
-PiecewisePolynomial smoothing_spline(const Eigen::VectorXd& t, const RowMatrix& q, double mu,
-                                     const Eigen::VectorXd& w, const Eigen::VectorXd& v0,
-                                     const Eigen::VectorXd& vn) {
+PiecewisePolynomial smoothing_spline(Times t, Points q, double mu,
+                                     AxisValues w, AxisValues v0,
+                                     AxisValues vn) {
   detail::check_waypoints(t, q);
   const Eigen::Index n = t.size(), dof = q.cols();
   detail::check_axis_vector(v0, dof, "v0");

@@ -6,11 +6,18 @@
 
 namespace rvc::traj::detail {
 
-void check_waypoints(const Eigen::VectorXd& t, const RowMatrix& q) {
+void check_waypoints(Times t, Points q) {
   const Eigen::Index n = t.size();
   if (n < 2) throw InvalidInput(str("t has ", n, " entries; at least 2 waypoints are needed"));
   if (q.rows() != n) throw InvalidInput(str("q has ", q.rows(), " waypoints but t has ", n));
   if (q.cols() < 1) throw InvalidInput("q has no axes");
+  // One branch-free pass; the offending entry is searched for only when something is wrong.
+  bool ok = std::isfinite(t[0]);
+  for (Eigen::Index k = 1; k < n; ++k) ok &= (t[k] > t[k - 1]) & (t[k] - t[k] == 0.0);
+  const double* qd = q.data();
+  const Eigen::Index nq = q.size();
+  for (Eigen::Index i = 0; i < nq; ++i) ok &= (qd[i] - qd[i] == 0.0);
+  if (ok) return;
   for (Eigen::Index k = 0; k < n; ++k) {
     if (!std::isfinite(t[k])) throw InvalidInput(str("t[", k, "]=", t[k], " is not finite"));
     if (k > 0 && !(t[k] > t[k - 1]))
@@ -22,34 +29,48 @@ void check_waypoints(const Eigen::VectorXd& t, const RowMatrix& q) {
   }
 }
 
-void check_axis_vector(const Eigen::VectorXd& v, Eigen::Index dof, const char* name) {
+void check_axis_vector(AxisValues v, Eigen::Index dof, const char* name) {
   if (v.size() != dof) throw InvalidInput(str(name, " has ", v.size(), " entries but q has ", dof, " axes"));
   for (Eigen::Index a = 0; a < dof; ++a)
     if (!std::isfinite(v[a])) throw InvalidInput(str(name, "[", a, "]=", v[a], " is not finite"));
 }
 
-PiecewisePolynomial from_velocities(const Eigen::VectorXd& t, const RowMatrix& s, const RowMatrix& v) {
-  const Eigen::Index n = t.size(), dof = s.cols();
-  std::vector<double> c(static_cast<std::size_t>(n - 1) * dof * 4);
-  double* p = c.data();
-  for (Eigen::Index k = 0; k + 1 < n; ++k) {
-    const double T = t[k + 1] - t[k];
-    for (Eigen::Index a = 0; a < dof; ++a, p += 4) {
-      const double dq = s(k + 1, a) - s(k, a);
-      p[0] = s(k, a);
-      p[1] = v(k, a);
-      p[2] = (3.0 * dq / T - 2.0 * v(k, a) - v(k + 1, a)) / T;
-      p[3] = (-2.0 * dq / T + v(k, a) + v(k + 1, a)) / (T * T);
-    }
-  }
-  return PiecewisePolynomial(std::vector<double>(t.data(), t.data() + n), static_cast<int>(dof), 3,
-                             std::move(c));
+namespace {
+
+// Spline coefficients come from validated finite input; they can only be non-finite when
+// the arithmetic overflows, which `sum c * 0` (0 unless some c is NaN or inf) detects.
+PiecewisePolynomial adopt(Times t, Eigen::Index dof, std::vector<double> c, double bad) {
+  if (bad != 0.0) throw InvalidInput("the spline's coefficients overflow double precision (values or rates too large)");
+  return PiecewisePolynomial::unchecked(std::vector<double>(t.data(), t.data() + t.size()), static_cast<int>(dof),
+                                        3, std::move(c));
 }
 
-PiecewisePolynomial from_accelerations(const Eigen::VectorXd& t, const RowMatrix& s, const RowMatrix& w) {
+}  // namespace
+
+PiecewisePolynomial from_velocities(Times t, Points s, Points v) {
   const Eigen::Index n = t.size(), dof = s.cols();
   std::vector<double> c(static_cast<std::size_t>(n - 1) * dof * 4);
   double* p = c.data();
+  double bad = 0.0;
+  for (Eigen::Index k = 0; k + 1 < n; ++k) {
+    const double iT = 1.0 / (t[k + 1] - t[k]);
+    for (Eigen::Index a = 0; a < dof; ++a, p += 4) {
+      const double d = (s(k + 1, a) - s(k, a)) * iT, v0 = v(k, a), v1 = v(k + 1, a);
+      p[0] = s(k, a);
+      p[1] = v0;
+      p[2] = (3.0 * d - 2.0 * v0 - v1) * iT;
+      p[3] = (-2.0 * d + v0 + v1) * iT * iT;
+      bad += (p[2] + p[3] * (t[k + 1] - t[k])) * 0.0;
+    }
+  }
+  return adopt(t, dof, std::move(c), bad);
+}
+
+PiecewisePolynomial from_accelerations(Times t, Points s, Points w) {
+  const Eigen::Index n = t.size(), dof = s.cols();
+  std::vector<double> c(static_cast<std::size_t>(n - 1) * dof * 4);
+  double* p = c.data();
+  double bad = 0.0;
   for (Eigen::Index k = 0; k + 1 < n; ++k) {
     const double T = t[k + 1] - t[k];
     for (Eigen::Index a = 0; a < dof; ++a, p += 4) {
@@ -57,10 +78,10 @@ PiecewisePolynomial from_accelerations(const Eigen::VectorXd& t, const RowMatrix
       p[1] = (s(k + 1, a) - s(k, a)) / T - T * (2.0 * w(k, a) + w(k + 1, a)) / 6.0;
       p[2] = 0.5 * w(k, a);
       p[3] = (w(k + 1, a) - w(k, a)) / (6.0 * T);
+      bad += (p[0] + p[1] + p[2] + p[3] * T) * 0.0;
     }
   }
-  return PiecewisePolynomial(std::vector<double>(t.data(), t.data() + n), static_cast<int>(dof), 3,
-                             std::move(c));
+  return adopt(t, dof, std::move(c), bad);
 }
 
 }  // namespace rvc::traj::detail

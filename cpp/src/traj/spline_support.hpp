@@ -6,13 +6,13 @@
 namespace rvc::traj::detail {
 
 /// t finite, strictly increasing, n >= 2; q (n, dof) finite. Throws rvc::InvalidInput.
-void check_waypoints(const Eigen::VectorXd& t, const RowMatrix& q);
+void check_waypoints(Times t, Points q);
 /// A per-axis vector of size dof, finite.
-void check_axis_vector(const Eigen::VectorXd& v, Eigen::Index dof, const char* name);
+void check_axis_vector(AxisValues v, Eigen::Index dof, const char* name);
 
 /// Cubic pieces from node values s and velocities v (Hermite form).
-PiecewisePolynomial from_velocities(const Eigen::VectorXd& t, const RowMatrix& s, const RowMatrix& v);
+PiecewisePolynomial from_velocities(Times t, Points s, Points v);
 /// Cubic pieces from node values s and accelerations w.
-PiecewisePolynomial from_accelerations(const Eigen::VectorXd& t, const RowMatrix& s, const RowMatrix& w);
+PiecewisePolynomial from_accelerations(Times t, Points s, Points w);
 
 }  // namespace rvc::traj::detail

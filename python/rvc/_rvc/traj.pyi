@@ -5,7 +5,7 @@ from __future__ import annotations
 import collections.abc
 import numpy
 import typing
-__all__: list[str] = ['Sample', 'Trajectory', 'concatenate', 'multipoint_trapezoidal', 'polynomial', 'trapezoidal']
+__all__: list[str] = ['Sample', 'Trajectory', 'concatenate', 'cubic_spline', 'multipoint_trapezoidal', 'polynomial', 'smoothing_spline', 'trapezoidal']
 class Sample:
     """
     Samples of a trajectory: times and q, qd, qdd, qddd.
@@ -113,6 +113,19 @@ def concatenate(parts: collections.abc.Sequence[Trajectory]) -> Trajectory:
     """
     Joins trajectories end to end, shifting each to start where the previous ends.
     """
+def cubic_spline(t: typing.Any, q: typing.Any, *, velocities: typing.Any = None, v0: typing.Any = 0.0, vn: typing.Any = 0.0, method: str = 'velocities', a0: typing.Any = None, an: typing.Any = None, bc: typing.Any = None) -> Trajectory:
+    """
+    Cubic spline through the waypoints (t, q), q of shape (n,) or (n, dof) (report 1.3, 1.4).
+    
+    - velocities=array: the given waypoint velocities (Hermite pieces);
+    - velocities="heuristic": the report's Euler-approximation velocities, v0 and vn at the ends;
+    - default (bc="clamped"): continuous accelerations with end velocities v0, vn, solved on
+      the velocities by the Thomas algorithm, or with method="accelerations" on the accelerations
+      (the same curve); with a0 and/or an also the end accelerations (two free points are
+      added in the first and last segments, B&M 4.4.4);
+    - bc="natural": end accelerations a0, an (default 0);
+    - bc="periodic": q[0] == q[-1], velocity and acceleration wrap around.
+    """
 def multipoint_trapezoidal(q: typing.Any, *, amax: typing.Any, vmax: typing.Any, v0: typing.Any = 0.0, vn: typing.Any = 0.0, heuristic: bool = True, t0: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Trajectory:
     """
     Trapezoidal segments through the waypoints q, shape (n,) or (n, dof) (report 1.2).
@@ -128,6 +141,14 @@ def polynomial(q0: typing.Any, q1: typing.Any, *, t0: typing.SupportsFloat | typ
     
     Order 3 meets positions and velocities, 5 also accelerations, 7 also jerks (B&M 2.1).
     q0, q1 are numbers or arrays (one entry per dof); the derivatives are numbers or arrays.
+    """
+def smoothing_spline(t: typing.Any, q: typing.Any, *, mu: typing.SupportsFloat | typing.SupportsIndex, weights: typing.Any = None, v0: typing.Any = 0.0, vn: typing.Any = 0.0) -> Trajectory:
+    """
+    Smoothing cubic spline (B&M 4.4.5): minimises mu * sum w_k (q_k - s(t_k))^2 +
+    (1 - mu) * integral s''(t)^2 dt with s'(t_0) = v0, s'(t_n) = vn imposed.
+    
+    A larger weight fits its point more closely; inf makes the spline pass through it, 0
+    ignores it. mu in (0, 1]: mu = 1 interpolates. O(n): one banded system.
     """
 def trapezoidal(q0: typing.Any, q1: typing.Any, *, t0: typing.SupportsFloat | typing.SupportsIndex = 0.0, duration: typing.Any = None, tc: typing.Any = None, amax: typing.Any = None, vmax: typing.Any = None, v0: typing.Any = 0.0, v1: typing.Any = 0.0) -> Trajectory:
     """

@@ -38,7 +38,13 @@ def sections() -> List[Section]:
     """All sections of the report, in the report's order."""
     from rvc.report import traj_section
 
-    return [traj_section.polynomials(), traj_section.trapezoids(), traj_section.multipoint()]
+    return [
+        traj_section.polynomials(),
+        traj_section.trapezoids(),
+        traj_section.multipoint(),
+        traj_section.splines(),
+        traj_section.smoothing(),
+    ]
 
 
 def _fmt(v: object) -> str:

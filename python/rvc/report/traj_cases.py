@@ -101,7 +101,7 @@ SMOOTHING: List[SmoothingCase] = [
     SmoothingCase(
         "1.22", "Smoothing cubic splines with weights w1 = [inf 1 1 1 1 1 inf] and w2 = [inf 1 5 1 1 1 inf] "
         "(a larger weight fits its point more closely; inf passes through it)", "smoothing",
-        dict(t=[0.0, 1.0, 2.0, 4.0, 5.0, 6.5, 8.0], q=[0.0, 1.5, 0.4, 3.0, 2.2, 3.6, 4.0], mu=0.6),
+        dict(t=[0.0, 1.0, 2.0, 4.0, 5.0, 6.5, 8.0], q=[0.0, 1.5, 0.4, 3.0, 2.2, 3.6, 4.0], mu=0.9),
         weights=([INF, 1, 1, 1, 1, 1, INF], [INF, 1, 5, 1, 1, 1, INF]),
     ),
 ]

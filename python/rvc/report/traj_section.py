@@ -8,7 +8,21 @@ import numpy as np
 
 from rvc import traj
 from rvc.report import Figure, Section
-from rvc.report.traj_cases import MULTIPOINT, POLY_ORDERS, POLYNOMIALS, TRAPEZOIDS, polynomial_kwargs
+from rvc.report.traj_cases import (
+    MULTIPOINT,
+    POLY_ORDERS,
+    POLYNOMIALS,
+    SMOOTHING,
+    SPLINES,
+    TRAPEZOIDS,
+    polynomial_kwargs,
+)
+
+
+def _mark_waypoints(fig, t, q, label: str = "waypoints") -> None:
+    ax = fig.axes[0]
+    ax.plot(t, q, "o", color="k", ms=4, label=label, zorder=5)
+    ax.legend(loc="best", fontsize="small")
 
 
 def _peaks(tr: "traj.Trajectory") -> Dict[str, Any]:
@@ -75,11 +89,76 @@ def multipoint() -> Section:
                 if k < len(case.kwargs["q"]) and abs(tr(b) - case.kwargs["q"][k]) < 1e-9:
                     hits.append(b)
                     k += 1
-            fig.axes[0].plot(hits, tr(np.array(hits)), "o", color="k", ms=4, label="waypoints")
-            fig.axes[0].legend(loc="best", fontsize="small")
+            _mark_waypoints(fig, hits, tr(np.array(hits)))
             return fig
 
         params = dict(case.kwargs)
         params.update(_peaks(tr))
         sec.figures.append(Figure(case.figure, case.caption, params, draw))
+    return sec
+
+
+def splines() -> Section:
+    sec = Section(
+        "1.3-1.4 Cubic splines",
+        "rvc.traj.cubic_spline through t = [0 2 4 8 10]: with given waypoint velocities, with the "
+        "report's heuristic velocities, with continuous accelerations (Thomas algorithm on the "
+        "velocities), and computed on the accelerations, which gives the same curve.",
+    )
+    for case in SPLINES:
+        kw = case.kwargs
+        if case.figure == "1.21":
+            tr = traj.cubic_spline(**kw, method="accelerations")
+            other = traj.cubic_spline(**kw, method="velocities")
+            gap = float(np.max(np.abs(tr(np.linspace(0, 10, 4001)) - other(np.linspace(0, 10, 4001)))))
+
+            def draw(case=case, tr=tr, other=other):
+                fig = tr.plot(label="on the accelerations", title=f"Figure {case.figure}")
+                other.plot(fig=fig, label="on the velocities (Thomas)", breaks=False)
+                for line in fig.axes[0].lines[-1:] + [ax.lines[-1] for ax in fig.axes[1:]]:
+                    line.set_linestyle("--")
+                _mark_waypoints(fig, case.kwargs["t"], case.kwargs["q"])
+                return fig
+
+            notes = f"The two formulations differ by at most {gap:.1e} in position."
+        else:
+            tr = traj.cubic_spline(**kw)
+
+            def draw(case=case, tr=tr):
+                fig = tr.plot(title=f"Figure {case.figure}")
+                _mark_waypoints(fig, case.kwargs["t"], case.kwargs["q"])
+                return fig
+
+            notes = "Waypoint velocities: " + ", ".join(f"{v:.3g}" for v in tr(np.asarray(kw["t"]), 1))
+        params = dict(kw)
+        params.update(_peaks(tr))
+        sec.figures.append(Figure(case.figure, case.caption, params, draw, notes=notes))
+    return sec
+
+
+def smoothing() -> Section:
+    sec = Section(
+        "1.4 Smoothing cubic splines",
+        "rvc.traj.smoothing_spline minimises mu * sum w_k (q_k - s(t_k))^2 + (1 - mu) * integral s''^2 "
+        "with the end velocities imposed (B&M 4.4.5), as one banded system.",
+    )
+    for case in SMOOTHING:
+        kw = case.kwargs
+        fits = [traj.smoothing_spline(**kw, weights=w) for w in case.weights]
+
+        def draw(case=case, fits=fits):
+            fig = None
+            for name, tr in zip(("w1", "w2"), fits):
+                fig = traj.Trajectory.plot(tr, fig=fig, label=name, title=f"Figure {case.figure}", breaks=False)
+            _mark_waypoints(fig, case.kwargs["t"], case.kwargs["q"], label="data")
+            return fig
+
+        t = np.asarray(kw["t"])
+        q = np.asarray(kw["q"])
+        notes = "; ".join(
+            f"{name}: max |s(t_k) - q_k| = {np.max(np.abs(tr(t) - q)):.3f}" for name, tr in zip(("w1", "w2"), fits)
+        )
+        params = dict(kw)
+        params["w1"], params["w2"] = case.weights
+        sec.figures.append(Figure(case.figure, case.caption, params, draw, notes=notes))
     return sec

@@ -10,7 +10,7 @@ namespace rvc::traj {
 /// (sub[0] and sup[n-1] are ignored) for `nrhs` right-hand sides at once, by the Thomas
 /// algorithm (forward elimination, backward substitution, B&M section 4.4.1).
 /// `rhs` is row-major (n, nrhs) and is overwritten by the solution; `diag` is used as
-/// workspace and overwritten too. No pivoting: meant for diagonally dominant systems (every
+/// workspace and overwritten (by the reciprocal pivots). No pivoting: meant for diagonally dominant systems (every
 /// spline system is). Throws rvc::InvalidInput on a zero pivot.
 void thomas(const double* sub, double* diag, const double* sup, double* rhs, std::size_t n,
             std::size_t nrhs = 1);

@@ -26,6 +26,12 @@ class PiecewisePolynomial {
   PiecewisePolynomial(std::vector<double> breaks, int dof, int degree,
                       std::vector<double> coefficients);
 
+  /// Adopts data without the O(n) validation, for planners that guarantee it themselves:
+  /// breaks finite and strictly increasing, sizes consistent, coefficients finite and not
+  /// overflowing on their pieces.
+  static PiecewisePolynomial unchecked(std::vector<double> breaks, int dof, int degree,
+                                       std::vector<double> coefficients);
+
   int dof() const { return dof_; }
   int degree() const { return degree_; }
   int pieces() const { return static_cast<int>(breaks_.size()) - 1; }
@@ -61,6 +67,10 @@ class PiecewisePolynomial {
   static PiecewisePolynomial stack(const std::vector<PiecewisePolynomial>& axes);
 
  private:
+  struct Unchecked {};
+  PiecewisePolynomial(Unchecked, std::vector<double> breaks, int dof, int degree,
+                      std::vector<double> coefficients);
+
   std::vector<double> breaks_;
   std::vector<double> coeffs_;
   int dof_;
