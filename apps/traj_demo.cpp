@@ -1,6 +1,8 @@
 // Plans a trapezoid and a septic polynomial with rvc::traj and prints a few samples.
+#include <cmath>
 #include <cstdio>
 
+#include "rvc/traj/cubic_spline.hpp"
 #include "rvc/traj/polynomial.hpp"
 #include "rvc/traj/trapezoidal.hpp"
 
@@ -31,5 +33,14 @@ int main() {
   PolynomialEnd end{Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd(), Eigen::VectorXd::Constant(1, 2.0),
                     Eigen::VectorXd()};
   print("septic 2 -> 1 on [1, 2]", polynomial(start, end, 1.0, 2.0, 7));
+
+  Eigen::VectorXd t(5), q(5);
+  t << 0, 2, 4, 8, 10;
+  q << 10, 20, 0, 30, 40;
+  const Eigen::VectorXd v0 = Eigen::VectorXd::Constant(1, 5.0), vn = Eigen::VectorXd::Constant(1, 2.0);
+  print("cubic spline (Thomas), v0=5, vn=2", cubic_spline_velocities(t, q, v0, vn));
+  Eigen::VectorXd w(5);
+  w << INFINITY, 1, 1, 1, INFINITY;
+  print("smoothing spline, mu=0.5", smoothing_spline(t, q, 0.5, w, v0, vn));
   return 0;
 }

@@ -1,5 +1,6 @@
 #include "spline_support.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rvc/error.hpp"
@@ -37,10 +38,18 @@ void check_axis_vector(AxisValues v, Eigen::Index dof, const char* name) {
 
 namespace {
 
-// Spline coefficients come from validated finite input; they can only be non-finite when
-// the arithmetic overflows, which `sum c * 0` (0 unless some c is NaN or inf) detects.
+// Spline coefficients come from validated finite input; they can only go wrong when the
+// arithmetic overflows. overflow_flag() is 0 unless the piece's derivatives up to snap can
+// overflow (the bound of PiecewisePolynomial's own check, times 0: NaN for inf or NaN).
+inline double overflow_flag(const double* p, double L) {
+  const double M = std::max(1.0, L);
+  const double bound = std::abs(p[0]) + M * (std::abs(p[1]) + M * (std::abs(p[2]) + M * std::abs(p[3])));
+  return bound * 81.0 * 0.0;  // 81 = degree^4 bounds the derivative factors
+}
+
 PiecewisePolynomial adopt(Times t, Eigen::Index dof, std::vector<double> c, double bad) {
-  if (bad != 0.0) throw InvalidInput("the spline's coefficients overflow double precision (values or rates too large)");
+  if (bad != 0.0)
+    throw InvalidInput("the spline overflows double precision: the waypoints or times are too large");
   return PiecewisePolynomial::unchecked(std::vector<double>(t.data(), t.data() + t.size()), static_cast<int>(dof),
                                         3, std::move(c));
 }
@@ -60,7 +69,7 @@ PiecewisePolynomial from_velocities(Times t, Points s, Points v) {
       p[1] = v0;
       p[2] = (3.0 * d - 2.0 * v0 - v1) * iT;
       p[3] = (-2.0 * d + v0 + v1) * iT * iT;
-      bad += (p[2] + p[3] * (t[k + 1] - t[k])) * 0.0;
+      bad += overflow_flag(p, t[k + 1] - t[k]);
     }
   }
   return adopt(t, dof, std::move(c), bad);
@@ -78,7 +87,7 @@ PiecewisePolynomial from_accelerations(Times t, Points s, Points w) {
       p[1] = (s(k + 1, a) - s(k, a)) / T - T * (2.0 * w(k, a) + w(k + 1, a)) / 6.0;
       p[2] = 0.5 * w(k, a);
       p[3] = (w(k + 1, a) - w(k, a)) / (6.0 * T);
-      bad += (p[0] + p[1] + p[2] + p[3] * T) * 0.0;
+      bad += overflow_flag(p, T);
     }
   }
   return adopt(t, dof, std::move(c), bad);

@@ -52,3 +52,21 @@ def test_trajectory_from_arrays_and_evaluation(breaks, c, t):
             assert np.all(np.isfinite(y))
         except rvc.InvalidInputError as e:
             assert "not finite" in str(e)
+
+
+@given(t=st.lists(anything, min_size=0, max_size=6), q=st.lists(anything, min_size=0, max_size=6),
+       v0=anything, bc=st.sampled_from([None, "natural", "periodic"]),
+       method=st.sampled_from(["velocities", "accelerations"]), heuristic=st.booleans())
+def test_cubic_spline(t, q, v0, bc, method, heuristic):
+    if heuristic:
+        check(lambda: traj.cubic_spline(t, q, velocities="heuristic", v0=v0))
+    elif bc is None:
+        check(lambda: traj.cubic_spline(t, q, v0=v0, method=method))
+    else:
+        check(lambda: traj.cubic_spline(t, q, bc=bc))
+
+
+@given(t=st.lists(anything, min_size=0, max_size=6), q=st.lists(anything, min_size=0, max_size=6),
+       w=st.lists(anything, min_size=0, max_size=6), mu=anything, v0=anything)
+def test_smoothing_spline(t, q, w, mu, v0):
+    check(lambda: traj.smoothing_spline(t, q, mu=mu, weights=w if len(w) == len(t) else None, v0=v0))
