@@ -64,6 +64,8 @@ rvc_add_module(traj
     cpp/src/traj/spline_support.cpp
     cpp/src/traj/cubic_spline.cpp
     cpp/src/traj/smoothing_spline.cpp
+    cpp/src/traj/path.cpp
+    cpp/src/traj/cartesian.cpp
   LINK Eigen3::Eigen)
 
 if(RVC_BUILD_PYTHON)

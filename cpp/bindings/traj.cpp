@@ -12,6 +12,7 @@
 
 #include "rvc/error.hpp"
 #include "rvc/traj/cubic_spline.hpp"
+#include "rvc/traj/path.hpp"
 #include "rvc/traj/piecewise_polynomial.hpp"
 #include "rvc/traj/polynomial.hpp"
 #include "rvc/traj/trapezoidal.hpp"
@@ -328,6 +329,77 @@ PiecewisePolynomial cubic_spline(py::handle t_obj, py::handle q_obj, py::handle 
   return method == "velocities" ? cubic_spline_velocities(t, q, v0, vn) : cubic_spline_accelerations(t, q, v0, vn);
 }
 
+Eigen::Vector3d as_point(py::handle h, const char* name) {
+  const DoubleArray a = as_array(h, name);
+  if (a.ndim() != 1 || a.shape(0) != 3) throw InvalidInput(str(name, " must have shape (3,)"));
+  return Eigen::Vector3d(a.data()[0], a.data()[1], a.data()[2]);
+}
+
+Eigen::Matrix3d as_rotation(py::handle h, const char* name) {
+  const DoubleArray a = as_array(h, name);
+  if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 3) throw InvalidInput(str(name, " must have shape (3, 3)"));
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(a.data());
+}
+
+std::vector<py::ssize_t> with_tail(const DoubleArray& t, std::initializer_list<py::ssize_t> tail) {
+  std::vector<py::ssize_t> s(t.shape(), t.shape() + t.ndim());
+  s.insert(s.end(), tail);
+  return s;
+}
+
+py::tuple path_evaluate(const rvc::traj::Path& path, py::handle s_obj, int up_to) {
+  if (up_to < 0 || up_to > 3) throw InvalidInput(str("up_to=", up_to, " must be in [0, 3]"));
+  const DoubleArray s = as_array(s_obj, "s");
+  py::tuple result(up_to + 1);
+  double* d[4] = {nullptr, nullptr, nullptr, nullptr};
+  for (int k = 0; k <= up_to; ++k) {
+    py::array_t<double> a = new_array(with_tail(s, {3}));
+    d[k] = a.mutable_data();
+    result[k] = a;
+  }
+  path.evaluate(s.data(), static_cast<std::size_t>(s.size()), d, nullptr);
+  return result;
+}
+
+py::array path_frenet(const rvc::traj::Path& path, py::handle s_obj) {
+  const DoubleArray s = as_array(s_obj, "s");
+  py::array_t<double> f = new_array(with_tail(s, {3, 3}));
+  double* d[4] = {nullptr, nullptr, nullptr, nullptr};
+  path.evaluate(s.data(), static_cast<std::size_t>(s.size()), d, f.mutable_data());
+  return std::move(f);
+}
+
+struct CartesianSample {
+  py::array t, s, p, v, a, j, R, frenet;
+};
+
+CartesianSample cartesian_sample(const rvc::traj::CartesianTrajectory& ct, py::handle t_obj, int n) {
+  DoubleArray t;
+  const auto& tm = ct.timing();
+  if (t_obj.is_none()) {
+    if (n < 2) throw InvalidInput(str("n=", n, " must be at least 2"));
+    t = DoubleArray(n);
+    double* p = t.mutable_data();
+    const double step = tm.duration() / (n - 1);
+    for (int i = 0; i < n - 1; ++i) p[i] = tm.t0() + step * i;
+    p[n - 1] = tm.t1();
+  } else {
+    t = as_array(t_obj, "t");
+  }
+  const auto v3 = with_tail(t, {3}), m33 = with_tail(t, {3, 3});
+  CartesianSample r{t, new_array(std::vector<py::ssize_t>(t.shape(), t.shape() + t.ndim())), new_array(v3),
+                    new_array(v3), new_array(v3), new_array(v3), new_array(m33), new_array(m33)};
+  auto ptr = [](py::array& a) { return static_cast<double*>(a.mutable_data()); };
+  const std::size_t count = static_cast<std::size_t>(t.size());
+  if (count >= kReleaseGil / 8) {
+    py::gil_scoped_release release;
+    ct.sample(t.data(), count, ptr(r.s), ptr(r.p), ptr(r.v), ptr(r.a), ptr(r.j), ptr(r.R), ptr(r.frenet));
+  } else {
+    ct.sample(t.data(), count, ptr(r.s), ptr(r.p), ptr(r.v), ptr(r.a), ptr(r.j), ptr(r.R), ptr(r.frenet));
+  }
+  return r;
+}
+
 py::array readonly(py::array a) {
   a.attr("flags").attr("writeable") = false;
   return a;
@@ -523,6 +595,154 @@ Smoothing cubic spline (B&M 4.4.5): minimises mu * sum w_k (q_k - s(t_k))^2 +
 
 A larger weight fits its point more closely; inf makes the spline pass through it, 0
 ignores it. mu in (0, 1]: mu = 1 interpolates. O(n): one banded system.
+)doc");
+
+  using rvc::traj::CartesianTrajectory;
+  using rvc::traj::Orientation;
+  using rvc::traj::Path;
+  using rvc::traj::Segment;
+  py::class_<Path>(m, "Path", R"doc(
+A 3-D path of lines and circular arcs parametrised by arc length s in [0, length].
+
+Frenet frame: t = p', n = p''/|p''|, b = t x n. On a straight segment n is undefined: rvc
+takes the normal of the nearest arc before it (else after it) made perpendicular to t; on
+a path without arcs, the unit vector perpendicular to t closest to +z (+x when t is almost
+vertical).
+)doc")
+      .def_property_readonly("length", &Path::length)
+      .def_property_readonly(
+          "starts", [](const Path& p) { return readonly(py::array_t<double>(p.starts().size(), p.starts().data())); },
+          "Arc length at which each segment starts, then the length.")
+      .def_property_readonly(
+          "kinds",
+          [](const Path& p) {
+            std::vector<std::string> k;
+            for (const auto& s : p.segments()) k.push_back(s.kind == Segment::Kind::Line ? "line" : "arc");
+            return k;
+          },
+          "'line' or 'arc' per segment.")
+      .def("__len__", [](const Path& p) { return p.segments().size(); })
+      .def("evaluate", &path_evaluate, py::arg("s"), py::kw_only(), py::arg("up_to") = 3,
+           "The point and its first up_to derivatives in arc length at s, each of shape s.shape + (3,).")
+      .def("frenet", &path_frenet, py::arg("s"), "Frenet frames [t n b] (as columns), shape s.shape + (3, 3).")
+      .def("blended", &Path::blended, py::arg("radius"), "Corners between lines rounded by tangent arcs.")
+      .def(
+          "plot",
+          [](py::object self, py::args args, py::kwargs kwargs) {
+            return py::module_::import("rvc.traj.plot").attr("plot_path")(self, *args, **kwargs);
+          },
+          "3-D plot of the path, with Frenet frames (rvc.traj.plot.plot_path).")
+      .def("__repr__", [](const Path& p) {
+        return str("Path(segments=", p.segments().size(), ", length=", p.length(), ")");
+      });
+
+  auto one = [](Segment s) { return Path({std::move(s)}); };
+  m.def(
+      "line", [one](py::handle p0, py::handle p1) { return one(rvc::traj::line(as_point(p0, "p0"), as_point(p1, "p1"))); },
+      py::arg("p0"), py::arg("p1"), "The straight path from p0 to p1.");
+  m.def(
+      "arc",
+      [one](py::handle center, py::handle start, py::handle normal, double angle) {
+        return one(
+            rvc::traj::arc(as_point(center, "center"), as_point(start, "start"), as_point(normal, "normal"), angle));
+      },
+      py::kw_only(), py::arg("center"), py::arg("start"), py::arg("normal"), py::arg("angle"),
+      "The circular arc about center from start, turning by angle (radians, right-hand rule about normal).");
+  m.def(
+      "arc_through",
+      [one](py::handle p0, py::handle pm, py::handle p1) {
+        return one(rvc::traj::arc_through(as_point(p0, "p0"), as_point(pm, "p_mid"), as_point(p1, "p1")));
+      },
+      py::arg("p0"), py::arg("p_mid"), py::arg("p1"), "The circular arc from p0 through p_mid to p1.");
+  m.def(
+      "compose",
+      [](const std::vector<Path>& parts, py::handle blend_radius, double tolerance) {
+        std::vector<Segment> segs;
+        for (const auto& p : parts) segs.insert(segs.end(), p.segments().begin(), p.segments().end());
+        Path path(std::move(segs), tolerance);
+        return blend_radius.is_none() ? path : path.blended(as_double(blend_radius, "blend_radius"));
+      },
+      py::arg("parts"), py::kw_only(), py::arg("blend_radius") = py::none(), py::arg("tolerance") = 1e-9,
+      "Joins paths end to start; a gap above tolerance raises rvc.InvalidInputError naming the segment.\n"
+      "blend_radius rounds every corner between two lines with a tangent arc of that radius.");
+  m.def(
+      "sphere_path",
+      [](py::handle center, double radius, py::handle points, double tolerance) {
+        const DoubleArray a = as_array(points, "points");
+        if (a.ndim() != 2 || a.shape(1) != 3) throw InvalidInput("points must have shape (n, 3)");
+        std::vector<Eigen::Vector3d> pts;
+        for (py::ssize_t i = 0; i < a.shape(0); ++i)
+          pts.emplace_back(a.data()[3 * i], a.data()[3 * i + 1], a.data()[3 * i + 2]);
+        return rvc::traj::sphere_path(as_point(center, "center"), radius, pts, tolerance);
+      },
+      py::arg("center"), py::arg("radius"), py::arg("points"), py::kw_only(), py::arg("tolerance") = 1e-9, R"doc(
+Geodesics (great-circle arcs) through points on the sphere, in order (report 1.6).
+
+With orientation="normal" in rvc.traj.cartesian the end effector's z axis is the path's
+principal normal, which on a great circle points to the centre (n = d^2 gamma / ds^2).
+Points off the sphere (relative tolerance), coincident or antipodal neighbours raise
+rvc.InvalidInputError with the reason.
+)doc");
+
+  py::class_<CartesianSample>(m, "CartesianSample", "Samples of a Cartesian trajectory.")
+      .def_readonly("t", &CartesianSample::t, "Times, shape (N,).")
+      .def_readonly("s", &CartesianSample::s, "Arc length s(t), shape (N,).")
+      .def_readonly("p", &CartesianSample::p, "Position, (N, 3).")
+      .def_readonly("v", &CartesianSample::v, "Velocity, (N, 3).")
+      .def_readonly("a", &CartesianSample::a, "Acceleration, (N, 3).")
+      .def_readonly("j", &CartesianSample::j, "Jerk, (N, 3).")
+      .def_readonly("R", &CartesianSample::R, "Orientation, (N, 3, 3).")
+      .def_readonly("frenet", &CartesianSample::frenet, "Frenet frames [t n b] as columns, (N, 3, 3).");
+
+  py::class_<CartesianTrajectory>(m, "CartesianTrajectory", "A path followed with a timing law s(t).")
+      .def_property_readonly("path", &CartesianTrajectory::path)
+      .def_property_readonly("timing", &CartesianTrajectory::timing)
+      .def_property_readonly("t0", [](const CartesianTrajectory& c) { return c.timing().t0(); })
+      .def_property_readonly("t1", [](const CartesianTrajectory& c) { return c.timing().t1(); })
+      .def_property_readonly("duration", [](const CartesianTrajectory& c) { return c.timing().duration(); })
+      .def("sample", &cartesian_sample, py::arg("t") = py::none(), py::kw_only(), py::arg("n") = 501,
+           "p, v, a, j, R and the Frenet frame at times t (default: n times on [t0, t1]).")
+      .def(
+          "plot",
+          [](py::object self, py::args args, py::kwargs kwargs) {
+            return py::module_::import("rvc.traj.plot").attr("plot_cartesian")(self, *args, **kwargs);
+          },
+          "Position, velocity, acceleration and jerk per axis against time (rvc.traj.plot.plot_cartesian).");
+
+  m.def(
+      "cartesian",
+      [](const Path& path, const PiecewisePolynomial& timing, py::handle orientation) {
+        Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity(), R1 = Eigen::Matrix3d::Identity();
+        Orientation o;
+        if (py::isinstance<py::str>(orientation)) {
+          const std::string name = py::cast<std::string>(orientation);
+          if (name == "frenet")
+            o = Orientation::Frenet;
+          else if (name == "normal")
+            o = Orientation::Normal;
+          else if (name == "constant")
+            o = Orientation::Constant;
+          else
+            throw InvalidInput(str("orientation='", name,
+                                   "' must be 'frenet', 'normal', 'constant', a 3x3 rotation or a pair (R0, R1)"));
+        } else if (py::isinstance<py::tuple>(orientation) || py::isinstance<py::list>(orientation)) {
+          const py::sequence seq = py::reinterpret_borrow<py::sequence>(orientation);
+          if (py::len(seq) != 2) throw InvalidInput("orientation=(R0, R1) needs exactly two rotations");
+          R0 = as_rotation(seq[0], "R0");
+          R1 = as_rotation(seq[1], "R1");
+          o = Orientation::Slerp;
+        } else {
+          R0 = as_rotation(orientation, "orientation");
+          o = Orientation::Constant;
+        }
+        return CartesianTrajectory(path, timing, o, R0, R1);
+      },
+      py::arg("path"), py::arg("timing"), py::kw_only(), py::arg("orientation") = "frenet", R"doc(
+A Cartesian trajectory: `path` followed with the timing law `timing` (a 1-dof Trajectory
+from s = 0 to s = path.length, for example traj.trapezoidal(0, path.length, ...)).
+
+orientation: "frenet" (R = [t n b]), "normal" (x along t, z along n), a 3x3 rotation
+(constant), or a pair (R0, R1): slerp from R0 to R1 with the fraction s / length.
 )doc");
 
   m.def("concatenate", &PiecewisePolynomial::concatenate, py::arg("parts"),

@@ -5,7 +5,121 @@ from __future__ import annotations
 import collections.abc
 import numpy
 import typing
-__all__: list[str] = ['Sample', 'Trajectory', 'concatenate', 'cubic_spline', 'multipoint_trapezoidal', 'polynomial', 'smoothing_spline', 'trapezoidal']
+__all__: list[str] = ['CartesianSample', 'CartesianTrajectory', 'Path', 'Sample', 'Trajectory', 'arc', 'arc_through', 'cartesian', 'compose', 'concatenate', 'cubic_spline', 'line', 'multipoint_trapezoidal', 'polynomial', 'smoothing_spline', 'sphere_path', 'trapezoidal']
+class CartesianSample:
+    """
+    Samples of a Cartesian trajectory.
+    """
+    @property
+    def R(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Orientation, (N, 3, 3).
+        """
+    @property
+    def a(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Acceleration, (N, 3).
+        """
+    @property
+    def frenet(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Frenet frames [t n b] as columns, (N, 3, 3).
+        """
+    @property
+    def j(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Jerk, (N, 3).
+        """
+    @property
+    def p(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Position, (N, 3).
+        """
+    @property
+    def s(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Arc length s(t), shape (N,).
+        """
+    @property
+    def t(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Times, shape (N,).
+        """
+    @property
+    def v(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Velocity, (N, 3).
+        """
+class CartesianTrajectory:
+    """
+    A path followed with a timing law s(t).
+    """
+    def plot(self, *args, **kwargs) -> typing.Any:
+        """
+        Position, velocity, acceleration and jerk per axis against time (rvc.traj.plot.plot_cartesian).
+        """
+    def sample(self, t: typing.Any = None, *, n: typing.SupportsInt | typing.SupportsIndex = 501) -> CartesianSample:
+        """
+        p, v, a, j, R and the Frenet frame at times t (default: n times on [t0, t1]).
+        """
+    @property
+    def duration(self) -> float:
+        ...
+    @property
+    def path(self) -> Path:
+        ...
+    @property
+    def t0(self) -> float:
+        ...
+    @property
+    def t1(self) -> float:
+        ...
+    @property
+    def timing(self) -> Trajectory:
+        ...
+class Path:
+    """
+    
+    A 3-D path of lines and circular arcs parametrised by arc length s in [0, length].
+    
+    Frenet frame: t = p', n = p''/|p''|, b = t x n. On a straight segment n is undefined: rvc
+    takes the normal of the nearest arc before it (else after it) made perpendicular to t; on
+    a path without arcs, the unit vector perpendicular to t closest to +z (+x when t is almost
+    vertical).
+    """
+    def __len__(self) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def blended(self, radius: typing.SupportsFloat | typing.SupportsIndex) -> Path:
+        """
+        Corners between lines rounded by tangent arcs.
+        """
+    def evaluate(self, s: typing.Any, *, up_to: typing.SupportsInt | typing.SupportsIndex = 3) -> tuple:
+        """
+        The point and its first up_to derivatives in arc length at s, each of shape s.shape + (3,).
+        """
+    def frenet(self, s: typing.Any) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Frenet frames [t n b] (as columns), shape s.shape + (3, 3).
+        """
+    def plot(self, *args, **kwargs) -> typing.Any:
+        """
+        3-D plot of the path, with Frenet frames (rvc.traj.plot.plot_path).
+        """
+    @property
+    def kinds(self) -> list[str]:
+        """
+        'line' or 'arc' per segment.
+        """
+    @property
+    def length(self) -> float:
+        ...
+    @property
+    def starts(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+        """
+        Arc length at which each segment starts, then the length.
+        """
 class Sample:
     """
     Samples of a trajectory: times and q, qd, qdd, qddd.
@@ -109,6 +223,27 @@ class Trajectory:
     @property
     def t1(self) -> float:
         ...
+def arc(*, center: typing.Any, start: typing.Any, normal: typing.Any, angle: typing.SupportsFloat | typing.SupportsIndex) -> Path:
+    """
+    The circular arc about center from start, turning by angle (radians, right-hand rule about normal).
+    """
+def arc_through(p0: typing.Any, p_mid: typing.Any, p1: typing.Any) -> Path:
+    """
+    The circular arc from p0 through p_mid to p1.
+    """
+def cartesian(path: Path, timing: Trajectory, *, orientation: typing.Any = 'frenet') -> CartesianTrajectory:
+    """
+    A Cartesian trajectory: `path` followed with the timing law `timing` (a 1-dof Trajectory
+    from s = 0 to s = path.length, for example traj.trapezoidal(0, path.length, ...)).
+    
+    orientation: "frenet" (R = [t n b]), "normal" (x along t, z along n), a 3x3 rotation
+    (constant), or a pair (R0, R1): slerp from R0 to R1 with the fraction s / length.
+    """
+def compose(parts: collections.abc.Sequence[Path], *, blend_radius: typing.Any = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09) -> Path:
+    """
+    Joins paths end to start; a gap above tolerance raises rvc.InvalidInputError naming the segment.
+    blend_radius rounds every corner between two lines with a tangent arc of that radius.
+    """
 def concatenate(parts: collections.abc.Sequence[Trajectory]) -> Trajectory:
     """
     Joins trajectories end to end, shifting each to start where the previous ends.
@@ -125,6 +260,10 @@ def cubic_spline(t: typing.Any, q: typing.Any, *, velocities: typing.Any = None,
       added in the first and last segments, B&M 4.4.4);
     - bc="natural": end accelerations a0, an (default 0);
     - bc="periodic": q[0] == q[-1], velocity and acceleration wrap around.
+    """
+def line(p0: typing.Any, p1: typing.Any) -> Path:
+    """
+    The straight path from p0 to p1.
     """
 def multipoint_trapezoidal(q: typing.Any, *, amax: typing.Any, vmax: typing.Any, v0: typing.Any = 0.0, vn: typing.Any = 0.0, heuristic: bool = True, t0: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Trajectory:
     """
@@ -149,6 +288,15 @@ def smoothing_spline(t: typing.Any, q: typing.Any, *, mu: typing.SupportsFloat |
     
     A larger weight fits its point more closely; inf makes the spline pass through it, 0
     ignores it. mu in (0, 1]: mu = 1 interpolates. O(n): one banded system.
+    """
+def sphere_path(center: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex, points: typing.Any, *, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09) -> Path:
+    """
+    Geodesics (great-circle arcs) through points on the sphere, in order (report 1.6).
+    
+    With orientation="normal" in rvc.traj.cartesian the end effector's z axis is the path's
+    principal normal, which on a great circle points to the centre (n = d^2 gamma / ds^2).
+    Points off the sphere (relative tolerance), coincident or antipodal neighbours raise
+    rvc.InvalidInputError with the reason.
     """
 def trapezoidal(q0: typing.Any, q1: typing.Any, *, t0: typing.SupportsFloat | typing.SupportsIndex = 0.0, duration: typing.Any = None, tc: typing.Any = None, amax: typing.Any = None, vmax: typing.Any = None, v0: typing.Any = 0.0, v1: typing.Any = 0.0) -> Trajectory:
     """

@@ -10,25 +10,43 @@ Every planner returns a :class:`Trajectory` (a piecewise polynomial, 1..N dof):
 """
 
 from rvc._rvc.traj import (
+    CartesianSample,
+    CartesianTrajectory,
+    Path,
     Sample,
     Trajectory,
+    arc,
+    arc_through,
+    cartesian,
+    compose,
     concatenate,
     cubic_spline,
+    line,
     multipoint_trapezoidal,
     polynomial,
     smoothing_spline,
+    sphere_path,
     trapezoidal,
 )
 from rvc.traj.plot import plot_trajectory
 
 __all__ = [
+    "CartesianSample",
+    "CartesianTrajectory",
+    "Path",
     "Sample",
     "Trajectory",
+    "arc",
+    "arc_through",
+    "cartesian",
+    "compose",
     "concatenate",
     "cubic_spline",
+    "line",
     "multipoint_trapezoidal",
     "plot_trajectory",
     "polynomial",
     "smoothing_spline",
+    "sphere_path",
     "trapezoidal",
 ]

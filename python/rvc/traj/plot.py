@@ -57,3 +57,71 @@ def plot_trajectory(
     if title:
         fig.suptitle(title)
     return fig
+
+
+def plot_path(
+    path,
+    n: int = 800,
+    *,
+    frames: int = 0,
+    frame_length: Optional[float] = None,
+    ax=None,
+    label: Optional[str] = None,
+    frame_fn=None,
+    title: Optional[str] = None,
+):
+    """3-D plot of a Path; with `frames` > 0, that many frames drawn along it.
+
+    Frames are the Frenet frames [t n b] by default, or `frame_fn(s) -> (k, 3, 3)` (columns
+    drawn as red, green, blue arrows: x/t, y/n, z/b). Returns the figure.
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        fig = plt.figure(figsize=(6.4, 5.6), constrained_layout=True)
+        ax = fig.add_subplot(projection="3d")
+    s = np.union1d(np.linspace(0.0, path.length, n), path.starts)
+    p = path.evaluate(s, up_to=0)[0]
+    ax.plot(p[:, 0], p[:, 1], p[:, 2], label=label)
+    if frames > 0:
+        sf = np.linspace(0.0, path.length, frames)
+        pf = path.evaluate(sf, up_to=0)[0]
+        F = path.frenet(sf) if frame_fn is None else np.asarray(frame_fn(sf))
+        size = frame_length or 0.06 * max(np.ptp(p, axis=0).max(), 1e-9)
+        for col, color in enumerate(("tab:red", "tab:green", "tab:blue")):
+            d = F[:, :, col] * size
+            ax.quiver(pf[:, 0], pf[:, 1], pf[:, 2], d[:, 0], d[:, 1], d[:, 2], color=color, linewidth=0.8)
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
+    lo, hi = p.min(axis=0), p.max(axis=0)
+    mid, half = (lo + hi) / 2, max((hi - lo).max() / 2, 1e-9)
+    ax.set_xlim(mid[0] - half, mid[0] + half)
+    ax.set_ylim(mid[1] - half, mid[1] + half)
+    ax.set_zlim(mid[2] - half, mid[2] + half)
+    if label:
+        ax.legend(loc="best", fontsize="small")
+    if title:
+        ax.figure.suptitle(title)
+    return ax.figure
+
+
+def plot_cartesian(ct, n: int = 1001, *, fig=None, label: Optional[str] = None, title: Optional[str] = None):
+    """Position, velocity, acceleration and jerk (x, y, z) of a CartesianTrajectory against time."""
+    import matplotlib.pyplot as plt
+
+    if fig is None:
+        fig, _ = plt.subplots(4, 1, sharex=True, figsize=(6.4, 7.2), constrained_layout=True)
+    t = np.union1d(np.linspace(ct.t0, ct.t1, n), ct.timing.breaks)
+    s = ct.sample(t)
+    for ax, (field, name) in zip(fig.axes, (("p", "position"), ("v", "velocity"), ("a", "acceleration"), ("j", "jerk"))):
+        y = getattr(s, field)
+        for i, axis in enumerate("xyz"):
+            ax.plot(t, y[:, i], label=f"{label + ' ' if label else ''}{axis}")
+        ax.set_ylabel(name)
+        ax.grid(True, alpha=0.3)
+    fig.axes[0].legend(loc="best", fontsize="small", ncol=3)
+    fig.axes[-1].set_xlabel("t [s]")
+    if title:
+        fig.suptitle(title)
+    return fig

@@ -1,0 +1,79 @@
+// Cartesian trajectories: a path sampled through a timing law, with orientation.
+#include <cmath>
+
+#include "rvc/error.hpp"
+#include "rvc/traj/path.hpp"
+
+namespace rvc::traj {
+namespace {
+
+void require_rotation(const Eigen::Matrix3d& R, const char* name) {
+  const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
+  if (!R.allFinite() || err > 1e-9 || R.determinant() < 0.0)
+    throw InvalidInput(str(name, " is not a rotation matrix (|R^T R - I| = ", err, ", det = ", R.determinant(), ")"));
+}
+
+}  // namespace
+
+CartesianTrajectory::CartesianTrajectory(Path path, PiecewisePolynomial timing, Orientation orientation,
+                                         const Eigen::Matrix3d& R0, const Eigen::Matrix3d& R1)
+    : path_(std::move(path)), timing_(std::move(timing)), orientation_(orientation), R0_(R0) {
+  if (timing_.dof() != 1) throw InvalidInput(str("timing must have 1 dof (s(t)), got ", timing_.dof()));
+  const double L = path_.length(), tol = 1e-9 * std::max(1.0, L);
+  const double s0 = timing_(timing_.t0())[0], s1 = timing_(timing_.t1())[0];
+  if (std::abs(s0) > tol || std::abs(s1 - L) > tol)
+    throw InvalidInput(str("timing runs from s=", s0, " to s=", s1, "; the path needs 0 to its length ", L));
+  require_rotation(R0, "R0");
+  require_rotation(R1, "R1");
+  q0_ = Eigen::Quaterniond(R0);
+  q1_ = Eigen::Quaterniond(R1);
+}
+
+void CartesianTrajectory::sample(const double* t, std::size_t n, double* s_out, double* p, double* v, double* a,
+                                 double* j, double* R, double* frame) const {
+  std::vector<double> sd(4 * n), d(12 * n), fr;
+  double* sdk[5] = {sd.data(), sd.data() + n, sd.data() + 2 * n, sd.data() + 3 * n, nullptr};
+  timing_.evaluate(t, n, 3, sdk);
+  const bool need_frame = frame || (R && (orientation_ == Orientation::Frenet || orientation_ == Orientation::Normal));
+  if (need_frame) fr.resize(9 * n);
+  double* dk[4] = {d.data(), d.data() + 3 * n, d.data() + 6 * n, d.data() + 9 * n};
+  path_.evaluate(sdk[0], n, dk, need_frame ? fr.data() : nullptr);
+  const double L = path_.length();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = sdk[0][i], s1 = sdk[1][i], s2 = sdk[2][i], s3 = sdk[3][i];
+    if (s_out) s_out[i] = s;
+    for (int c = 0; c < 3; ++c) {
+      const double d1 = dk[1][3 * i + c], d2 = dk[2][3 * i + c], d3 = dk[3][3 * i + c];
+      if (p) p[3 * i + c] = dk[0][3 * i + c];
+      if (v) v[3 * i + c] = d1 * s1;
+      if (a) a[3 * i + c] = d2 * s1 * s1 + d1 * s2;
+      if (j) j[3 * i + c] = d3 * s1 * s1 * s1 + 3.0 * d2 * s1 * s2 + d1 * s3;
+    }
+    if (frame) std::copy_n(fr.data() + 9 * i, 9, frame + 9 * i);
+    if (!R) continue;
+    double* Ri = R + 9 * i;  // row-major
+    switch (orientation_) {
+      case Orientation::Constant:
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) Ri[3 * r + c] = R0_(r, c);
+        break;
+      case Orientation::Frenet:
+        std::copy_n(fr.data() + 9 * i, 9, Ri);
+        break;
+      case Orientation::Normal: {  // x = t, z = n, y = z x x
+        const double* F = fr.data() + 9 * i;
+        const Eigen::Vector3d tt(F[0], F[3], F[6]), nn(F[1], F[4], F[7]), y = nn.cross(tt);
+        for (int r = 0; r < 3; ++r) Ri[3 * r] = tt[r], Ri[3 * r + 1] = y[r], Ri[3 * r + 2] = nn[r];
+        break;
+      }
+      case Orientation::Slerp: {
+        const Eigen::Matrix3d M = q0_.slerp(std::clamp(s / L, 0.0, 1.0), q1_).toRotationMatrix();
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) Ri[3 * r + c] = M(r, c);
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace rvc::traj
