@@ -36,7 +36,7 @@ class Section:
 
 def sections() -> List[Section]:
     """All sections of the report, in the report's order."""
-    from rvc.report import traj_section
+    from rvc.report import cartesian_section, traj_section
 
     return [
         traj_section.polynomials(),
@@ -44,6 +44,8 @@ def sections() -> List[Section]:
         traj_section.multipoint(),
         traj_section.splines(),
         traj_section.smoothing(),
+        cartesian_section.section(),
+        cartesian_section.sphere_section(),
     ]
 
 

@@ -14,12 +14,12 @@ def test_report_has_every_trajectory_figure(tmp_path):
     with open(path, encoding="utf-8") as fh:
         page = fh.read()
     numbers = re.findall(r"<b>Figure (1\.\d+)\.</b>", page)
-    assert numbers == [f"1.{i}" for i in range(1, 23)]
+    assert numbers == [f"1.{i}" for i in range(1, 28)]
     for n in numbers:
         png = tmp_path / "figures" / f"fig_{n.replace('.', '_')}.png"
         assert png.stat().st_size > 10_000, png
     assert "amax" in page and "duration [s]" in page
-    assert "22/22" in log.getvalue()  # the progress bar reached the end
+    assert "27/27" in log.getvalue()  # the progress bar reached the end
 
 
 def test_cli_demo_only_one_section(tmp_path, capsys):
