@@ -87,12 +87,13 @@ if(RVC_BUILD_TESTS)
     tests/cpp/traj/test_polynomial.cpp
     tests/cpp/traj/test_trapezoidal.cpp
     tests/cpp/traj/test_linear_solvers.cpp
-    tests/cpp/traj/test_cubic_spline.cpp)
+    tests/cpp/traj/test_cubic_spline.cpp
+    tests/cpp/traj/test_path.cpp)
   target_link_libraries(rvc_traj_tests PRIVATE rvc::traj GTest::gtest_main)
   gtest_discover_tests(rvc_traj_tests DISCOVERY_MODE PRE_TEST)
 
   add_executable(rvc_traj_demo apps/traj_demo.cpp)
   target_link_libraries(rvc_traj_demo PRIVATE rvc::traj)
   add_test(NAME apps.traj_demo COMMAND rvc_traj_demo)
-  set_tests_properties(apps.traj_demo PROPERTIES PASS_REGULAR_EXPRESSION "smoothing spline")
+  set_tests_properties(apps.traj_demo PROPERTIES PASS_REGULAR_EXPRESSION "cartesian: 3 segments")
 endif()

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "rvc/traj/cubic_spline.hpp"
+#include "rvc/traj/path.hpp"
 #include "rvc/traj/polynomial.hpp"
 #include "rvc/traj/trapezoidal.hpp"
 
@@ -42,5 +43,22 @@ int main() {
   Eigen::VectorXd w(5);
   w << INFINITY, 1, 1, 1, INFINITY;
   print("smoothing spline, mu=0.5", smoothing_spline(t, q, 0.5, w, v0, vn));
+
+  // A square corner rounded by an arc, followed with a trapezoidal timing law.
+  const Path path = Path({line({0, 0, 0}, {1, 0, 0}), line({1, 0, 0}, {1, 1, 0})}).blended(0.2);
+  TrapezoidalRequest timing;
+  timing.amax = Eigen::VectorXd::Constant(1, 1.0);
+  timing.vmax = Eigen::VectorXd::Constant(1, 0.5);
+  const CartesianTrajectory ct(path, trapezoidal(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, path.length()), timing),
+                               Orientation::Frenet);
+  std::printf("cartesian: %zu segments, length %.4f m, duration %.4f s\n", path.segments().size(), path.length(),
+              ct.timing().duration());
+  std::printf("%8s %30s %30s\n", "t", "p", "v");
+  for (int i = 0; i <= 6; ++i) {
+    const double ti = ct.timing().t1() * i / 6.0;
+    double p[3], v[3];
+    ct.sample(&ti, 1, nullptr, p, v, nullptr, nullptr, nullptr, nullptr);
+    std::printf("%8.4f %9.4f %9.4f %9.4f   %9.4f %9.4f %9.4f\n", ti, p[0], p[1], p[2], v[0], v[1], v[2]);
+  }
   return 0;
 }

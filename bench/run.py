@@ -78,6 +78,55 @@ def splines(rtb) -> None:
         row(f"smoothing spline, {m:,} points", ours, {"scipy make_smoothing_spline": theirs})
 
 
+def numpy_cartesian(path, timing, t):
+    """The same line/arc evaluation in numpy: p, v, a, j and the Frenet frame at times t."""
+    s, s1, s2, s3 = timing.evaluate(t, up_to=3)
+    starts = np.asarray(path.starts)
+    k = np.clip(np.searchsorted(starts, s, side="right") - 1, 0, len(path) - 1)
+    u = s - starts[k]
+    d = [np.zeros((len(t), 3)) for _ in range(4)]
+    nrm = np.zeros((len(t), 3))
+    for i, seg in enumerate(path.segments):
+        m = k == i
+        if seg["kind"] == "line":
+            d[0][m] = seg["a"] + u[m, None] * seg["e1"]
+            d[1][m] = seg["e1"]
+            ref = np.array([0.0, 0.0, 1.0])
+            nrm[m] = ref - (ref @ seg["e1"]) * seg["e1"]
+        else:
+            r = seg["radius"]
+            c, sn = np.cos(u[m] / r)[:, None], np.sin(u[m] / r)[:, None]
+            radial, tangent = c * seg["e1"] + sn * seg["e2"], c * seg["e2"] - sn * seg["e1"]
+            d[0][m] = seg["a"] + r * radial
+            d[1][m], d[2][m], d[3][m] = tangent, -radial / r, -tangent / r**2
+            nrm[m] = -radial
+    v = d[1] * s1[:, None]
+    a = d[2] * (s1**2)[:, None] + d[1] * s2[:, None]
+    j = d[3] * (s1**3)[:, None] + 3 * d[2] * (s1 * s2)[:, None] + d[1] * s3[:, None]
+    R = np.stack([d[1], nrm, np.cross(d[1], nrm)], axis=2)
+    return d[0], v, a, j, R
+
+
+def cartesian_bench() -> None:
+    # 7. A 10-segment composite path (5 lines blended by 4 arcs, then an arc) at 100,000 times.
+    pts = [[0, 0, 0], [0.5, 0, 0], [0.5, 0.4, 0.1], [0.1, 0.5, 0.2], [0.2, 0.9, 0.2], [0.7, 0.9, 0.4]]
+    poly = traj.compose([traj.line(a, b) for a, b in zip(pts[:-1], pts[1:])], blend_radius=0.05)
+    end = poly.evaluate(np.array([poly.length]), up_to=1)
+    tail = traj.arc(center=end[0][0] + [0.0, 0.0, 0.2], start=end[0][0],
+                    normal=np.cross([0.0, 0.0, 0.2], end[1][0]), angle=1.0)
+    path = traj.compose([poly, tail])
+    assert len(path) == 10
+    timing = traj.trapezoidal(0.0, path.length, amax=1.0, vmax=0.5)
+    ct = traj.cartesian(path, timing)
+    t = np.linspace(ct.t0, ct.t1, 100_000)
+    ours, theirs = ct.sample(t), numpy_cartesian(path, timing, t)
+    for x, y in zip((ours.p, ours.v, ours.a, ours.j), theirs[:4]):
+        np.testing.assert_allclose(x, y, atol=1e-9)
+    row("cartesian 10 segments p,v,a,j,R at 1e5 times", best(lambda: ct.sample(t), repeat=20), {
+        "numpy line/arc evaluation": best(lambda: numpy_cartesian(path, timing, t), repeat=10),
+    })
+
+
 def main() -> int:
     try:
         import roboticstoolbox as rtb
@@ -127,6 +176,7 @@ def main() -> int:
         "rtb trapezoidal_func": best(lambda: trapezoidal_func(0.0, 1.0, 2.0, V=0.75), repeat=7, number=k),
     })
     splines(rtb)
+    cartesian_bench()
     print(f"(best of repeats; {time.strftime('%Y-%m-%d %H:%M')}; numpy {np.__version__})")
     return 0
 

@@ -621,6 +621,26 @@ vertical).
             return k;
           },
           "'line' or 'arc' per segment.")
+      .def_property_readonly(
+          "segments",
+          [](const Path& p) {
+            py::list out;
+            auto vec = [](const Eigen::Vector3d& v) { return py::array_t<double>(3, v.data()); };
+            for (const auto& s : p.segments()) {
+              py::dict d;
+              d["kind"] = s.kind == Segment::Kind::Line ? "line" : "arc";
+              d["length"] = s.length;
+              d["radius"] = s.radius;
+              d["a"] = vec(s.a);
+              d["e1"] = vec(s.e1);
+              d["e2"] = vec(s.e2);
+              d["n"] = vec(s.n);
+              out.append(d);
+            }
+            return out;
+          },
+          "Per segment: kind, length and the geometry (line p(s) = a + s e1; arc p(s) = a + radius\n"
+          "(cos(s/radius) e1 + sin(s/radius) e2) about the axis n).")
       .def("__len__", [](const Path& p) { return p.segments().size(); })
       .def("evaluate", &path_evaluate, py::arg("s"), py::kw_only(), py::arg("up_to") = 3,
            "The point and its first up_to derivatives in arc length at s, each of shape s.shape + (3,).")

@@ -116,6 +116,12 @@ class Path:
     def length(self) -> float:
         ...
     @property
+    def segments(self) -> list:
+        """
+        Per segment: kind, length and the geometry (line p(s) = a + s e1; arc p(s) = a + radius
+        (cos(s/radius) e1 + sin(s/radius) e2) about the axis n).
+        """
+    @property
     def starts(self) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
         """
         Arc length at which each segment starts, then the length.
