@@ -70,3 +70,28 @@ def test_cubic_spline(t, q, v0, bc, method, heuristic):
        w=st.lists(anything, min_size=0, max_size=6), mu=anything, v0=anything)
 def test_smoothing_spline(t, q, w, mu, v0):
     check(lambda: traj.smoothing_spline(t, q, mu=mu, weights=w if len(w) == len(t) else None, v0=v0))
+
+
+point = st.lists(anything, min_size=3, max_size=3)
+
+
+@given(a=point, b=point, c=point, angle=anything, radius=anything, kind=st.sampled_from(["line", "arc", "through", "sphere"]))
+def test_paths(a, b, c, angle, radius, kind):
+    def build():
+        if kind == "line":
+            return traj.line(a, b)
+        if kind == "arc":
+            return traj.arc(center=a, start=b, normal=c, angle=angle)
+        if kind == "through":
+            return traj.arc_through(a, b, c)
+        return traj.sphere_path(a, radius, np.array([b, c]))
+
+    try:
+        path = build()
+    except rvc.Error as e:
+        assert str(e)
+        return
+    assert path.length > 0
+    s = np.linspace(0, path.length, 9)
+    assert all(np.all(np.isfinite(d)) for d in path.evaluate(s))
+    assert np.all(np.isfinite(path.frenet(s)))
