@@ -68,6 +68,13 @@ rvc_add_module(traj
     cpp/src/traj/cartesian.cpp
   LINK Eigen3::Eigen)
 
+rvc_add_module(robot
+  SOURCES
+    cpp/src/robot/ur5.cpp
+    cpp/src/robot/ik_analytic.cpp
+  LINK rvc::traj Eigen3::Eigen ${orocos_kdl_LIBRARIES})
+target_include_directories(rvc_robot PUBLIC ${orocos_kdl_INCLUDE_DIRS})
+
 if(RVC_BUILD_PYTHON)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(pybind11 CONFIG REQUIRED)
@@ -91,6 +98,10 @@ if(RVC_BUILD_TESTS)
     tests/cpp/traj/test_path.cpp)
   target_link_libraries(rvc_traj_tests PRIVATE rvc::traj GTest::gtest_main)
   gtest_discover_tests(rvc_traj_tests DISCOVERY_MODE PRE_TEST)
+
+  add_executable(rvc_robot_tests tests/cpp/robot/test_ur5.cpp)
+  target_link_libraries(rvc_robot_tests PRIVATE rvc::robot GTest::gtest_main)
+  gtest_discover_tests(rvc_robot_tests DISCOVERY_MODE PRE_TEST)
 
   add_executable(rvc_traj_demo apps/traj_demo.cpp)
   target_link_libraries(rvc_traj_demo PRIVATE rvc::traj)

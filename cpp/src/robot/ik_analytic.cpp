@@ -1,0 +1,124 @@
+// Closed-form inverse kinematics of the UR5 (after K. Hawkins, "Analytic inverse
+// kinematics for the Universal Robots UR-5/UR-10 arms", 2013), with the standard DH frames
+// of ur5.hpp: q1 from the wrist centre, q5 and q6 from the flange orientation, q2, q3 from
+// the planar elbow (in the x-y plane of frame 1) and q4 from what remains.
+#include <algorithm>
+#include <cmath>
+
+#include "rvc/error.hpp"
+#include "rvc/robot/ur5.hpp"
+
+namespace rvc::robot {
+namespace {
+
+Eigen::Matrix4d dh(const DH& p, double theta) {
+  const double ct = std::cos(theta), st = std::sin(theta), ca = std::cos(p.alpha), sa = std::sin(p.alpha);
+  Eigen::Matrix4d A;
+  A << ct, -st * ca, st * sa, p.a * ct, st, ct * ca, -ct * sa, p.a * st, 0, sa, ca, p.d, 0, 0, 0, 1;
+  return A;
+}
+
+Eigen::Matrix4d rigid_inverse(const Eigen::Matrix4d& A) {
+  Eigen::Matrix4d B = Eigen::Matrix4d::Identity();
+  B.topLeftCorner<3, 3>() = A.topLeftCorner<3, 3>().transpose();
+  B.topRightCorner<3, 1>() = -B.topLeftCorner<3, 3>() * A.topRightCorner<3, 1>();
+  return B;
+}
+
+double wrap(double x) {  // (-pi, pi]
+  x = std::remainder(x, 2 * M_PI);
+  return x <= -M_PI ? x + 2 * M_PI : x;
+}
+
+}  // namespace
+
+std::vector<Vector6d> UR5::ik(const Eigen::Isometry3d& T, double q6_free) const {
+  if (!T.matrix().allFinite()) throw InvalidInput("target pose is not finite");
+  const double rerr = (T.linear().transpose() * T.linear() - Eigen::Matrix3d::Identity()).norm();
+  if (rerr > 1e-6 || T.linear().determinant() < 0)
+    throw InvalidInput(str("target rotation is not a rotation matrix (|R^T R - I| = ", rerr, ")"));
+  if (!std::isfinite(q6_free)) throw InvalidInput(str("q6_free=", q6_free, " is not finite"));
+  const Eigen::Matrix4d T06 = (T * tool_inv_).matrix();
+  const double d4 = kDH[3].d, d6 = kDH[5].d, a2 = kDH[1].a, a3 = kDH[2].a;
+
+  // q1: the wrist centre P05 must lie outside the cylinder of radius d4 about the base axis.
+  const Eigen::Vector4d P05 = T06 * Eigen::Vector4d(0, 0, -d6, 1);
+  const double R = std::hypot(P05.x(), P05.y());
+  if (R < d4)
+    throw Unreachable(str("the wrist centre is ", d4 - R, " m inside the cylinder of radius d4=", d4,
+                          " m about the base axis"));
+  const double phi = std::atan2(P05.y(), P05.x()), psi = std::acos(std::min(1.0, d4 / R));
+  std::vector<Vector6d> out;
+  double worst_reach = INFINITY;  // smallest violation of the elbow's reach, for the message
+  for (double q1 : {phi + psi + M_PI / 2, phi - psi + M_PI / 2}) {
+    const double s1 = std::sin(q1), c1 = std::cos(q1);
+    const double arg5 = (T06(0, 3) * s1 - T06(1, 3) * c1 - d4) / d6;
+    if (std::abs(arg5) > 1.0 + 1e-12) continue;
+    const double a5 = std::acos(std::clamp(arg5, -1.0, 1.0));
+    for (double q5 : {a5, -a5}) {
+      const double s5 = std::sin(q5);
+      // At the wrist singularity q6 is free: the documented choice q6_free.
+      const double q6 = std::abs(s5) < 1e-12
+                            ? q6_free
+                            : std::atan2((-T06(0, 1) * s1 + T06(1, 1) * c1) / s5, (T06(0, 0) * s1 - T06(1, 0) * c1) / s5);
+      const Eigen::Matrix4d T14 =
+          rigid_inverse(dh(kDH[0], q1)) * T06 * rigid_inverse(dh(kDH[5], q6)) * rigid_inverse(dh(kDH[4], q5));
+      const double x = T14(0, 3), y = T14(1, 3), r2 = x * x + y * y;
+      const double c3 = (r2 - a2 * a2 - a3 * a3) / (2 * a2 * a3);
+      if (std::abs(c3) > 1.0 + 1e-12) {
+        const double r = std::sqrt(r2);
+        worst_reach = std::min(worst_reach, c3 > 0 ? r - std::abs(a2 + a3) : std::abs(std::abs(a2) - std::abs(a3)) - r);
+        continue;
+      }
+      const double a3c = std::acos(std::clamp(c3, -1.0, 1.0));
+      for (double q3 : {a3c, -a3c}) {
+        const double q2 = std::atan2(y, x) - std::atan2(a3 * std::sin(q3), a2 + a3 * std::cos(q3));
+        const Eigen::Matrix4d T34 = rigid_inverse(dh(kDH[1], q2) * dh(kDH[2], q3)) * T14;
+        const double q4 = std::atan2(T34(1, 0), T34(0, 0));
+        Vector6d q;
+        q << q1, q2, q3, q4, q5, q6;
+        bool inside = true;
+        for (int i = 0; i < 6 && inside; ++i) {
+          double v = wrap(q[i]);
+          if (v > upper_[i]) v -= 2 * M_PI;
+          if (v < lower_[i]) v += 2 * M_PI;
+          inside = v >= lower_[i] && v <= upper_[i];
+          q[i] = v;
+        }
+        if (!inside) continue;
+        const Eigen::Isometry3d F = fk(q);
+        if (position_error(F, T) > 1e-8 || rotation_error(F, T) > 1e-8) continue;
+        bool duplicate = false;
+        for (const auto& o : out) duplicate |= (o - q).cwiseAbs().maxCoeff() < 1e-9;
+        if (!duplicate) out.push_back(q);
+      }
+    }
+  }
+  if (out.empty()) {
+    if (std::isfinite(worst_reach))
+      throw Unreachable(str("the pose is ", worst_reach, " m outside the elbow's reach (|a2| + |a3| = ",
+                            std::abs(a2 + a3), " m)"));
+    throw Unreachable("no joint configuration within the limits reaches this pose (orientation out of reach at this position)");
+  }
+  return out;
+}
+
+Vector6d UR5::ik_nearest(const Eigen::Isometry3d& T, const Vector6d& q_ref) const {
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(q_ref[i])) throw InvalidInput(str("q_ref[", i, "]=", q_ref[i], " is not finite"));
+  const std::vector<Vector6d> sols = ik(T, q_ref[5]);
+  Vector6d best = sols[0];
+  double best_d = INFINITY;
+  for (Vector6d q : sols) {
+    for (int i = 0; i < 6; ++i) {  // the representative nearest q_ref within the limits
+      const double k = std::round((q_ref[i] - q[i]) / (2 * M_PI));
+      const double c = q[i] + 2 * M_PI * k;
+      if (c >= lower_[i] && c <= upper_[i]) q[i] = c;
+    }
+    const double d = (q - q_ref).norm();
+    if (d < best_d) best_d = d, best = q;
+  }
+  return best;
+}
+
+}  // namespace rvc::robot
