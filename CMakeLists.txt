@@ -80,8 +80,9 @@ if(RVC_BUILD_PYTHON)
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(_rvc MODULE
     cpp/bindings/module.cpp
-    cpp/bindings/traj.cpp)
-  target_link_libraries(_rvc PRIVATE rvc::traj)
+    cpp/bindings/traj.cpp
+    cpp/bindings/robot.cpp)
+  target_link_libraries(_rvc PRIVATE rvc::traj rvc::robot)
   install(TARGETS _rvc LIBRARY DESTINATION rvc)
 endif()
 

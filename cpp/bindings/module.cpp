@@ -6,6 +6,7 @@
 namespace py = pybind11;
 
 void bind_traj(py::module_& m);
+void bind_robot(py::module_& m);
 
 namespace {
 
@@ -22,7 +23,7 @@ py::handle new_exception(py::module_& m, const char* name, py::handle bases, con
 }  // namespace
 
 PYBIND11_MODULE(_rvc, m) {
-  m.doc() = "rvc C++ core: trajectory planning (traj).";
+  m.doc() = "rvc C++ core: trajectory planning (traj) and robot kinematics (robot).";
 
   static py::handle error = new_exception(m, "Error", PyExc_Exception, "Base of every rvc error.");
   static py::handle invalid = new_exception(
@@ -50,4 +51,6 @@ PYBIND11_MODULE(_rvc, m) {
 
   py::module_ traj = m.def_submodule("traj", "Joint-space trajectories.");
   bind_traj(traj);
+  py::module_ robot = m.def_submodule("robot", "Robot kinematics.");
+  bind_robot(robot);
 }

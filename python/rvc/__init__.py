@@ -1,7 +1,7 @@
 """rvc: Robotics, Vision and Control.
 
 Trajectory planning in joint and operational space, robot kinematics and a robot-cell
-vision pipeline on a C++17 core. Submodules: :mod:`rvc.traj`.
+vision pipeline on a C++17 core. Submodules: :mod:`rvc.traj`, :mod:`rvc.robot`.
 """
 
 from rvc._rvc import (
@@ -10,7 +10,7 @@ from rvc._rvc import (
     InvalidInputError,
     UnreachablePoseError,
 )
-from rvc import traj
+from rvc import robot, traj
 
 __version__ = "0.1.0"
 __all__ = [
@@ -18,5 +18,6 @@ __all__ = [
     "InvalidInputError",
     "InfeasibleTrajectoryError",
     "UnreachablePoseError",
+    "robot",
     "traj",
 ]

@@ -44,7 +44,7 @@ std::vector<Vector6d> UR5::ik(const Eigen::Isometry3d& T, double q6_free) const 
   // q1: the wrist centre P05 must lie outside the cylinder of radius d4 about the base axis.
   const Eigen::Vector4d P05 = T06 * Eigen::Vector4d(0, 0, -d6, 1);
   const double R = std::hypot(P05.x(), P05.y());
-  if (R < d4)
+  if (R < d4 - 1e-10)  // R = d4 is the shoulder singularity: the two q1 roots meet
     throw Unreachable(str("the wrist centre is ", d4 - R, " m inside the cylinder of radius d4=", d4,
                           " m about the base axis"));
   const double phi = std::atan2(P05.y(), P05.x()), psi = std::acos(std::min(1.0, d4 / R));
@@ -52,10 +52,13 @@ std::vector<Vector6d> UR5::ik(const Eigen::Isometry3d& T, double q6_free) const 
   double worst_reach = INFINITY;  // smallest violation of the elbow's reach, for the message
   for (double q1 : {phi + psi + M_PI / 2, phi - psi + M_PI / 2}) {
     const double s1 = std::sin(q1), c1 = std::cos(q1);
-    const double arg5 = (T06(0, 3) * s1 - T06(1, 3) * c1 - d4) / d6;
-    if (std::abs(arg5) > 1.0 + 1e-12) continue;
-    const double a5 = std::acos(std::clamp(arg5, -1.0, 1.0));
-    for (double q5 : {a5, -a5}) {
+    const double arg5 = (T06(0, 3) * s1 - T06(1, 3) * c1 - d4) / d6;  // cos q5 from the position
+    if (std::abs(arg5) > 1.0 + 1e-9) continue;
+    // q5 from the flange's z axis in frame 1, (-s5 c234, -s5 s234, c5): |sin q5| is a hypot,
+    // accurate near the wrist singularity where acos(cos q5) loses half the digits.
+    const Eigen::Vector3d z1 = dh(kDH[0], q1).topLeftCorner<3, 3>().transpose() * T06.block<3, 1>(0, 2);
+    const double s5abs = std::hypot(z1.x(), z1.y());
+    for (double q5 : {std::atan2(s5abs, z1.z()), std::atan2(-s5abs, z1.z())}) {
       const double s5 = std::sin(q5);
       // At the wrist singularity q6 is free: the documented choice q6_free.
       const double q6 = std::abs(s5) < 1e-12

@@ -1,10 +1,11 @@
 """
-rvc C++ core: trajectory planning (traj).
+rvc C++ core: trajectory planning (traj) and robot kinematics (robot).
 """
 from __future__ import annotations
 from rvc import Error
 from rvc import InfeasibleTrajectoryError
 from rvc import InvalidInputError
 from rvc import UnreachablePoseError
+from . import robot
 from . import traj
-__all__: list[str] = ['Error', 'InfeasibleTrajectoryError', 'InvalidInputError', 'UnreachablePoseError', 'traj']
+__all__: list[str] = ['Error', 'InfeasibleTrajectoryError', 'InvalidInputError', 'UnreachablePoseError', 'robot', 'traj']

@@ -1,0 +1,174 @@
+"""UR5 kinematics against an independent numpy DH product, finite differences and FK."""
+
+import numpy as np
+import pytest
+
+import rvc
+from rvc import robot, traj
+
+DH = [(0.0, np.pi / 2, 0.089159), (-0.425, 0.0, 0.0), (-0.39225, 0.0, 0.0),
+      (0.0, np.pi / 2, 0.10915), (0.0, -np.pi / 2, 0.09465), (0.0, 0.0, 0.0823)]
+
+
+def dh_fk(q, tool=np.eye(4)):
+    """Standard DH product Rz(q) Tz(d) Tx(a) Rx(alpha), written independently."""
+    T = np.eye(4)
+    for (a, alpha, d), th in zip(DH, q):
+        Rz = np.array([[np.cos(th), -np.sin(th), 0, 0], [np.sin(th), np.cos(th), 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+        Tz = np.eye(4)
+        Tz[2, 3] = d
+        Tx = np.eye(4)
+        Tx[0, 3] = a
+        Rx = np.array([[1, 0, 0, 0], [0, np.cos(alpha), -np.sin(alpha), 0], [0, np.sin(alpha), np.cos(alpha), 0],
+                       [0, 0, 0, 1]])
+        T = T @ Rz @ Tz @ Tx @ Rx
+    return T @ tool
+
+
+def rot_err(A, B):
+    R = A[:3, :3].T @ B[:3, :3]
+    s = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    return np.arctan2(np.linalg.norm(s) / 2, (np.trace(R) - 1) / 2)
+
+
+TOOL = np.eye(4)
+TOOL[:3, 3] = [0.0, 0.0, 0.15]
+
+
+def test_fk_matches_independent_dh_product_and_kdl():
+    rng = np.random.default_rng(0)
+    r = robot.UR5(tool=TOOL)
+    Q = rng.uniform(-2 * np.pi, 2 * np.pi, (500, 6))
+    T = r.fk(Q)
+    assert T.shape == (500, 4, 4)
+    for q, Tq in zip(Q[:100], T[:100]):
+        np.testing.assert_allclose(Tq, dh_fk(q, TOOL), atol=1e-12)
+        np.testing.assert_allclose(r.fk_kdl(q), Tq, atol=1e-12)
+    np.testing.assert_allclose(r.fk(Q[0]), T[0], atol=0)
+
+
+def test_ik_round_trip_on_10000_configurations():
+    rng = np.random.default_rng(1)
+    r = robot.UR5()
+    Q = rng.uniform(-np.pi, np.pi, (10_000, 6))
+    sols, counts = r.ik_batch(r.fk(Q))
+    assert np.all(counts >= 1) and np.all(counts <= 8)
+    T = r.fk(Q)
+    found = 0
+    for i in range(len(Q)):
+        S = sols[i, : counts[i]]
+        F = r.fk(S)
+        assert np.max(np.linalg.norm(F[:, :3, 3] - T[i, :3, 3], axis=1)) < 1e-9
+        assert max(rot_err(f, T[i]) for f in F) < 1e-9
+        d = np.abs(np.remainder(S - Q[i] + np.pi, 2 * np.pi) - np.pi).max(axis=1)
+        found += d.min() < 1e-6
+    assert found == len(Q)  # the generating configuration is among the solutions
+
+
+def test_ik_nearest_and_single_call():
+    r = robot.UR5(tool=TOOL)
+    q = np.array([0.3, -1.2, 1.4, -0.5, 1.2, 0.4])
+    T = r.fk(q)
+    S = r.ik(T)
+    assert S.shape[1] == 6 and 1 <= len(S) <= 8
+    np.testing.assert_allclose(r.ik_nearest(T, q + 0.01), q, atol=1e-9)
+    # a joint limit that excludes q1 near 0.3 removes those branches
+    lim = np.tile([-2 * np.pi, 2 * np.pi], (6, 1))
+    lim[0] = [-np.pi, 0.0]
+    S2 = robot.UR5(tool=TOOL, joint_limits=lim).ik(T)
+    assert np.all(S2[:, 0] <= 0.0) and len(S2) < len(S)
+
+
+def test_numeric_ik_solve_rate():
+    rng = np.random.default_rng(2)
+    r = robot.UR5()
+    ok = 0
+    n = 200
+    for i in range(n):
+        T = r.fk(rng.uniform(-np.pi, np.pi, 6))
+        q, success = r.ik_numeric(T, rng.uniform(-np.pi, np.pi, 6), seed=i)
+        if success:
+            ok += 1
+            F = r.fk(q)
+            assert np.linalg.norm(F[:3, 3] - T[:3, 3]) < 1e-9 and rot_err(F, T) < 1e-9
+            assert np.all(np.abs(q) <= 2 * np.pi)
+    assert ok >= 0.99 * n
+
+
+def test_jacobian_matches_finite_differences():
+    rng = np.random.default_rng(3)
+    r = robot.UR5(tool=TOOL)
+    for q in rng.uniform(-np.pi, np.pi, (30, 6)):
+        J = r.jacobian(q)
+        h = 1e-6
+        for i in range(6):
+            e = np.zeros(6)
+            e[i] = h
+            Tp, Tm, T = dh_fk(q + e, TOOL), dh_fk(q - e, TOOL), dh_fk(q, TOOL)
+            v = (Tp[:3, 3] - Tm[:3, 3]) / (2 * h)
+            W = (Tp[:3, :3] - Tm[:3, :3]) / (2 * h) @ T[:3, :3].T
+            np.testing.assert_allclose(J[:3, i], v, atol=1e-7)
+            np.testing.assert_allclose(J[3:, i], [W[2, 1], W[0, 2], W[1, 0]], atol=1e-7)
+    assert r.manipulability(q) == pytest.approx(np.sqrt(np.linalg.det(J @ J.T)), rel=1e-9)
+
+
+@pytest.mark.parametrize("q", [[0.3, -1.0, 0.0, 0.5, 0.0, 0.7],   # elbow straight, wrist singular
+                               [0.0, -np.pi / 2, 0.0, -np.pi / 2, 0.0, 0.0],  # upright
+                               [1.0, -0.5, 2.0, 0.3, 0.0, -1.0]])  # wrist singular
+def test_singular_configurations_give_finite_correct_output(q):
+    r = robot.UR5()
+    T = r.fk(q)
+    assert np.all(np.isfinite(r.jacobian(q)))
+    S = r.ik(T, q6_free=q[5])
+    assert np.all(np.isfinite(S))
+    for s in S:
+        F = r.fk(s)
+        assert np.linalg.norm(F[:3, 3] - T[:3, 3]) < 1e-9 and rot_err(F, T) < 1e-9
+    assert r.manipulability(q) < 1e-6 or q[4] != 0.0
+
+
+def test_unreachable_and_bad_input():
+    r = robot.UR5()
+    T = np.eye(4)
+    T[:3, 3] = [2.0, 0.0, 0.3]
+    with pytest.raises(rvc.UnreachablePoseError, match=r"m outside the elbow's reach"):
+        r.ik(T)
+    T[:3, 3] = [0.0, 0.0, 0.5]
+    with pytest.raises(rvc.UnreachablePoseError, match="inside the cylinder"):
+        r.ik(T)
+    _, counts = r.ik_batch(np.stack([T, r.fk(np.zeros(6))]))
+    assert counts[0] == 0 and counts[1] > 0
+    with pytest.raises(rvc.InvalidInputError, match=r"shape \(6,\) or \(N, 6\)"):
+        r.fk(np.zeros(5))
+    with pytest.raises(rvc.InvalidInputError, match="not finite"):
+        r.fk([0, 0, np.nan, 0, 0, 0])
+    with pytest.raises(rvc.InvalidInputError, match="not a rotation"):
+        r.ik(np.diag([2.0, 1.0, 1.0, 1.0]))
+    with pytest.raises(rvc.InvalidInputError, match="joint_limits"):
+        robot.UR5(joint_limits=np.zeros((6, 3)))
+    with pytest.raises(rvc.InvalidInputError, match="lower < upper"):
+        robot.UR5(joint_limits=np.zeros((6, 2)))
+
+
+DOWN = np.diag([1.0, -1.0, -1.0])
+
+
+def test_joint_trajectory_keeps_one_branch_on_a_line_and_an_arc():
+    r = robot.UR5()
+    path = traj.compose([traj.line([0.45, -0.15, 0.3], [0.45, 0.15, 0.3]),
+                         traj.arc(center=[0.45, 0.15, 0.2], start=[0.45, 0.15, 0.3], normal=[1, 0, 0], angle=1.0)])
+    ct = traj.cartesian(path, traj.trapezoidal(0.0, path.length, amax=0.5, vmax=0.1), orientation=DOWN)
+    t = np.linspace(ct.t0, ct.t1, 200)
+    q_start = r.ik_nearest(np.block([[DOWN, np.array([[0.45], [-0.15], [0.3]])], [np.zeros((1, 3)), 1]]),
+                           np.array([0.0, -1.5, 1.5, -1.5, -1.5, 0.0]))
+    res = robot.joint_trajectory(r, ct, t, q_start)
+    s = ct.sample(t)
+    F = r.fk(res.trajectory(t))
+    np.testing.assert_allclose(F[:, :3, 3], s.p, atol=1e-9)  # tracks the path at the samples
+    assert max(rot_err(F[k], np.block([[s.R[k], s.p[k][:, None]], [np.zeros((1, 3)), 1]])) for k in range(len(t))) < 1e-9
+    assert np.all(np.abs(np.diff(res.q, axis=0)) < 0.1)  # continuous, no branch switch
+    assert np.ptp(np.sign(np.sin(res.q[:, 4]))) == 0 and np.ptp(np.sign(res.q[:, 2])) == 0
+    assert np.all(res.manipulability > 0) and res.min_singular_value.shape == (200,)
+    np.testing.assert_allclose(res.trajectory(t, 1), res.qd, atol=1e-12)
+    with pytest.raises(rvc.InfeasibleTrajectoryError, match=r"joint \d needs .* above qd_max=0.01"):
+        robot.joint_trajectory(r, ct, t, q_start, qd_max=0.01)
