@@ -104,6 +104,14 @@ if(RVC_BUILD_TESTS)
   target_link_libraries(rvc_robot_tests PRIVATE rvc::robot GTest::gtest_main)
   gtest_discover_tests(rvc_robot_tests DISCOVERY_MODE PRE_TEST)
 
+  add_executable(rvc_robot_bench bench/robot_bench.cpp)
+  target_link_libraries(rvc_robot_bench PRIVATE rvc::robot)
+
+  add_executable(rvc_robot_demo apps/robot_demo.cpp)
+  target_link_libraries(rvc_robot_demo PRIVATE rvc::robot)
+  add_test(NAME apps.robot_demo COMMAND rvc_robot_demo)
+  set_tests_properties(apps.robot_demo PROPERTIES PASS_REGULAR_EXPRESSION "solutions")
+
   add_executable(rvc_traj_demo apps/traj_demo.cpp)
   target_link_libraries(rvc_traj_demo PRIVATE rvc::traj)
   add_test(NAME apps.traj_demo COMMAND rvc_traj_demo)

@@ -66,6 +66,7 @@ demo: build
 
 bench: build
 	$(PY) -m pip install -q $$($(PY) tools/requirements.py bench)
+	$(BUILD_PY)/rvc_robot_bench
 	$(PY) bench/run.py
 
 clean:

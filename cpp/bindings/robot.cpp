@@ -182,9 +182,9 @@ rvc.UnreachablePoseError saying how far outside the workspace the pose is.
               std::fill(o, o + 48 * n, std::numeric_limits<double>::quiet_NaN());
               for (py::ssize_t i = 0; i < n; ++i) {
                 try {
-                  const auto sols = r.ik(P[i]);
-                  c[i] = static_cast<int>(sols.size());
-                  for (std::size_t k = 0; k < sols.size(); ++k) Eigen::Map<Vector6d>(o + 48 * i + 6 * k) = sols[k];
+                  Vector6d sols[8];
+                  c[i] = r.ik(P[i], 0.0, sols);
+                  for (int k = 0; k < c[i]; ++k) Eigen::Map<Vector6d>(o + 48 * i + 6 * k) = sols[k];
                 } catch (const rvc::Unreachable&) {
                   c[i] = 0;
                 }

@@ -5,50 +5,47 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dh.hpp"
 #include "rvc/error.hpp"
 #include "rvc/robot/ur5.hpp"
 
 namespace rvc::robot {
 namespace {
 
-Eigen::Matrix4d dh(const DH& p, double theta) {
-  const double ct = std::cos(theta), st = std::sin(theta), ca = std::cos(p.alpha), sa = std::sin(p.alpha);
-  Eigen::Matrix4d A;
-  A << ct, -st * ca, st * sa, p.a * ct, st, ct * ca, -ct * sa, p.a * st, 0, sa, ca, p.d, 0, 0, 0, 1;
-  return A;
-}
+using detail::dh;
+using detail::rigid_inverse;
 
-Eigen::Matrix4d rigid_inverse(const Eigen::Matrix4d& A) {
-  Eigen::Matrix4d B = Eigen::Matrix4d::Identity();
-  B.topLeftCorner<3, 3>() = A.topLeftCorner<3, 3>().transpose();
-  B.topRightCorner<3, 1>() = -B.topLeftCorner<3, 3>() * A.topRightCorner<3, 1>();
-  return B;
-}
-
-double wrap(double x) {  // (-pi, pi]
-  x = std::remainder(x, 2 * M_PI);
-  return x <= -M_PI ? x + 2 * M_PI : x;
+double wrap(double x) {  // (-pi, pi]; floor is an instruction, std::remainder a library call
+  x -= 2 * M_PI * std::floor((x + M_PI) / (2 * M_PI));
+  return x <= -M_PI ? x + 2 * M_PI : (x > M_PI ? x - 2 * M_PI : x);
 }
 
 }  // namespace
 
 std::vector<Vector6d> UR5::ik(const Eigen::Isometry3d& T, double q6_free) const {
+  Vector6d buf[8];
+  const int n = ik(T, q6_free, buf);
+  return std::vector<Vector6d>(buf, buf + n);
+}
+
+int UR5::ik(const Eigen::Isometry3d& T, double q6_free, Vector6d out[8]) const {
   if (!T.matrix().allFinite()) throw InvalidInput("target pose is not finite");
   const double rerr = (T.linear().transpose() * T.linear() - Eigen::Matrix3d::Identity()).norm();
   if (rerr > 1e-6 || T.linear().determinant() < 0)
     throw InvalidInput(str("target rotation is not a rotation matrix (|R^T R - I| = ", rerr, ")"));
   if (!std::isfinite(q6_free)) throw InvalidInput(str("q6_free=", q6_free, " is not finite"));
-  const Eigen::Matrix4d T06 = (T * tool_inv_).matrix();
+  const Eigen::Isometry3d T06i = T * tool_inv_;
+  const Eigen::Matrix4d& T06 = T06i.matrix();
   const double d4 = kDH[3].d, d6 = kDH[5].d, a2 = kDH[1].a, a3 = kDH[2].a;
 
   // q1: the wrist centre P05 must lie outside the cylinder of radius d4 about the base axis.
-  const Eigen::Vector4d P05 = T06 * Eigen::Vector4d(0, 0, -d6, 1);
+  const Eigen::Vector3d P05 = T06i * Eigen::Vector3d(0, 0, -d6);
   const double R = std::hypot(P05.x(), P05.y());
   if (R < d4 - 1e-10)  // R = d4 is the shoulder singularity: the two q1 roots meet
     throw Unreachable(str("the wrist centre is ", d4 - R, " m inside the cylinder of radius d4=", d4,
                           " m about the base axis"));
   const double phi = std::atan2(P05.y(), P05.x()), psi = std::acos(std::min(1.0, d4 / R));
-  std::vector<Vector6d> out;
+  int count = 0;
   double worst_reach = INFINITY;  // smallest violation of the elbow's reach, for the message
   for (double q1 : {phi + psi + M_PI / 2, phi - psi + M_PI / 2}) {
     const double s1 = std::sin(q1), c1 = std::cos(q1);
@@ -56,7 +53,8 @@ std::vector<Vector6d> UR5::ik(const Eigen::Isometry3d& T, double q6_free) const 
     if (std::abs(arg5) > 1.0 + 1e-9) continue;
     // q5 from the flange's z axis in frame 1, (-s5 c234, -s5 s234, c5): |sin q5| is a hypot,
     // accurate near the wrist singularity where acos(cos q5) loses half the digits.
-    const Eigen::Vector3d z1 = dh(kDH[0], q1).topLeftCorner<3, 3>().transpose() * T06.block<3, 1>(0, 2);
+    const Eigen::Isometry3d A1inv = rigid_inverse(dh(0, q1));
+    const Eigen::Vector3d z1 = A1inv.linear() * T06.block<3, 1>(0, 2);
     const double s5abs = std::hypot(z1.x(), z1.y());
     for (double q5 : {std::atan2(s5abs, z1.z()), std::atan2(-s5abs, z1.z())}) {
       const double s5 = std::sin(q5);
@@ -64,9 +62,8 @@ std::vector<Vector6d> UR5::ik(const Eigen::Isometry3d& T, double q6_free) const 
       const double q6 = std::abs(s5) < 1e-12
                             ? q6_free
                             : std::atan2((-T06(0, 1) * s1 + T06(1, 1) * c1) / s5, (T06(0, 0) * s1 - T06(1, 0) * c1) / s5);
-      const Eigen::Matrix4d T14 =
-          rigid_inverse(dh(kDH[0], q1)) * T06 * rigid_inverse(dh(kDH[5], q6)) * rigid_inverse(dh(kDH[4], q5));
-      const double x = T14(0, 3), y = T14(1, 3), r2 = x * x + y * y;
+      const Eigen::Isometry3d T14 = A1inv * T06i * rigid_inverse(dh(5, q6)) * rigid_inverse(dh(4, q5));
+      const double x = T14.translation().x(), y = T14.translation().y(), r2 = x * x + y * y;
       const double c3 = (r2 - a2 * a2 - a3 * a3) / (2 * a2 * a3);
       if (std::abs(c3) > 1.0 + 1e-12) {
         const double r = std::sqrt(r2);
@@ -76,8 +73,8 @@ std::vector<Vector6d> UR5::ik(const Eigen::Isometry3d& T, double q6_free) const 
       const double a3c = std::acos(std::clamp(c3, -1.0, 1.0));
       for (double q3 : {a3c, -a3c}) {
         const double q2 = std::atan2(y, x) - std::atan2(a3 * std::sin(q3), a2 + a3 * std::cos(q3));
-        const Eigen::Matrix4d T34 = rigid_inverse(dh(kDH[1], q2) * dh(kDH[2], q3)) * T14;
-        const double q4 = std::atan2(T34(1, 0), T34(0, 0));
+        const Eigen::Matrix3d R34 = (dh(1, q2).linear() * dh(2, q3).linear()).transpose() * T14.linear();
+        const double q4 = std::atan2(R34(1, 0), R34(0, 0));
         Vector6d q;
         q << q1, q2, q3, q4, q5, q6;
         bool inside = true;
@@ -89,21 +86,24 @@ std::vector<Vector6d> UR5::ik(const Eigen::Isometry3d& T, double q6_free) const 
           q[i] = v;
         }
         if (!inside) continue;
+        // The FK check: |dp| and |dR|_F (which is sqrt(8) sin(angle/2), the angle to rounding).
         const Eigen::Isometry3d F = fk(q);
-        if (position_error(F, T) > 1e-8 || rotation_error(F, T) > 1e-8) continue;
+        if ((F.translation() - T.translation()).squaredNorm() > 1e-16 ||
+            (F.linear() - T.linear()).squaredNorm() > 1e-16)
+          continue;
         bool duplicate = false;
-        for (const auto& o : out) duplicate |= (o - q).cwiseAbs().maxCoeff() < 1e-9;
-        if (!duplicate) out.push_back(q);
+        for (int o = 0; o < count; ++o) duplicate |= (out[o] - q).cwiseAbs().maxCoeff() < 1e-9;
+        if (!duplicate && count < 8) out[count++] = q;
       }
     }
   }
-  if (out.empty()) {
+  if (count == 0) {
     if (std::isfinite(worst_reach))
       throw Unreachable(str("the pose is ", worst_reach, " m outside the elbow's reach (|a2| + |a3| = ",
                             std::abs(a2 + a3), " m)"));
     throw Unreachable("no joint configuration within the limits reaches this pose (orientation out of reach at this position)");
   }
-  return out;
+  return count;
 }
 
 Vector6d UR5::ik_nearest(const Eigen::Isometry3d& T, const Vector6d& q_ref) const {

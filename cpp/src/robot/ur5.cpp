@@ -12,6 +12,7 @@
 #include <Eigen/LU>
 #include <random>
 
+#include "dh.hpp"
 #include "rvc/error.hpp"
 
 namespace rvc::robot {
@@ -87,17 +88,9 @@ UR5::~UR5() = default;
 
 Eigen::Isometry3d UR5::fk(const Vector6d& q) const {
   require_q(q);
-  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  for (int i = 0; i < 6; ++i) {
-    const DH& p = kDH[i];
-    const double ct = std::cos(q[i]), st = std::sin(q[i]), ca = std::cos(p.alpha), sa = std::sin(p.alpha);
-    Eigen::Matrix4d A;
-    A << ct, -st * ca, st * sa, p.a * ct, st, ct * ca, -ct * sa, p.a * st, 0, sa, ca, p.d, 0, 0, 0, 1;
-    T = T * A;
-  }
-  Eigen::Isometry3d out;
-  out.matrix() = T;
-  return out * tool_;
+  Eigen::Isometry3d T = detail::dh(0, q[0]);
+  for (int i = 1; i < 6; ++i) T = T * detail::dh(i, q[i]);
+  return T * tool_;
 }
 
 Eigen::Isometry3d UR5::fk_kdl(const Vector6d& q) const {

@@ -54,6 +54,8 @@ class UR5 {
   /// At the wrist singularity (sin q5 = 0) q6 is free and set to `q6_free` (q4 absorbs the
   /// rest). Throws rvc::Unreachable saying how far outside the workspace the pose is.
   std::vector<Vector6d> ik(const Eigen::Isometry3d& T, double q6_free = 0.0) const;
+  /// The same into a caller's buffer, without allocation; returns the number of solutions.
+  int ik(const Eigen::Isometry3d& T, double q6_free, Vector6d out[8]) const;
   /// The analytic solution nearest q_ref (each joint shifted by 2 pi k within the limits).
   Vector6d ik_nearest(const Eigen::Isometry3d& T, const Vector6d& q_ref) const;
 
