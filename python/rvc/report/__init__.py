@@ -36,7 +36,7 @@ class Section:
 
 def sections() -> List[Section]:
     """All sections of the report, in the report's order."""
-    from rvc.report import cartesian_section, traj_section
+    from rvc.report import cartesian_section, robot_section, traj_section
 
     return [
         traj_section.polynomials(),
@@ -46,6 +46,7 @@ def sections() -> List[Section]:
         traj_section.smoothing(),
         cartesian_section.section(),
         cartesian_section.sphere_section(),
+        robot_section.section(),
     ]
 
 
