@@ -127,6 +127,32 @@ def cartesian_bench() -> None:
     })
 
 
+def robot_bench(rtb) -> None:
+    # 8. UR5 inverse kinematics through Python: rvc's batch call against ur-analytic-ik (one
+    # pose per call, its API) and roboticstoolbox-python's C++ ik_LM (numeric).
+    from rvc import robot
+
+    ur5 = robot.UR5()
+    rng = np.random.default_rng(0)
+    Q = rng.uniform(-np.pi, np.pi, (10_000, 6))
+    T = ur5.fk(Q)
+    sols, counts = ur5.ik_batch(T)
+    assert np.all(counts > 0)
+    ours = best(lambda: ur5.ik_batch(T), repeat=10) / len(T)
+    peers = {}
+    try:
+        import ur_analytic_ik
+
+        np.testing.assert_allclose(ur_analytic_ik.ur5.forward_kinematics(*Q[0]), T[0], atol=1e-12)
+        peers["ur-analytic-ik"] = best(lambda: [ur_analytic_ik.ur5.inverse_kinematics(x) for x in T[:2000]],
+                                       repeat=5) / 2000
+    except ImportError:
+        print("(ur-analytic-ik not installed: skipped)")
+    dh = rtb.models.DH.UR5()  # the DH model: no robot data to download
+    peers["rtb ik_LM"] = best(lambda: [dh.ik_LM(x, q0=np.zeros(6)) for x in T[:50]], repeat=3) / 50
+    row("UR5 analytic IK through Python, per pose", ours, peers)
+
+
 def main() -> int:
     try:
         import roboticstoolbox as rtb
@@ -177,6 +203,7 @@ def main() -> int:
     })
     splines(rtb)
     cartesian_bench()
+    robot_bench(rtb)
     print(f"(best of repeats; {time.strftime('%Y-%m-%d %H:%M')}; numpy {np.__version__})")
     return 0
 

@@ -95,3 +95,22 @@ def test_paths(a, b, c, angle, radius, kind):
     s = np.linspace(0, path.length, 9)
     assert all(np.all(np.isfinite(d)) for d in path.evaluate(s))
     assert np.all(np.isfinite(path.frenet(s)))
+
+
+@given(q=st.lists(anything, min_size=6, max_size=6), T=st.lists(anything, min_size=16, max_size=16))
+def test_robot(q, T):
+    r = rvc.robot.UR5()
+    try:
+        F = r.fk(q)
+        assert np.all(np.isfinite(F))
+        assert np.all(np.isfinite(r.jacobian(q)))
+    except rvc.Error as e:
+        assert "not finite" in str(e)
+    M = np.array(T).reshape(4, 4)
+    for call in (lambda: r.ik(M), lambda: r.ik_nearest(M, np.zeros(6)), lambda: r.ik_numeric(M, np.zeros(6), restarts=1)):
+        try:
+            out = call()
+        except rvc.Error as e:
+            assert str(e)
+            continue
+        assert np.all(np.isfinite(out[0] if isinstance(out, tuple) else out))
