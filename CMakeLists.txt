@@ -72,7 +72,7 @@ rvc_add_module(robot
   SOURCES
     cpp/src/robot/ur5.cpp
     cpp/src/robot/ik_analytic.cpp
-  LINK rvc::traj Eigen3::Eigen ${orocos_kdl_LIBRARIES})
+  LINK Eigen3::Eigen ${orocos_kdl_LIBRARIES})
 target_include_directories(rvc_robot PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 
 if(RVC_BUILD_PYTHON)

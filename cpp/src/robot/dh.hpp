@@ -24,9 +24,9 @@ inline const AlphaTrig& alpha_trig() {
   return t;
 }
 
-/// Rz(theta) Tz(d) Tx(a) Rx(alpha) of joint i.
-inline Eigen::Isometry3d dh(int i, double theta) {
-  const double ct = std::cos(theta), st = std::sin(theta), ca = alpha_trig().c[i], sa = alpha_trig().s[i];
+/// Rz(theta) Tz(d) Tx(a) Rx(alpha) of joint i, from cos and sin of theta.
+inline Eigen::Isometry3d dh(int i, double ct, double st) {
+  const double ca = alpha_trig().c[i], sa = alpha_trig().s[i];
   const DH& p = UR5::kDH[i];
   Eigen::Isometry3d A;
   A.linear() << ct, -st * ca, st * sa, st, ct * ca, -ct * sa, 0, sa, ca;
@@ -34,6 +34,8 @@ inline Eigen::Isometry3d dh(int i, double theta) {
   A.makeAffine();
   return A;
 }
+
+inline Eigen::Isometry3d dh(int i, double theta) { return dh(i, std::cos(theta), std::sin(theta)); }
 
 /// Inverse of a rigid transform.
 inline Eigen::Isometry3d rigid_inverse(const Eigen::Isometry3d& A) {

@@ -15,6 +15,10 @@ namespace {
 using detail::dh;
 using detail::rigid_inverse;
 
+// Unit-scale quantities only (lengths below a few metres, cosines, sines): no overflow,
+// and sqrt is several times cheaper than std::hypot.
+inline double norm2(double x, double y) { return std::sqrt(x * x + y * y); }
+
 double wrap(double x) {  // (-pi, pi]; floor is an instruction, std::remainder a library call
   x -= 2 * M_PI * std::floor((x + M_PI) / (2 * M_PI));
   return x <= -M_PI ? x + 2 * M_PI : (x > M_PI ? x - 2 * M_PI : x);
@@ -40,29 +44,40 @@ int UR5::ik(const Eigen::Isometry3d& T, double q6_free, Vector6d out[8]) const {
 
   // q1: the wrist centre P05 must lie outside the cylinder of radius d4 about the base axis.
   const Eigen::Vector3d P05 = T06i * Eigen::Vector3d(0, 0, -d6);
-  const double R = std::hypot(P05.x(), P05.y());
+  const double R = norm2(P05.x(), P05.y());
   if (R < d4 - 1e-10)  // R = d4 is the shoulder singularity: the two q1 roots meet
     throw Unreachable(str("the wrist centre is ", d4 - R, " m inside the cylinder of radius d4=", d4,
                           " m about the base axis"));
   const double phi = std::atan2(P05.y(), P05.x()), psi = std::acos(std::min(1.0, d4 / R));
+  const Eigen::Isometry3d target_flange = T06i;
   int count = 0;
   double worst_reach = INFINITY;  // smallest violation of the elbow's reach, for the message
+  // Each angle is carried with its cosine and sine (c[i], s[i]): they come out of the
+  // construction (atan2 arguments, acos), so the transforms and the FK check need no trig.
+  double c[6], s[6];
   for (double q1 : {phi + psi + M_PI / 2, phi - psi + M_PI / 2}) {
-    const double s1 = std::sin(q1), c1 = std::cos(q1);
-    const double arg5 = (T06(0, 3) * s1 - T06(1, 3) * c1 - d4) / d6;  // cos q5 from the position
+    c[0] = std::cos(q1), s[0] = std::sin(q1);
+    const double arg5 = (T06(0, 3) * s[0] - T06(1, 3) * c[0] - d4) / d6;  // cos q5 from the position
     if (std::abs(arg5) > 1.0 + 1e-9) continue;
     // q5 from the flange's z axis in frame 1, (-s5 c234, -s5 s234, c5): |sin q5| is a hypot,
     // accurate near the wrist singularity where acos(cos q5) loses half the digits.
-    const Eigen::Isometry3d A1inv = rigid_inverse(dh(0, q1));
+    const Eigen::Isometry3d A1 = dh(0, c[0], s[0]), A1inv = rigid_inverse(A1);
     const Eigen::Vector3d z1 = A1inv.linear() * T06.block<3, 1>(0, 2);
-    const double s5abs = std::hypot(z1.x(), z1.y());
-    for (double q5 : {std::atan2(s5abs, z1.z()), std::atan2(-s5abs, z1.z())}) {
-      const double s5 = std::sin(q5);
+    const double s5abs = norm2(z1.x(), z1.y()), r5 = norm2(s5abs, z1.z());
+    for (double sign5 : {1.0, -1.0}) {
+      c[4] = z1.z() / r5, s[4] = sign5 * s5abs / r5;
+      const double q5 = std::atan2(s[4], c[4]);
       // At the wrist singularity q6 is free: the documented choice q6_free.
-      const double q6 = std::abs(s5) < 1e-12
-                            ? q6_free
-                            : std::atan2((-T06(0, 1) * s1 + T06(1, 1) * c1) / s5, (T06(0, 0) * s1 - T06(1, 0) * c1) / s5);
-      const Eigen::Isometry3d T14 = A1inv * T06i * rigid_inverse(dh(5, q6)) * rigid_inverse(dh(4, q5));
+      double q6;
+      if (std::abs(s[4]) < 1e-12) {
+        q6 = q6_free, c[5] = std::cos(q6), s[5] = std::sin(q6);
+      } else {
+        const double y6 = (-T06(0, 1) * s[0] + T06(1, 1) * c[0]) / s[4], x6 = (T06(0, 0) * s[0] - T06(1, 0) * c[0]) / s[4];
+        const double r6 = norm2(x6, y6);
+        q6 = std::atan2(y6, x6), c[5] = x6 / r6, s[5] = y6 / r6;
+      }
+      const Eigen::Isometry3d A5 = dh(4, c[4], s[4]), A6 = dh(5, c[5], s[5]), A56 = A5 * A6;
+      const Eigen::Isometry3d T14 = A1inv * T06i * rigid_inverse(A56);
       const double x = T14.translation().x(), y = T14.translation().y(), r2 = x * x + y * y;
       const double c3 = (r2 - a2 * a2 - a3 * a3) / (2 * a2 * a3);
       if (std::abs(c3) > 1.0 + 1e-12) {
@@ -70,11 +85,18 @@ int UR5::ik(const Eigen::Isometry3d& T, double q6_free, Vector6d out[8]) const {
         worst_reach = std::min(worst_reach, c3 > 0 ? r - std::abs(a2 + a3) : std::abs(std::abs(a2) - std::abs(a3)) - r);
         continue;
       }
-      const double a3c = std::acos(std::clamp(c3, -1.0, 1.0));
-      for (double q3 : {a3c, -a3c}) {
-        const double q2 = std::atan2(y, x) - std::atan2(a3 * std::sin(q3), a2 + a3 * std::cos(q3));
-        const Eigen::Matrix3d R34 = (dh(1, q2).linear() * dh(2, q3).linear()).transpose() * T14.linear();
-        const double q4 = std::atan2(R34(1, 0), R34(0, 0));
+      for (double sign3 : {1.0, -1.0}) {
+        c[2] = std::clamp(c3, -1.0, 1.0), s[2] = sign3 * std::sqrt(std::max(0.0, 1.0 - c[2] * c[2]));
+        const double q3 = std::atan2(s[2], c[2]);
+        // q2 = atan2(y, x) - atan2(a3 s3, a2 + a3 c3): one atan2 of the angle between the two.
+        const double ux = a2 + a3 * c[2], uy = a3 * s[2];
+        const double dot = x * ux + y * uy, cross = ux * y - uy * x, r2u = norm2(dot, cross);
+        const double q2 = std::atan2(cross, dot);
+        c[1] = dot / r2u, s[1] = cross / r2u;
+        const Eigen::Isometry3d A23 = dh(1, c[1], s[1]) * dh(2, c[2], s[2]);
+        const Eigen::Matrix3d R34 = A23.linear().transpose() * T14.linear();
+        const double q4 = std::atan2(R34(1, 0), R34(0, 0)), r4 = norm2(R34(0, 0), R34(1, 0));
+        c[3] = R34(0, 0) / r4, s[3] = R34(1, 0) / r4;
         Vector6d q;
         q << q1, q2, q3, q4, q5, q6;
         bool inside = true;
@@ -87,9 +109,9 @@ int UR5::ik(const Eigen::Isometry3d& T, double q6_free, Vector6d out[8]) const {
         }
         if (!inside) continue;
         // The FK check: |dp| and |dR|_F (which is sqrt(8) sin(angle/2), the angle to rounding).
-        const Eigen::Isometry3d F = fk(q);
-        if ((F.translation() - T.translation()).squaredNorm() > 1e-16 ||
-            (F.linear() - T.linear()).squaredNorm() > 1e-16)
+        const Eigen::Isometry3d F = A1 * (A23 * dh(3, c[3], s[3])) * A56;  // the same product as fk()
+        if ((F.translation() - target_flange.translation()).squaredNorm() > 1e-16 ||
+            (F.linear() - target_flange.linear()).squaredNorm() > 1e-16)
           continue;
         bool duplicate = false;
         for (int o = 0; o < count; ++o) duplicate |= (out[o] - q).cwiseAbs().maxCoeff() < 1e-9;
