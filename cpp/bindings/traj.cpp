@@ -183,18 +183,20 @@ py::object call(const PiecewisePolynomial& pp, py::handle t_obj, int derivative)
   return std::move(out);
 }
 
+// The times given, or n times evenly spaced on [t0, t1] (the last exactly t1).
+DoubleArray sample_times(py::handle t_obj, int n, double t0, double t1) {
+  if (!t_obj.is_none()) return as_array(t_obj, "t");
+  if (n < 2) throw InvalidInput(str("n=", n, " must be at least 2"));
+  DoubleArray t(n);
+  double* p = t.mutable_data();
+  const double step = (t1 - t0) / (n - 1);
+  for (int i = 0; i < n - 1; ++i) p[i] = t0 + step * i;
+  p[n - 1] = t1;
+  return t;
+}
+
 Sample sample(const PiecewisePolynomial& pp, py::handle t_obj, int n) {
-  DoubleArray t;
-  if (t_obj.is_none()) {
-    if (n < 2) throw InvalidInput(str("n=", n, " must be at least 2"));
-    t = DoubleArray(n);
-    double* p = t.mutable_data();
-    const double step = pp.duration() / (n - 1);
-    for (int i = 0; i < n - 1; ++i) p[i] = pp.t0() + step * i;
-    p[n - 1] = pp.t1();
-  } else {
-    t = as_array(t_obj, "t");
-  }
+  const DoubleArray t = sample_times(t_obj, n, pp.t0(), pp.t1());
   const auto shape = out_shape(t, pp.dof());
   py::array_t<double> q = new_array(shape), qd = new_array(shape), qdd = new_array(shape),
                       qddd = new_array(shape);
@@ -374,18 +376,7 @@ struct CartesianSample {
 };
 
 CartesianSample cartesian_sample(const rvc::traj::CartesianTrajectory& ct, py::handle t_obj, int n) {
-  DoubleArray t;
-  const auto& tm = ct.timing();
-  if (t_obj.is_none()) {
-    if (n < 2) throw InvalidInput(str("n=", n, " must be at least 2"));
-    t = DoubleArray(n);
-    double* p = t.mutable_data();
-    const double step = tm.duration() / (n - 1);
-    for (int i = 0; i < n - 1; ++i) p[i] = tm.t0() + step * i;
-    p[n - 1] = tm.t1();
-  } else {
-    t = as_array(t_obj, "t");
-  }
+  const DoubleArray t = sample_times(t_obj, n, ct.timing().t0(), ct.timing().t1());
   const auto v3 = with_tail(t, {3}), m33 = with_tail(t, {3, 3});
   CartesianSample r{t, new_array(std::vector<py::ssize_t>(t.shape(), t.shape() + t.ndim())), new_array(v3),
                     new_array(v3), new_array(v3), new_array(v3), new_array(m33), new_array(m33)};

@@ -29,6 +29,17 @@ namespace {
 
 double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
+// Validated waypoints and end velocities: the (n, dof) velocity matrix with its end rows set.
+RowMatrix end_velocities(Times t, Points q, AxisValues v0, AxisValues vn) {
+  check_waypoints(t, q);
+  check_axis_vector(v0, q.cols(), "v0");
+  check_axis_vector(vn, q.cols(), "vn");
+  RowMatrix v(t.size(), q.cols());
+  v.row(0) = v0.transpose();
+  v.row(t.size() - 1) = vn.transpose();
+  return v;
+}
+
 // Velocity-continuity rows for knots 1..n-2 (and the clamped end rows when `clamped`):
 // returns w (n, dof). Knowns w_0 = a0, w_{n-1} = an are used when !clamped.
 RowMatrix solve_accelerations(Times t, Points q, bool clamped,
@@ -77,15 +88,9 @@ PiecewisePolynomial cubic_hermite(Times t, Points q, Points v) {
   return from_velocities(t, q, v);
 }
 
-RowMatrix heuristic_velocities(Times t, Points q, AxisValues v0,
-                               AxisValues vn) {
-  check_waypoints(t, q);
+RowMatrix heuristic_velocities(Times t, Points q, AxisValues v0, AxisValues vn) {
+  RowMatrix v = end_velocities(t, q, v0, vn);
   const Eigen::Index n = t.size(), dof = q.cols();
-  check_axis_vector(v0, dof, "v0");
-  check_axis_vector(vn, dof, "vn");
-  RowMatrix v(n, dof);
-  v.row(0) = v0.transpose();
-  v.row(n - 1) = vn.transpose();
   for (Eigen::Index k = 1; k + 1 < n; ++k)
     for (Eigen::Index a = 0; a < dof; ++a) {
       const double dl = (q(k, a) - q(k - 1, a)) / (t[k] - t[k - 1]);
@@ -95,15 +100,9 @@ RowMatrix heuristic_velocities(Times t, Points q, AxisValues v0,
   return v;
 }
 
-PiecewisePolynomial cubic_spline_velocities(Times t, Points q,
-                                            AxisValues v0, AxisValues vn) {
-  check_waypoints(t, q);
+PiecewisePolynomial cubic_spline_velocities(Times t, Points q, AxisValues v0, AxisValues vn) {
+  RowMatrix v = end_velocities(t, q, v0, vn);
   const Eigen::Index n = t.size(), dof = q.cols();
-  check_axis_vector(v0, dof, "v0");
-  check_axis_vector(vn, dof, "vn");
-  RowMatrix v(n, dof);
-  v.row(0) = v0.transpose();
-  v.row(n - 1) = vn.transpose();
   const std::size_t m = static_cast<std::size_t>(n - 2);  // unknowns v_1 .. v_{n-2}
   if (m > 0) {
     std::vector<double> band(3 * m);
@@ -131,16 +130,14 @@ PiecewisePolynomial cubic_spline_velocities(Times t, Points q,
   return from_velocities(t, q, v);
 }
 
-PiecewisePolynomial cubic_spline_accelerations(Times t, Points q,
-                                               AxisValues v0, AxisValues vn) {
+PiecewisePolynomial cubic_spline_accelerations(Times t, Points q, AxisValues v0, AxisValues vn) {
   check_waypoints(t, q);
   check_axis_vector(v0, q.cols(), "v0");
   check_axis_vector(vn, q.cols(), "vn");
   return from_accelerations(t, q, solve_accelerations(t, q, true, v0, vn));
 }
 
-PiecewisePolynomial cubic_spline_end_accelerations(Times t, Points q,
-                                                   AxisValues a0, AxisValues an) {
+PiecewisePolynomial cubic_spline_end_accelerations(Times t, Points q, AxisValues a0, AxisValues an) {
   check_waypoints(t, q);
   check_axis_vector(a0, q.cols(), "a0");
   check_axis_vector(an, q.cols(), "an");
@@ -189,8 +186,7 @@ PiecewisePolynomial cubic_spline_periodic(Times t, Points q) {
   return from_accelerations(t, qp, w);
 }
 
-PiecewisePolynomial cubic_spline_velocities_accelerations(Times t, Points q,
-                                                          AxisValues v0, AxisValues vn,
+PiecewisePolynomial cubic_spline_velocities_accelerations(Times t, Points q, AxisValues v0, AxisValues vn,
                                                           AxisValues a0, AxisValues an) {
   check_waypoints(t, q);
   const Eigen::Index n = t.size(), dof = q.cols();
