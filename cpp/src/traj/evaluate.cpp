@@ -40,35 +40,52 @@ struct FactorTable {
 };
 constexpr FactorTable kFactor;
 
-// Horner with each time's own piece: c points at power k of piece 0 (of one axis), pieces
-// are `stride` apart; y_i = sum_j c[idx_i stride + j] fk[j] tau_i^j. Independent across i,
-// so the out-of-order core overlaps the chains.
-template <int D>
-inline __attribute__((always_inline)) void horner_idx(const double* __restrict c, int stride,
-                                                      const double* fk, const int* __restrict idx,
-                                                      const double* __restrict tau, double* __restrict y,
-                                                      int n) {
-  double f[D + 1];
-  for (int j = 0; j <= D; ++j) f[j] = fk[j];
+// Horner with each time's own piece, all derivatives 0..K in one pass: c points at power 0
+// of piece 0 (of one axis), pieces are `stride` apart; ys[k] (null: skipped) receives
+// sum_j c[idx_i stride + j + k] (j + k)!/j! tau_i^j. Independent across i, so the
+// out-of-order core overlaps the chains.
+template <int D, int K>
+inline __attribute__((always_inline)) void horner_idx_all(const double* __restrict c, int stride,
+                                                          const int* __restrict idx, const double* __restrict tau,
+                                                          double* const* ys, int n) {
   for (int i = 0; i < n; ++i) {
     const double* ci = c + static_cast<std::ptrdiff_t>(idx[i]) * stride;
-    double acc = ci[D] * f[D];
-    for (int j = D - 1; j >= 0; --j) acc = acc * tau[i] + ci[j] * f[j];
-    y[i] = acc;
+    double cc[D + 1];
+    for (int j = 0; j <= D; ++j) cc[j] = ci[j];
+    const double x = tau[i];
+    for (int k = 0; k <= K; ++k) {
+      if (!ys[k]) continue;
+      double acc = 0.0;
+      for (int j = D; j >= k; --j) acc = acc * x + cc[j] * kFactor.f[k][j - k];
+      ys[k][i] = acc;
+    }
   }
 }
 
-inline __attribute__((always_inline)) void horner_indexed(int d, const double* c, int stride, const double* fk,
-                                                          const int* idx, const double* tau, double* y, int n) {
+template <int D>
+inline __attribute__((always_inline)) void horner_idx_k(int K, const double* c, int stride, const int* idx,
+                                                        const double* tau, double* const* ys, int n) {
+  switch (K) {
+    case 0: horner_idx_all<D, 0>(c, stride, idx, tau, ys, n); break;
+    case 1: horner_idx_all<D, 1>(c, stride, idx, tau, ys, n); break;
+    case 2: horner_idx_all<D, 2>(c, stride, idx, tau, ys, n); break;
+    case 3: horner_idx_all<D, 3>(c, stride, idx, tau, ys, n); break;
+    default: horner_idx_all<D, 4>(c, stride, idx, tau, ys, n); break;
+  }
+}
+
+inline __attribute__((always_inline)) void horner_indexed_all(int d, int K, const double* c, int stride,
+                                                              const int* idx, const double* tau, double* const* ys,
+                                                              int n) {
   switch (d) {
-    case 0: horner_idx<0>(c, stride, fk, idx, tau, y, n); break;
-    case 1: horner_idx<1>(c, stride, fk, idx, tau, y, n); break;
-    case 2: horner_idx<2>(c, stride, fk, idx, tau, y, n); break;
-    case 3: horner_idx<3>(c, stride, fk, idx, tau, y, n); break;
-    case 4: horner_idx<4>(c, stride, fk, idx, tau, y, n); break;
-    case 5: horner_idx<5>(c, stride, fk, idx, tau, y, n); break;
-    case 6: horner_idx<6>(c, stride, fk, idx, tau, y, n); break;
-    default: horner_idx<7>(c, stride, fk, idx, tau, y, n); break;
+    case 0: horner_idx_k<0>(K, c, stride, idx, tau, ys, n); break;
+    case 1: horner_idx_k<1>(K, c, stride, idx, tau, ys, n); break;
+    case 2: horner_idx_k<2>(K, c, stride, idx, tau, ys, n); break;
+    case 3: horner_idx_k<3>(K, c, stride, idx, tau, ys, n); break;
+    case 4: horner_idx_k<4>(K, c, stride, idx, tau, ys, n); break;
+    case 5: horner_idx_k<5>(K, c, stride, idx, tau, ys, n); break;
+    case 6: horner_idx_k<6>(K, c, stride, idx, tau, ys, n); break;
+    default: horner_idx_k<7>(K, c, stride, idx, tau, ys, n); break;
   }
 }
 
@@ -199,23 +216,32 @@ RVC_CLONES void sweep(const PiecewisePolynomial& pp, const Chunk& ch, int n, int
                       double* const* out, std::size_t start) {
   const int dof = pp.dof(), degree = pp.degree(), width = degree + 1;
   const double* coeffs = pp.coefficients().data();
-  alignas(64) double buf[kChunk];
+  alignas(64) double buf[PiecewisePolynomial::kMaxDerivative + 1][kChunk];
   for (int a = 0; a < dof; ++a) {
-    for (int k = 0; k <= max_derivative; ++k) {
-      if (!out[k]) continue;
-      const int dk = degree - k;
-      const double* fk = kFactor.f[k];
-      double* y = dof == 1 ? out[k] + start : buf;
-      if (dk < 0) {
-        std::memset(y, 0, sizeof(double) * n);
-      } else if (ch.uniform) {
+    double* ys[PiecewisePolynomial::kMaxDerivative + 1] = {};
+    for (int k = 0; k <= max_derivative; ++k)
+      if (out[k]) ys[k] = dof == 1 ? out[k] + start : buf[k];
+    if (ch.uniform) {
+      for (int k = 0; k <= max_derivative; ++k) {
+        if (!ys[k]) continue;
+        const int dk = degree - k;
+        if (dk < 0) {
+          std::memset(ys[k], 0, sizeof(double) * n);
+          continue;
+        }
         const double* c = coeffs + (static_cast<std::size_t>(ch.idx[0]) * dof + a) * width;
         double dc[kW];
-        for (int j = 0; j <= dk; ++j) dc[j] = c[j + k] * fk[j];
-        horner_dispatch(dk, dc, ch.tau, y, n);
-      } else {
-        horner_indexed(dk, coeffs + a * width + k, dof * width, fk, ch.idx, ch.tau, y, n);
+        for (int j = 0; j <= dk; ++j) dc[j] = c[j + k] * kFactor.f[k][j];
+        horner_dispatch(dk, dc, ch.tau, ys[k], n);
       }
+    } else {
+      // Every time in its own piece: one pass loads each time's coefficients once and
+      // writes all requested derivatives.
+      horner_indexed_all(degree, max_derivative, coeffs + a * width, dof * width, ch.idx, ch.tau, ys, n);
+    }
+    for (int k = 0; k <= max_derivative; ++k) {
+      double* y = ys[k];
+      if (!y) continue;
       if (k > 0 && ch.outside)
         for (int i = 0; i < n; ++i) y[i] *= ch.live[i];
       if (dof > 1) {
