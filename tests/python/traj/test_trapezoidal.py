@@ -164,7 +164,7 @@ def test_property_min_time_respects_limits(q0, q1, a, vm, f0, f1, t0):
     assume(h * a >= 0.5 * abs(v0**2 - v1**2) * (1 + 1e-9) + 1e-9)
     tr = traj.trapezoidal(q0, q1, amax=a, vmax=vm, v0=v0, v1=v1, t0=t0)
     s = tr.sample(n=801)
-    scale = max(1.0, abs(q0), abs(q1))
+    scale = max(1.0, abs(q0), abs(q1), np.abs(s.q).max())  # end velocities can carry q far out
     assert abs(s.q[0] - q0) <= 1e-12 * scale and abs(s.q[-1] - q1) <= 1e-12 * scale
     assert abs(tr(tr.t0, derivative=1) - v0) <= 1e-12 * max(1, vm)
     assert abs(tr(tr.t1, derivative=1) - v1) <= 1e-12 * max(1, vm)
