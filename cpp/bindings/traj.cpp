@@ -103,7 +103,14 @@ bool is_number(py::handle h) { return PyFloat_Check(h.ptr()) || PyLong_Check(h.p
 
 double as_double(py::handle h, const char* name) {
   if (PyFloat_Check(h.ptr())) return PyFloat_AS_DOUBLE(h.ptr());
-  if (PyLong_Check(h.ptr())) return PyLong_AsDouble(h.ptr());
+  if (PyLong_Check(h.ptr())) {
+    const double v = PyLong_AsDouble(h.ptr());
+    if (v == -1.0 && PyErr_Occurred()) {  // an int beyond the double range
+      PyErr_Clear();
+      throw InvalidInput(str(name, " is an integer too large for a double"));
+    }
+    return v;
+  }
   DoubleArray a = DoubleArray::ensure(h);
   if (!a) PyErr_Clear();
   if (!a || a.size() != 1) throw InvalidInput(str(name, " must be a number"));

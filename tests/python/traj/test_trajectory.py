@@ -150,3 +150,8 @@ def test_large_outputs_are_independent_and_survive_their_trajectory():
     np.testing.assert_allclose(c, 3 * a, rtol=1e-13)
     a[:] = 0.0
     assert c[-1] == pytest.approx(3.0) and c.flags.writeable and c.base is not None
+
+
+def test_huge_python_integers_are_rejected_cleanly():
+    with pytest.raises(rvc.InvalidInputError, match="too large"):
+        traj.trapezoidal(0, 10**400, amax=1.0, vmax=1.0)
