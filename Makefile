@@ -9,7 +9,7 @@ BUILD_ASAN := build/asan
 OUT ?= out
 export CMAKE_BUILD_PARALLEL_LEVEL := $(JOBS)
 
-.PHONY: all deps venv build test test-cpp test-asan test-python check-stubs stubs demo bench clean
+.PHONY: all deps venv build test test-cpp test-asan test-python check-stubs stubs lint demo bench clean
 
 all: build
 
@@ -59,7 +59,12 @@ check-stubs: build
 test-python: build
 	$(PY) -m pytest -q
 
-test: test-cpp test-asan check-stubs test-python
+# Python lint (ruff) and spelling (codespell) of sources and docs.
+lint: venv
+	$(VENV)/bin/ruff check python tests bench tools
+	$(VENV)/bin/codespell python cpp tests bench tools apps README.md
+
+test: lint test-cpp test-asan check-stubs test-python
 
 demo: build
 	$(VENV)/bin/rvc demo --out $(OUT)

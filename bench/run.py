@@ -14,7 +14,6 @@ import timeit
 from typing import Callable
 
 import numpy as np
-
 from rvc import traj
 
 
@@ -69,12 +68,12 @@ def splines(rtb) -> None:
     })
     # 6. Smoothing splines. scipy's make_smoothing_spline has natural ends (rvc imposes v0, vn),
     # lam = (1 - mu) / mu makes the two functionals the same up to the end conditions.
+    mu = 0.5
     for m, reps in ((10_000, 20), (1_000_000, 3)):
         ts = np.cumsum(rng.uniform(0.5, 1.5, m))
         ys = np.sin(ts / 50.0) + 0.1 * rng.normal(size=m)
-        mu = 0.5
-        ours = best(lambda: traj.smoothing_spline(ts, ys, mu=mu), repeat=reps)
-        theirs = best(lambda: make_smoothing_spline(ts, ys, lam=(1 - mu) / mu), repeat=reps)
+        ours = best(lambda ts=ts, ys=ys: traj.smoothing_spline(ts, ys, mu=mu), repeat=reps)
+        theirs = best(lambda ts=ts, ys=ys: make_smoothing_spline(ts, ys, lam=(1 - mu) / mu), repeat=reps)
         row(f"smoothing spline, {m:,} points", ours, {"scipy make_smoothing_spline": theirs})
 
 

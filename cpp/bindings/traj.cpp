@@ -39,7 +39,7 @@ class BufferPool {
   static constexpr std::size_t kHeader = 64;                        // stores the size; keeps alignment
 
   static BufferPool& instance() {
-    static BufferPool* pool = new BufferPool();  // never destroyed: arrays may outlive statics
+    static BufferPool* pool = new BufferPool();  // never destroyed: arrays may outlive static objects
     return *pool;
   }
 

@@ -4,13 +4,13 @@ Trajectory planning in joint and operational space, robot kinematics and a robot
 vision pipeline on a C++17 core. Submodules: :mod:`rvc.traj`, :mod:`rvc.robot`.
 """
 
+from rvc import robot, traj
 from rvc._rvc import (
     Error,
     InfeasibleTrajectoryError,
     InvalidInputError,
     UnreachablePoseError,
 )
-from rvc import robot, traj
 
 __version__ = "0.1.0"
 __all__ = [

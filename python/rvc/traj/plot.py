@@ -114,7 +114,8 @@ def plot_cartesian(ct, n: int = 1001, *, fig=None, label: Optional[str] = None, 
         fig, _ = plt.subplots(4, 1, sharex=True, figsize=(6.4, 7.2), constrained_layout=True)
     t = np.union1d(np.linspace(ct.t0, ct.t1, n), ct.timing.breaks)
     s = ct.sample(t)
-    for ax, (field, name) in zip(fig.axes, (("p", "position"), ("v", "velocity"), ("a", "acceleration"), ("j", "jerk"))):
+    rows = (("p", "position"), ("v", "velocity"), ("a", "acceleration"), ("j", "jerk"))
+    for ax, (field, name) in zip(fig.axes, rows):
         y = getattr(s, field)
         for i, axis in enumerate("xyz"):
             ax.plot(t, y[:, i], label=f"{label + ' ' if label else ''}{axis}")

@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-
 import rvc
 from rvc import robot, traj
 
@@ -10,8 +9,9 @@ DH = [(0.0, np.pi / 2, 0.089159), (-0.425, 0.0, 0.0), (-0.39225, 0.0, 0.0),
       (0.0, np.pi / 2, 0.10915), (0.0, -np.pi / 2, 0.09465), (0.0, 0.0, 0.0823)]
 
 
-def dh_fk(q, tool=np.eye(4)):
+def dh_fk(q, tool=None):
     """Standard DH product Rz(q) Tz(d) Tx(a) Rx(alpha), written independently."""
+    tool = np.eye(4) if tool is None else tool
     T = np.eye(4)
     for (a, alpha, d), th in zip(DH, q):
         Rz = np.array([[np.cos(th), -np.sin(th), 0, 0], [np.sin(th), np.cos(th), 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
@@ -165,7 +165,8 @@ def test_joint_trajectory_keeps_one_branch_on_a_line_and_an_arc():
     s = ct.sample(t)
     F = r.fk(res.trajectory(t))
     np.testing.assert_allclose(F[:, :3, 3], s.p, atol=1e-9)  # tracks the path at the samples
-    assert max(rot_err(F[k], np.block([[s.R[k], s.p[k][:, None]], [np.zeros((1, 3)), 1]])) for k in range(len(t))) < 1e-9
+    poses = [np.block([[s.R[k], s.p[k][:, None]], [np.zeros((1, 3)), 1]]) for k in range(len(t))]
+    assert max(rot_err(F[k], poses[k]) for k in range(len(t))) < 1e-9
     assert np.all(np.abs(np.diff(res.q, axis=0)) < 0.1)  # continuous, no branch switch
     assert np.ptp(np.sign(np.sin(res.q[:, 4]))) == 0 and np.ptp(np.sign(res.q[:, 2])) == 0
     assert np.all(res.manipulability > 0) and res.min_singular_value.shape == (200,)

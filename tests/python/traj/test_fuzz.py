@@ -1,10 +1,9 @@
 """Fuzzing the public planners: any numbers in, a Trajectory or an rvc.Error out."""
 
 import numpy as np
+import rvc
 from hypothesis import given
 from hypothesis import strategies as st
-
-import rvc
 from rvc import traj
 
 anything = st.floats(allow_nan=True, allow_infinity=True)
@@ -75,7 +74,8 @@ def test_smoothing_spline(t, q, w, mu, v0):
 point = st.lists(anything, min_size=3, max_size=3)
 
 
-@given(a=point, b=point, c=point, angle=anything, radius=anything, kind=st.sampled_from(["line", "arc", "through", "sphere"]))
+@given(a=point, b=point, c=point, angle=anything, radius=anything,
+       kind=st.sampled_from(["line", "arc", "through", "sphere"]))
 def test_paths(a, b, c, angle, radius, kind):
     def build():
         if kind == "line":
@@ -107,7 +107,8 @@ def test_robot(q, T):
     except rvc.Error as e:
         assert "not finite" in str(e)
     M = np.array(T).reshape(4, 4)
-    for call in (lambda: r.ik(M), lambda: r.ik_nearest(M, np.zeros(6)), lambda: r.ik_numeric(M, np.zeros(6), restarts=1)):
+    calls = (lambda: r.ik(M), lambda: r.ik_nearest(M, np.zeros(6)), lambda: r.ik_numeric(M, np.zeros(6), restarts=1))
+    for call in calls:
         try:
             out = call()
         except rvc.Error as e:

@@ -2,10 +2,9 @@
 
 import numpy as np
 import pytest
+import rvc
 from hypothesis import given
 from hypothesis import strategies as st
-
-import rvc
 from rvc import traj
 from rvc.report.traj_cases import MULTIPOINT, MULTIPOINT_WAYPOINTS
 

@@ -2,12 +2,11 @@
 
 import numpy as np
 import pytest
+import rvc
 from hypothesis import assume, given
 from hypothesis import strategies as st
-from scipy.spatial.transform import Rotation
-
-import rvc
 from rvc import traj
+from scipy.spatial.transform import Rotation
 
 
 def unit(v):
@@ -189,7 +188,8 @@ def test_orientations():
         (lambda: traj.arc(center=[0, 0, 0], start=[1, 0, 0], normal=[1, 1, 0], angle=1.0), "not perpendicular"),
         (lambda: traj.arc(center=[0, 0, 0], start=[1, 0, 0], normal=[0, 0, 1], angle=0.0), "nonzero"),
         (lambda: traj.arc_through([0, 0, 0], [1, 1, 1], [2, 2, 2]), "collinear"),
-        (lambda: traj.cartesian(PATHS["line"], traj.trapezoidal(0, 1, duration=1, tc=0.2)), "path needs 0 to its length"),
+        (lambda: traj.cartesian(PATHS["line"], traj.trapezoidal(0, 1, duration=1, tc=0.2)),
+         "path needs 0 to its length"),
         (lambda: traj.cartesian(PATHS["line"], traj.trapezoidal(0, PATHS["line"].length, duration=1, tc=0.2),
                                 orientation="tool"), "orientation='tool'"),
         (lambda: traj.cartesian(PATHS["line"], traj.trapezoidal(0, PATHS["line"].length, duration=1, tc=0.2),

@@ -2,13 +2,12 @@
 
 import numpy as np
 import pytest
+import rvc
 from hypothesis import given
 from hypothesis import strategies as st
-from scipy.interpolate import BPoly
-
-import rvc
 from rvc import traj
 from rvc.report.traj_cases import POLY_ORDERS, POLYNOMIALS, polynomial_kwargs
+from scipy.interpolate import BPoly
 
 CASES = [(c, o) for c in POLYNOMIALS for o in POLY_ORDERS]
 

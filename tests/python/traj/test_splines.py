@@ -2,13 +2,12 @@
 
 import numpy as np
 import pytest
+import rvc
 from hypothesis import given
 from hypothesis import strategies as st
-from scipy.interpolate import BSpline, CubicHermiteSpline, CubicSpline
-
-import rvc
 from rvc import traj
 from rvc.report.traj_cases import SMOOTHING, SPLINES
+from scipy.interpolate import BSpline, CubicHermiteSpline, CubicSpline
 
 T_FIG = np.array([0.0, 2.0, 4.0, 8.0, 10.0])
 

@@ -2,9 +2,8 @@
 
 import numpy as np
 import pytest
-from numpy.polynomial import polynomial as P
-
 import rvc
+from numpy.polynomial import polynomial as P
 from rvc import traj
 
 

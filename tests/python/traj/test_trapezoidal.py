@@ -5,10 +5,9 @@ import math
 
 import numpy as np
 import pytest
+import rvc
 from hypothesis import assume, given
 from hypothesis import strategies as st
-
-import rvc
 from rvc import traj
 from rvc.report.traj_cases import TRAPEZOIDS
 
