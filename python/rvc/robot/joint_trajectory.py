@@ -26,13 +26,16 @@ class JointTrajectoryResult:
     branch: Tuple[int, int, int]  # (shoulder, elbow, wrist) signs kept along the path
 
 
-def _branch(robot: "rvc.robot.UR5", T: np.ndarray, q: np.ndarray) -> Tuple[int, int, int]:
+def _shoulder_reference(robot: "rvc.robot.UR5", T: np.ndarray) -> np.ndarray:
+    """atan2 of the wrist centre + pi/2 for poses (N, 4, 4): q1 lies on either side of it."""
+    T06 = T @ np.linalg.inv(robot.tool)
+    p05 = T06[:, :3, 3] - robot.dh[5, 2] * T06[:, :3, 2]
+    return np.arctan2(p05[:, 1], p05[:, 0]) + np.pi / 2
+
+
+def _branch(q: np.ndarray, shoulder_ref: float) -> Tuple[int, int, int]:
     """(shoulder, elbow, wrist) signs: which of the two q1 roots, sign(q3), sign(sin q5)."""
-    d6 = robot.dh[5, 2]
-    tool_inv = np.linalg.inv(robot.tool)
-    T06 = T @ tool_inv
-    p05 = T06 @ np.array([0.0, 0.0, -d6, 1.0])
-    shoulder = np.remainder(q[0] - np.arctan2(p05[1], p05[0]) - np.pi / 2 + np.pi, 2 * np.pi) - np.pi
+    shoulder = np.remainder(q[0] - shoulder_ref + np.pi, 2 * np.pi) - np.pi
     s5 = np.sin(q[4])
     return (int(np.sign(shoulder)) or 1, int(np.sign(np.sin(q[2]))) or 1,
             int(np.sign(s5)) if abs(s5) > _SINGULAR else 0)
@@ -78,6 +81,7 @@ def joint_trajectory(
         raise rvc.InvalidInputError("q_start must be 6 finite joint angles")
     s = cartesian.sample(t)
     T = _poses(s)
+    shoulder_ref = _shoulder_reference(robot, T)
     lo, hi = robot.joint_limits[:, 0], robot.joint_limits[:, 1]
     Q = np.empty((len(t), 6))
     branch = None
@@ -90,7 +94,7 @@ def joint_trajectory(
         cand = sols + 2 * np.pi * np.round((q_prev - sols) / (2 * np.pi))
         cand = np.where((cand >= lo) & (cand <= hi), cand, sols)
         if branch is not None:
-            keep = [i for i in range(len(cand)) if _same(_branch(robot, T[k], cand[i]), branch)]
+            keep = [i for i in range(len(cand)) if _same(_branch(cand[i], shoulder_ref[k]), branch)]
             if not keep:
                 raise rvc.UnreachablePoseError(f"at t={t[k]:g} no IK solution is left on the branch {branch}")
             cand = cand[keep]
@@ -103,7 +107,7 @@ def joint_trajectory(
                 raise rvc.InfeasibleTrajectoryError(
                     f"at t={t[k]:g} joint {j} jumps by {jump[j]:.3g} rad (max_step={max_step:.3g}): "
                     "continuity cannot be kept; sample more densely or avoid the singularity")
-        b = _branch(robot, T[k], q)
+        b = _branch(q, shoulder_ref[k])
         branch = b if branch is None else tuple(x or y for x, y in zip(branch, b))
         Q[k] = q
         q_prev = q
