@@ -38,7 +38,7 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(orocos_kdl REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d aruco)
-find_package(PCL REQUIRED COMPONENTS common)
+find_package(PCL REQUIRED COMPONENTS common io sample_consensus segmentation surface)
 message(STATUS "rvc: Eigen ${Eigen3_VERSION}, KDL ${orocos_kdl_VERSION}, OpenCV ${OpenCV_VERSION}, PCL ${PCL_VERSION}")
 
 # rvc_add_module(<name> SOURCES ... LINK ...): a static library rvc_<name> (alias rvc::<name>)
@@ -75,14 +75,31 @@ rvc_add_module(robot
   LINK Eigen3::Eigen ${orocos_kdl_LIBRARIES})
 target_include_directories(rvc_robot PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 
+# PCL headers are included by io.cpp and pcl_fitting.cpp only; OpenCV by boundary.cpp.
+rvc_add_module(vision
+  SOURCES
+    cpp/src/vision/cloud.cpp
+    cpp/src/vision/mesh.cpp
+    cpp/src/vision/pca.cpp
+    cpp/src/vision/fitting.cpp
+    cpp/src/vision/pcl_fitting.cpp
+    cpp/src/vision/boundary.cpp
+    cpp/src/vision/io.cpp
+  LINK Eigen3::Eigen opencv_core opencv_imgproc pcl_common pcl_io pcl_sample_consensus pcl_segmentation)
+target_include_directories(rvc_vision PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+find_package(Threads REQUIRED)
+target_link_libraries(rvc_vision PUBLIC Threads::Threads)
+
 if(RVC_BUILD_PYTHON)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(_rvc MODULE
     cpp/bindings/module.cpp
     cpp/bindings/traj.cpp
-    cpp/bindings/robot.cpp)
-  target_link_libraries(_rvc PRIVATE rvc::traj rvc::robot)
+    cpp/bindings/robot.cpp
+    cpp/bindings/vision.cpp
+    cpp/bindings/buffer_pool.cpp)
+  target_link_libraries(_rvc PRIVATE rvc::traj rvc::robot rvc::vision)
   install(TARGETS _rvc LIBRARY DESTINATION rvc)
 endif()
 

@@ -7,6 +7,7 @@ namespace py = pybind11;
 
 void bind_traj(py::module_& m);
 void bind_robot(py::module_& m);
+void bind_vision(py::module_& m);
 
 namespace {
 
@@ -23,7 +24,7 @@ py::handle new_exception(py::module_& m, const char* name, py::handle bases, con
 }  // namespace
 
 PYBIND11_MODULE(_rvc, m) {
-  m.doc() = "rvc C++ core: trajectory planning (traj) and robot kinematics (robot).";
+  m.doc() = "rvc C++ core: trajectory planning (traj), robot kinematics (robot) and vision (vision).";
 
   static py::handle error = new_exception(m, "Error", PyExc_Exception, "Base of every rvc error.");
   static py::handle invalid = new_exception(
@@ -53,4 +54,6 @@ PYBIND11_MODULE(_rvc, m) {
   bind_traj(traj);
   py::module_ robot = m.def_submodule("robot", "Robot kinematics.");
   bind_robot(robot);
+  py::module_ vision = m.def_submodule("vision", "3D and 2D vision: clouds, meshes, PCA, fitting, boundaries.");
+  bind_vision(vision);
 }

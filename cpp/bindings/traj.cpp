@@ -5,11 +5,9 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
-#include <cstdlib>
-#include <map>
-#include <mutex>
 #include <optional>
 
+#include "buffer_pool.hpp"
 #include "rvc/error.hpp"
 #include "rvc/traj/cubic_spline.hpp"
 #include "rvc/traj/path.hpp"
@@ -29,74 +27,8 @@ using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecas
 // Below this many samples the GIL is kept: releasing it costs more than the work.
 constexpr std::size_t kReleaseGil = 4096;
 
-// Large output arrays come from a small cache of freed blocks. A fresh block costs the
-// kernel's page zeroing on first touch (about 4 ms for the 24 MB of q, qd, qdd at 10^6
-// times), more than the evaluation itself; blocks returned by arrays that died are reused.
-class BufferPool {
- public:
-  static constexpr std::size_t kMinBytes = std::size_t{1} << 20;  // smaller: numpy's allocator
-  static constexpr std::size_t kCapBytes = std::size_t{256} << 20;  // most bytes kept cached
-  static constexpr std::size_t kHeader = 64;                        // stores the size; keeps alignment
-
-  static BufferPool& instance() {
-    static BufferPool* pool = new BufferPool();  // never destroyed: arrays may outlive static objects
-    return *pool;
-  }
-
-  // A numpy array of `shape` whose data lives in a pooled block.
-  py::array_t<double> array(const std::vector<py::ssize_t>& shape) {
-    std::size_t count = 1;
-    for (py::ssize_t d : shape) count *= static_cast<std::size_t>(d);
-    const std::size_t bytes = count * sizeof(double);
-    if (bytes < kMinBytes) return py::array_t<double>(shape);
-    double* data = static_cast<double*>(take(bytes));
-    py::capsule owner(data, [](void* p) { BufferPool::instance().give(p); });
-    return py::array_t<double>(shape, data, owner);
-  }
-
- private:
-  void* take(std::size_t bytes) {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      auto it = free_.lower_bound(bytes);
-      if (it != free_.end() && it->first <= bytes + bytes / 4) {
-        char* block = it->second;
-        cached_ -= it->first;
-        free_.erase(it);
-        return block + kHeader;
-      }
-    }
-    char* block = static_cast<char*>(std::aligned_alloc(kHeader, kHeader + ((bytes + 63) / 64) * 64));
-    if (!block) throw std::bad_alloc();
-    *reinterpret_cast<std::size_t*>(block) = bytes;
-    return block + kHeader;
-  }
-
-  void give(void* data) {
-    char* block = static_cast<char*>(data) - kHeader;
-    const std::size_t bytes = *reinterpret_cast<std::size_t*>(block);
-    std::lock_guard<std::mutex> lock(mutex_);
-    while (cached_ + bytes > kCapBytes && !free_.empty()) {  // evict the largest
-      auto last = std::prev(free_.end());
-      cached_ -= last->first;
-      std::free(last->second);
-      free_.erase(last);
-    }
-    if (cached_ + bytes > kCapBytes) {
-      std::free(block);
-      return;
-    }
-    free_.emplace(bytes, block);
-    cached_ += bytes;
-  }
-
-  std::mutex mutex_;
-  std::multimap<std::size_t, char*> free_;
-  std::size_t cached_ = 0;
-};
-
 py::array_t<double> new_array(const std::vector<py::ssize_t>& shape) {
-  return BufferPool::instance().array(shape);
+  return rvc::bindings::pooled_array<double>(shape);
 }
 
 bool is_number(py::handle h) { return PyFloat_Check(h.ptr()) || PyLong_Check(h.ptr()); }

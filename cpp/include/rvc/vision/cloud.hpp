@@ -1,0 +1,43 @@
+// Pinhole intrinsics and back-projection of a depth image into an organised point cloud.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace rvc::vision {
+
+/// Pinhole intrinsics in pixels: u = fx x / z + cx, v = fy y / z + cy (u: column, v: row,
+/// pixel centres at integer coordinates, OpenCV's convention).
+struct Intrinsics {
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+  /// Throws InvalidInput unless fx, fy are finite and positive and cx, cy finite.
+  void validate() const;
+};
+
+/// Depth range and scale of a back-projection: z = depth * depth_scale (metres), kept when
+/// zmin <= z <= zmax and z > 0.
+struct DepthRange {
+  double zmin = 0.0;
+  double zmax = 1e300;
+  double depth_scale = 1.0;
+  void validate() const;
+};
+
+/// Back-projects an H x W depth image (row-major, `row_stride` elements per row) into
+/// `xyz` (H * W * 3 floats, row-major, NaN where invalid) and `valid` (H * W bytes, 1 or
+/// 0): x = (u - cx) z / fx, y = (v - cy) z / fy. Returns the number of valid pixels.
+/// Zero, negative, NaN and out-of-range depths are invalid. Overloads for float metres,
+/// double and uint16 (millimetres with depth_scale = 0.001).
+std::size_t back_project(const float* depth, int height, int width, std::ptrdiff_t row_stride,
+                         const Intrinsics& K, const DepthRange& range, float* xyz, std::uint8_t* valid);
+std::size_t back_project(const double* depth, int height, int width, std::ptrdiff_t row_stride,
+                         const Intrinsics& K, const DepthRange& range, float* xyz, std::uint8_t* valid);
+std::size_t back_project(const std::uint16_t* depth, int height, int width, std::ptrdiff_t row_stride,
+                         const Intrinsics& K, const DepthRange& range, float* xyz, std::uint8_t* valid);
+
+/// Copies the valid points of an organised cloud into `points` (count x 3 doubles, in
+/// row-major pixel order) and their pixel indices (v * W + u) into `pixels` when given.
+void gather_valid(const float* xyz, const std::uint8_t* valid, std::size_t pixels_total, double* points,
+                  std::int64_t* pixels);
+
+}  // namespace rvc::vision

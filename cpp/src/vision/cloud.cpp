@@ -1,0 +1,109 @@
+#include "rvc/vision/cloud.hpp"
+
+#include <cmath>
+#include <limits>
+#include <thread>
+#include <vector>
+
+#include "rvc/error.hpp"
+
+namespace rvc::vision {
+
+void Intrinsics::validate() const {
+  if (!(std::isfinite(fx) && fx > 0)) throw InvalidInput(str("fx=", fx, " must be finite and > 0"));
+  if (!(std::isfinite(fy) && fy > 0)) throw InvalidInput(str("fy=", fy, " must be finite and > 0"));
+  if (!std::isfinite(cx)) throw InvalidInput(str("cx=", cx, " must be finite"));
+  if (!std::isfinite(cy)) throw InvalidInput(str("cy=", cy, " must be finite"));
+}
+
+void DepthRange::validate() const {
+  if (std::isnan(zmin) || std::isnan(zmax)) throw InvalidInput(str("zmin=", zmin, ", zmax=", zmax, " must not be NaN"));
+  if (!(zmin <= zmax)) throw InvalidInput(str("zmin=", zmin, " must be <= zmax=", zmax));
+  if (!(std::isfinite(depth_scale) && depth_scale > 0))
+    throw InvalidInput(str("depth_scale=", depth_scale, " must be finite and > 0"));
+}
+
+namespace {
+
+// Rows [r0, r1): x = z a[u], y = z b[v] with a[u] = (u - cx) / fx, b[v] = (v - cy) / fy.
+template <typename D>
+std::size_t rows(const D* depth, int r0, int r1, int width, std::ptrdiff_t stride, const float* a, const float* b,
+                 float scale, float zmin, float zmax, float* xyz, std::uint8_t* valid) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::size_t count = 0;
+  for (int v = r0; v < r1; ++v) {
+    const D* d = depth + v * stride;
+    float* out = xyz + static_cast<std::size_t>(v) * width * 3;
+    std::uint8_t* ok = valid + static_cast<std::size_t>(v) * width;
+    const float bv = b[v];
+    unsigned row_count = 0;
+    for (int u = 0; u < width; ++u) {
+      const float z = static_cast<float>(d[u]) * scale;
+      const bool in = z > 0.0f && z >= zmin && z <= zmax;  // false for NaN
+      const float zz = in ? z : nan;
+      out[3 * u + 0] = zz * a[u];
+      out[3 * u + 1] = zz * bv;
+      out[3 * u + 2] = zz;
+      ok[u] = in;
+      row_count += in;
+    }
+    count += row_count;
+  }
+  return count;
+}
+
+template <typename D>
+std::size_t back_project_impl(const D* depth, int height, int width, std::ptrdiff_t stride, const Intrinsics& K,
+                              const DepthRange& range, float* xyz, std::uint8_t* valid) {
+  K.validate();
+  range.validate();
+  if (height <= 0 || width <= 0) throw InvalidInput(str("depth image is empty (", height, " x ", width, ")"));
+  std::vector<float> a(width), b(height);
+  for (int u = 0; u < width; ++u) a[u] = static_cast<float>((u - K.cx) / K.fx);
+  for (int v = 0; v < height; ++v) b[v] = static_cast<float>((v - K.cy) / K.fy);
+  const float scale = static_cast<float>(range.depth_scale);
+  const float zmin = static_cast<float>(range.zmin);
+  const float zmax = static_cast<float>(std::fmin(range.zmax, 3e38));
+  const std::size_t pixels = static_cast<std::size_t>(height) * width;
+  if (pixels < 200000 || height < 2)
+    return rows(depth, 0, height, width, stride, a.data(), b.data(), scale, zmin, zmax, xyz, valid);
+  // Two halves in parallel: the work is a memory stream, and each core has its own path to it.
+  const int mid = height / 2;
+  std::size_t second = 0;
+  std::thread worker([&] {
+    second = rows(depth, mid, height, width, stride, a.data(), b.data(), scale, zmin, zmax, xyz, valid);
+  });
+  const std::size_t first = rows(depth, 0, mid, width, stride, a.data(), b.data(), scale, zmin, zmax, xyz, valid);
+  worker.join();
+  return first + second;
+}
+
+}  // namespace
+
+std::size_t back_project(const float* depth, int height, int width, std::ptrdiff_t row_stride, const Intrinsics& K,
+                         const DepthRange& range, float* xyz, std::uint8_t* valid) {
+  return back_project_impl(depth, height, width, row_stride, K, range, xyz, valid);
+}
+std::size_t back_project(const double* depth, int height, int width, std::ptrdiff_t row_stride, const Intrinsics& K,
+                         const DepthRange& range, float* xyz, std::uint8_t* valid) {
+  return back_project_impl(depth, height, width, row_stride, K, range, xyz, valid);
+}
+std::size_t back_project(const std::uint16_t* depth, int height, int width, std::ptrdiff_t row_stride,
+                         const Intrinsics& K, const DepthRange& range, float* xyz, std::uint8_t* valid) {
+  return back_project_impl(depth, height, width, row_stride, K, range, xyz, valid);
+}
+
+void gather_valid(const float* xyz, const std::uint8_t* valid, std::size_t pixels_total, double* points,
+                  std::int64_t* pixels) {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pixels_total; ++i) {
+    if (!valid[i]) continue;
+    points[3 * k + 0] = xyz[3 * i + 0];
+    points[3 * k + 1] = xyz[3 * i + 1];
+    points[3 * k + 2] = xyz[3 * i + 2];
+    if (pixels) pixels[k] = static_cast<std::int64_t>(i);
+    ++k;
+  }
+}
+
+}  // namespace rvc::vision

@@ -1,0 +1,58 @@
+// PCL's SACSegmentation as an alternative hypothesis stage for plane fitting.
+#include <pcl/ModelCoefficients.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <cmath>
+
+#include "rvc/error.hpp"
+#include "rvc/vision/fitting.hpp"
+
+namespace rvc::vision {
+
+Plane fit_plane_pcl(const double* p, std::size_t n, const RansacOptions& o) {
+  o.validate();
+  if (n < 3) throw InvalidInput(str("fit_plane needs at least 3 points, got ", n));
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  cloud->resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(p[3 * i] + p[3 * i + 1] + p[3 * i + 2]))
+      throw InvalidInput(str("point ", i, " is not finite (", p[3 * i], ", ", p[3 * i + 1], ", ", p[3 * i + 2], ")"));
+    (*cloud)[i].x = static_cast<float>(p[3 * i]);
+    (*cloud)[i].y = static_cast<float>(p[3 * i + 1]);
+    (*cloud)[i].z = static_cast<float>(p[3 * i + 2]);
+  }
+  pcl::SACSegmentation<pcl::PointXYZ> seg;
+  seg.setModelType(pcl::SACMODEL_PLANE);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setDistanceThreshold(o.threshold);
+  seg.setMaxIterations(o.max_iterations);
+  seg.setProbability(o.probability);
+  seg.setOptimizeCoefficients(true);
+  seg.setInputCloud(cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  seg.segment(inliers, coefficients);
+  if (inliers.indices.size() < 3) throw Error(str("PCL's SACSegmentation found no plane (", inliers.indices.size(), " inliers)"));
+  std::vector<std::int64_t> in(inliers.indices.begin(), inliers.indices.end());
+  std::sort(in.begin(), in.end());
+  // Least squares in double on PCL's inliers, then the same re-selection as fit_plane.
+  Plane pl = plane_through(p, in);
+  for (int r = 0; r < o.refine_iterations; ++r) {
+    std::vector<std::int64_t> sel;
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::fabs(pl.distance(Eigen::Map<const Eigen::Vector3d>(p + 3 * i))) <= o.threshold)
+        sel.push_back(static_cast<std::int64_t>(i));
+    if (sel.size() < 3 || sel == pl.inliers) break;
+    pl = plane_through(p, sel);
+  }
+  double s = 0;
+  for (std::int64_t i : pl.inliers) s += std::pow(pl.distance(Eigen::Map<const Eigen::Vector3d>(p + 3 * i)), 2);
+  pl.rms = std::sqrt(s / pl.inliers.size());
+  pl.iterations = -1;  // PCL does not report it
+  return pl;
+}
+
+}  // namespace rvc::vision
