@@ -211,14 +211,20 @@ void bind_vision(py::module_& m) {
         auto [xyz, valid] = as_organized(xyz_obj, valid_obj);
         const int H = static_cast<int>(xyz.shape(0)), W = static_cast<int>(xyz.shape(1));
         v::MeshOptions o{max_edge, max_depth_jump};
-        v::Mesh mesh;
+        const py::ssize_t pixels = static_cast<py::ssize_t>(H) * W;
+        const py::ssize_t max_faces = 2 * static_cast<py::ssize_t>(H - 1) * std::max(W - 1, 0);
+        py::array_t<float> vertices = pooled_array<float>({pixels, 3});
+        py::array_t<std::int64_t> pixel = pooled_array<std::int64_t>({pixels});
+        py::array_t<std::int32_t> faces = pooled_array<std::int32_t>({std::max<py::ssize_t>(max_faces, 1), 3});
+        v::MeshCounts c;
         {
           py::gil_scoped_release release;
-          mesh = v::mesh_from_organized(xyz.data(), valid.data(), H, W, o);
+          c = v::mesh_from_organized(xyz.data(), valid.data(), H, W, o, vertices.mutable_data(), pixel.mutable_data(),
+                                     faces.mutable_data());
         }
-        const auto nv = static_cast<py::ssize_t>(mesh.vertex_count()), nf = static_cast<py::ssize_t>(mesh.face_count());
-        return py::make_tuple(copy_out(mesh.vertices, {nv, 3}), copy_out(mesh.faces, {nf, 3}),
-                              copy_out(mesh.pixel, {nv}));
+        // Views of the filled rows; the pooled blocks stay alive through them.
+        auto rows = [](const py::array& a, std::size_t n) { return a[py::slice(0, static_cast<py::ssize_t>(n), 1)]; };
+        return py::make_tuple(rows(vertices, c.vertices), rows(faces, c.faces), rows(pixel, c.vertices));
       },
       py::arg("xyz"), py::arg("valid"), py::arg("max_edge"), py::arg("max_depth_jump"),
       "Organised triangulation: (vertices (N, 3) float32, faces (M, 3) int32, pixel (N,) int64).");

@@ -10,14 +10,10 @@
 #include <cstring>
 #include <limits>
 
+#include "../clones.hpp"
 #include "rvc/error.hpp"
 #include "rvc/traj/piecewise_polynomial.hpp"
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(RVC_SANITIZED)
-#define RVC_CLONES __attribute__((target_clones("arch=haswell", "default")))
-#else
-#define RVC_CLONES
-#endif
 
 namespace rvc::traj {
 namespace {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <thread>
 
+#include "../clones.hpp"
 #include "rvc/error.hpp"
 
 namespace rvc::vision {
@@ -19,50 +20,93 @@ Eigen::Matrix4d Frame::transform() const {
 
 namespace {
 
-// Raw moments about the shift s of points [i0, i1): count, first (3), second (6) and third
-// (10) order sums; `bad` counts non-finite points.
+// Raw first and second moments about the shift s of points [i0, i1); `bad` is NaN when a
+// coordinate is not finite. Blocks of kLanes points are transposed into lanes so the nine
+// sums vectorise and stay in registers.
 struct Moments {
   double m1[3] = {0, 0, 0};
-  double m2[6] = {0, 0, 0, 0, 0, 0};      // xx xy xz yy yz zz
-  double m3[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};  // xxx xxy xxz xyy xyz xzz yyy yyz yzz zzz
-  std::size_t bad = 0;
+  double m2[6] = {0, 0, 0, 0, 0, 0};  // xx xy xz yy yz zz
+  double bad = 0;
 
   void add(const Moments& o) {
     for (int k = 0; k < 3; ++k) m1[k] += o.m1[k];
     for (int k = 0; k < 6; ++k) m2[k] += o.m2[k];
-    for (int k = 0; k < 10; ++k) m3[k] += o.m3[k];
     bad += o.bad;
   }
 };
 
-Moments accumulate(const double* p, std::size_t i0, std::size_t i1, const double* s) {
-  Moments m;
-  double a1[3] = {0, 0, 0}, a2[6] = {0, 0, 0, 0, 0, 0}, a3[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
-  std::size_t bad = 0;
-  for (std::size_t i = i0; i < i1; ++i) {
-    const double x = p[3 * i] - s[0], y = p[3 * i + 1] - s[1], z = p[3 * i + 2] - s[2];
-    bad += !std::isfinite(x + y + z);
-    const double xx = x * x, xy = x * y, xz = x * z, yy = y * y, yz = y * z, zz = z * z;
-    a1[0] += x, a1[1] += y, a1[2] += z;
-    a2[0] += xx, a2[1] += xy, a2[2] += xz, a2[3] += yy, a2[4] += yz, a2[5] += zz;
-    a3[0] += xx * x, a3[1] += xx * y, a3[2] += xx * z, a3[3] += xy * y, a3[4] += xy * z;
-    a3[5] += xz * z, a3[6] += yy * y, a3[7] += yy * z, a3[8] += yz * z, a3[9] += zz * z;
+constexpr int kLanes = 4;
+
+// The points are read as a flat stream f of 3n doubles, 12 (four points) at a time: with
+// k the position in the block, f[k] is coordinate k % 3, f[k] f[k + 1] is xy (k % 3 = 0) or
+// yz (k % 3 = 1), and f[k] f[k + 2] is xz (k % 3 = 0); the other lanes are discarded. No
+// transposition, and the 48 lanes of accumulators fit in the vector registers.
+RVC_CLONES Moments accumulate(const double* p, std::size_t i0, std::size_t i1, const double* s) {
+  constexpr int B = 3 * kLanes;
+  double sh[B + 2];
+  for (int k = 0; k < B + 2; ++k) sh[k] = s[k % 3];
+  double a1[B] = {}, a2[B] = {}, a3[B] = {}, a4[B] = {};
+  std::size_t i = i0;
+  // f[k + 1], f[k + 2] of the block's last lanes belong to the next point: stop a block early.
+  for (; i + kLanes + 1 <= i1; i += kLanes) {
+    const double* f = p + 3 * i;
+    double d[B + 2];
+    for (int k = 0; k < B + 2; ++k) d[k] = f[k] - sh[k];
+    for (int k = 0; k < B; ++k) {
+      a1[k] += d[k];
+      a2[k] += d[k] * d[k];
+      a3[k] += d[k] * d[k + 1];
+      a4[k] += d[k] * d[k + 2];
+    }
   }
-  std::copy(a1, a1 + 3, m.m1);
-  std::copy(a2, a2 + 6, m.m2);
-  std::copy(a3, a3 + 10, m.m3);
+  Moments m;
+  for (int k = 0; k < B; ++k) {
+    const int c = k % 3;
+    m.m1[c] += a1[k];
+    m.m2[c == 0 ? 0 : c == 1 ? 3 : 5] += a2[k];
+    if (c == 0) m.m2[1] += a3[k], m.m2[2] += a4[k];
+    if (c == 1) m.m2[4] += a3[k];
+  }
+  for (; i < i1; ++i) {
+    const double x = p[3 * i] - s[0], y = p[3 * i + 1] - s[1], z = p[3 * i + 2] - s[2];
+    m.m1[0] += x, m.m1[1] += y, m.m1[2] += z;
+    m.m2[0] += x * x, m.m2[1] += x * y, m.m2[2] += x * z, m.m2[3] += y * y, m.m2[4] += y * z, m.m2[5] += z * z;
+  }
+  // A NaN or infinite coordinate makes a first or second moment NaN (inf - inf or inf * 0 at worst).
+  double bad = 0;
+  for (double v : m.m1) bad += v * 0.0;
+  for (double v : m.m2) bad += v * 0.0;
   m.bad = bad;
   return m;
 }
 
-// Index of the symmetric third-moment component (i <= j <= k).
-int idx3(int i, int j, int k) {
-  std::array<int, 3> a{i, j, k};
-  std::sort(a.begin(), a.end());
-  static const int table[3][3][3] = {
-      {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}}, {{1, 3, 4}, {3, 6, 7}, {4, 7, 8}}, {{2, 4, 5}, {4, 7, 8}, {5, 8, 9}}};
-  return table[a[0]][a[1]][a[2]];
+// Third central moments along two unit axes e0, e1 about the centroid c, over [i0, i1).
+RVC_CLONES void cubes(const double* p, std::size_t i0, std::size_t i1, const double* c, const double* e0,
+                      const double* e1, double* out) {
+  double a0[kLanes] = {}, a1[kLanes] = {};
+  std::size_t i = i0;
+  for (; i + kLanes <= i1; i += kLanes) {
+    for (int j = 0; j < kLanes; ++j) {
+      const double x = p[3 * (i + j)] - c[0], y = p[3 * (i + j) + 1] - c[1], z = p[3 * (i + j) + 2] - c[2];
+      const double u = x * e0[0] + y * e0[1] + z * e0[2];
+      const double w = x * e1[0] + y * e1[1] + z * e1[2];
+      a0[j] += u * u * u;
+      a1[j] += w * w * w;
+    }
+  }
+  double s0 = 0, s1 = 0;
+  for (int j = 0; j < kLanes; ++j) s0 += a0[j], s1 += a1[j];
+  for (; i < i1; ++i) {
+    const double x = p[3 * i] - c[0], y = p[3 * i + 1] - c[1], z = p[3 * i + 2] - c[2];
+    const double u = x * e0[0] + y * e0[1] + z * e0[2];
+    const double w = x * e1[0] + y * e1[1] + z * e1[2];
+    s0 += u * u * u;
+    s1 += w * w * w;
+  }
+  out[0] = s0, out[1] = s1;
 }
+
+constexpr std::size_t kThreaded = 200000;  // below: one thread
 
 }  // namespace
 
@@ -83,7 +127,7 @@ Frame canonical_frame(const double* p, std::size_t n) {
   }
 
   Moments m;
-  if (n >= 200000) {
+  if (n >= kThreaded) {
     Moments second;
     std::thread worker([&] { second = accumulate(p, n / 2, n, s); });
     m = accumulate(p, 0, n / 2, s);
@@ -92,10 +136,10 @@ Frame canonical_frame(const double* p, std::size_t n) {
   } else {
     m = accumulate(p, 0, n, s);
   }
-  if (m.bad) {
+  if (std::isnan(m.bad)) {
     for (std::size_t i = 0; i < n; ++i)
       if (!std::isfinite(p[3 * i] + p[3 * i + 1] + p[3 * i + 2]))
-        throw InvalidInput(str("point ", i, " is not finite (", p[3 * i], ", ", p[3 * i + 1], ", ", p[3 * i + 2], ")"));
+        throw InvalidInput(str("point ", i, " is not finite (", p[3 * i], ", ", p[3 * i + 1], ", ", p[3 * i + 2], ")"));    throw InvalidInput("the points' second moments overflow a double: coordinates too large (beyond 1e150)");
   }
 
   const double inv = 1.0 / static_cast<double>(n);
@@ -119,21 +163,21 @@ Frame canonical_frame(const double* p, std::size_t n) {
     throw InvalidInput(str("the points span less than a plane (covariance eigenvalues ", f.eigenvalues[0], ", ",
                            f.eigenvalues[1], ", ", f.eigenvalues[2], ")"));
 
-  // Central third moments T_ijk = E[d_i d_j d_k] with d = (p - s) - mu.
-  auto raw3 = [&](int i, int j, int k) { return m.m3[idx3(i, j, k)] * inv; };
-  auto raw2 = [&](int i, int j) { return S(i, j); };
-  double T[3][3][3];
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 3; ++k)
-        T[i][j][k] = raw3(i, j, k) - mu[i] * raw2(j, k) - mu[j] * raw2(i, k) - mu[k] * raw2(i, j) +
-                     2 * mu[i] * mu[j] * mu[k];
+  // Third central moments along the first two axes: a second pass (the data is cache-warm).
+  const Eigen::Vector3d e0 = f.axes.col(0), e1 = f.axes.col(1);
+  double t3[2];
+  if (n >= kThreaded) {
+    double second[2];
+    std::thread worker([&] { cubes(p, n / 2, n, f.centroid.data(), e0.data(), e1.data(), second); });
+    cubes(p, 0, n / 2, f.centroid.data(), e0.data(), e1.data(), t3);
+    worker.join();
+    t3[0] += second[0], t3[1] += second[1];
+  } else {
+    cubes(p, 0, n, f.centroid.data(), e0.data(), e1.data(), t3);
+  }
   for (int a = 0; a < 2; ++a) {
     const Eigen::Vector3d e = f.axes.col(a);
-    double t = 0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        for (int k = 0; k < 3; ++k) t += T[i][j][k] * e[i] * e[j] * e[k];
+    const double t = t3[a] * inv;
     f.skewness[a] = t;
     const double sd = std::sqrt(f.eigenvalues[a]);
     double sign = t;

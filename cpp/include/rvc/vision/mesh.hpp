@@ -33,4 +33,14 @@ struct Mesh {
 Mesh mesh_from_organized(const float* xyz, const std::uint8_t* valid, int height, int width,
                          const MeshOptions& options = {});
 
+struct MeshCounts {
+  std::size_t vertices = 0, faces = 0;
+};
+
+/// The same into caller buffers: `vertices` holds up to H * W * 3 floats, `pixel` H * W
+/// indices and `faces` up to 6 * (H - 1) * (W - 1) indices (the most a grid can have).
+MeshCounts mesh_from_organized(const float* xyz, const std::uint8_t* valid, int height, int width,
+                               const MeshOptions& options, float* vertices, std::int64_t* pixel,
+                               std::int32_t* faces);
+
 }  // namespace rvc::vision
