@@ -32,9 +32,33 @@ void check_writable(const std::string& path) {
   if (!f) throw InvalidInput(str("cannot write '", path, "'"));
 }
 
-void check_readable(const std::string& path) {
+// PCL's readers trust the header; a file that is not of the format can crash them, so the
+// header is checked first: PLY starts with "ply", PCD has FIELDS and DATA lines, OBJ has a
+// vertex line.
+void check_readable(const std::string& path, const std::string& ext) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InvalidInput(str("cannot read '", path, "': no such file or not readable"));
+  std::string line;
+  if (ext == "ply") {
+    std::getline(f, line);
+    if (line.rfind("ply", 0) != 0) throw InvalidInput(str("'", path, "' is not a PLY file (no 'ply' magic line)"));
+    return;
+  }
+  bool fields = false, data = false, vertex = false;
+  for (int i = 0; i < 100000 && std::getline(f, line); ++i) {
+    if (ext == "pcd") {
+      fields = fields || line.rfind("FIELDS", 0) == 0;
+      if (line.rfind("DATA", 0) == 0) {
+        data = true;
+        break;
+      }
+    } else if (line.rfind("v ", 0) == 0) {
+      vertex = true;
+      break;
+    }
+  }
+  if (ext == "pcd" && !(fields && data)) throw InvalidInput(str("'", path, "' is not a PCD file (no FIELDS and DATA header)"));
+  if (ext == "obj" && !vertex) throw InvalidInput(str("'", path, "' is not an OBJ mesh (no vertex line)"));
 }
 
 void check_sizes(const std::vector<float>& xyz, const std::vector<std::uint8_t>& rgb, const char* what) {
@@ -108,7 +132,7 @@ void write_cloud(const std::string& path, const CloudData& cloud, bool binary) {
 CloudData read_cloud(const std::string& path) {
   const std::string e = extension(path);
   if (e != "ply" && e != "pcd") throw InvalidInput(str("'", path, "': a cloud file must end in .ply or .pcd"));
-  check_readable(path);
+  check_readable(path, e);
   pcl::PCLPointCloud2 blob;
   const int rc = e == "ply" ? pcl::io::loadPLYFile(path, blob) : pcl::io::loadPCDFile(path, blob);
   if (rc < 0) throw InvalidInput(str("PCL could not parse '", path, "' (code ", rc, ")"));
@@ -149,7 +173,7 @@ void write_mesh(const std::string& path, const MeshData& mesh, bool binary) {
 MeshData read_mesh(const std::string& path) {
   const std::string e = extension(path);
   if (e != "ply" && e != "obj") throw InvalidInput(str("'", path, "': a mesh file must end in .ply or .obj"));
-  check_readable(path);
+  check_readable(path, e);
   pcl::PolygonMesh m;
   const int rc = e == "ply" ? pcl::io::loadPLYFile(path, m) : pcl::io::loadOBJFile(path, m);
   if (rc < 0) throw InvalidInput(str("PCL could not parse '", path, "' (code ", rc, ")"));
