@@ -191,7 +191,10 @@ Frame canonical_frame(const double* p, std::size_t n) {
       }
       sign = at;
     }
-    if (sign < 0) f.axes.col(a) = -e;
+    if (sign < 0) {
+      f.axes.col(a) = -e;
+      f.skewness[a] = -t;
+    }
   }
   f.axes.col(2) = f.axes.col(0).cross(f.axes.col(1));
   return f;
