@@ -2,6 +2,7 @@
 #include "rvc/vision/io.hpp"
 
 #include <pcl/PolygonMesh.h>
+#include <pcl/console/print.h>
 #include <pcl/conversions.h>
 #include <pcl/io/obj_io.h>
 #include <pcl/io/pcd_io.h>
@@ -61,6 +62,15 @@ void check_readable(const std::string& path, const std::string& ext) {
   if (ext == "obj" && !vertex) throw InvalidInput(str("'", path, "' is not an OBJ mesh (no vertex line)"));
 }
 
+// PCL reports unhandled PLY properties and similar on stderr; errors are ours to report.
+void quiet() {
+  static const bool once = [] {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    return true;
+  }();
+  (void)once;
+}
+
 void check_sizes(const std::vector<float>& xyz, const std::vector<std::uint8_t>& rgb, const char* what) {
   if (xyz.size() % 3) throw InvalidInput(str(what, " coordinates must come in triples, got ", xyz.size()));
   if (!rgb.empty() && rgb.size() != xyz.size())
@@ -112,6 +122,7 @@ void from_blob(const pcl::PCLPointCloud2& blob, std::vector<float>& xyz, std::ve
 }  // namespace
 
 void write_cloud(const std::string& path, const CloudData& cloud, bool binary) {
+  quiet();
   check_sizes(cloud.points, cloud.colors, "cloud");
   const std::string e = extension(path);
   if (e != "ply" && e != "pcd") throw InvalidInput(str("'", path, "': a cloud file must end in .ply or .pcd"));
@@ -130,6 +141,7 @@ void write_cloud(const std::string& path, const CloudData& cloud, bool binary) {
 }
 
 CloudData read_cloud(const std::string& path) {
+  quiet();
   const std::string e = extension(path);
   if (e != "ply" && e != "pcd") throw InvalidInput(str("'", path, "': a cloud file must end in .ply or .pcd"));
   check_readable(path, e);
@@ -142,6 +154,7 @@ CloudData read_cloud(const std::string& path) {
 }
 
 void write_mesh(const std::string& path, const MeshData& mesh, bool binary) {
+  quiet();
   check_sizes(mesh.vertices, mesh.colors, "mesh");
   if (mesh.faces.size() % 3) throw InvalidInput(str("faces must come in triples, got ", mesh.faces.size()));
   const std::int64_t nv = static_cast<std::int64_t>(mesh.vertices.size() / 3);
@@ -171,6 +184,7 @@ void write_mesh(const std::string& path, const MeshData& mesh, bool binary) {
 }
 
 MeshData read_mesh(const std::string& path) {
+  quiet();
   const std::string e = extension(path);
   if (e != "ply" && e != "obj") throw InvalidInput(str("'", path, "': a mesh file must end in .ply or .obj"));
   check_readable(path, e);

@@ -139,7 +139,8 @@ Frame canonical_frame(const double* p, std::size_t n) {
   if (std::isnan(m.bad)) {
     for (std::size_t i = 0; i < n; ++i)
       if (!std::isfinite(p[3 * i] + p[3 * i + 1] + p[3 * i + 2]))
-        throw InvalidInput(str("point ", i, " is not finite (", p[3 * i], ", ", p[3 * i + 1], ", ", p[3 * i + 2], ")"));    throw InvalidInput("the points' second moments overflow a double: coordinates too large (beyond 1e150)");
+        throw InvalidInput(str("point ", i, " is not finite (", p[3 * i], ", ", p[3 * i + 1], ", ", p[3 * i + 2], ")"));
+    throw InvalidInput("the points' second moments overflow a double: coordinates too large (beyond 1e150)");
   }
 
   const double inv = 1.0 / static_cast<double>(n);

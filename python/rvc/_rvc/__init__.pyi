@@ -1,5 +1,5 @@
 """
-rvc C++ core: trajectory planning (traj) and robot kinematics (robot).
+rvc C++ core: trajectory planning (traj), robot kinematics (robot) and vision (vision).
 """
 from __future__ import annotations
 from rvc import Error
@@ -8,4 +8,5 @@ from rvc import InvalidInputError
 from rvc import UnreachablePoseError
 from . import robot
 from . import traj
-__all__: list[str] = ['Error', 'InfeasibleTrajectoryError', 'InvalidInputError', 'UnreachablePoseError', 'robot', 'traj']
+from . import vision
+__all__: list[str] = ['Error', 'InfeasibleTrajectoryError', 'InvalidInputError', 'UnreachablePoseError', 'robot', 'traj', 'vision']
