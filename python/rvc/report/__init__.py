@@ -36,7 +36,7 @@ class Section:
 
 def sections() -> List[Section]:
     """All sections of the report, in the report's order."""
-    from rvc.report import cartesian_section, robot_section, traj_section
+    from rvc.report import cartesian_section, robot_section, traj_section, vision_section
 
     return [
         traj_section.polynomials(),
@@ -47,6 +47,9 @@ def sections() -> List[Section]:
         cartesian_section.section(),
         cartesian_section.sphere_section(),
         robot_section.section(),
+        vision_section.clouds_and_meshes(),
+        vision_section.canonical(),
+        vision_section.analysis(),
     ]
 
 

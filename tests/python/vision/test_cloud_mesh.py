@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import rvc
 from hypothesis import given
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
-
-import rvc
 from rvc import vision
 
 K = vision.Intrinsics(525.0, 520.0, 319.5, 239.5)
