@@ -125,6 +125,10 @@ if(RVC_BUILD_TESTS)
   target_link_libraries(rvc_vision_tests PRIVATE rvc::vision GTest::gtest_main)
   gtest_discover_tests(rvc_vision_tests DISCOVERY_MODE PRE_TEST)
 
+  add_executable(rvc_vision_bench bench/vision_bench.cpp)
+  target_link_libraries(rvc_vision_bench PRIVATE rvc::vision pcl_surface pcl_segmentation)
+  target_include_directories(rvc_vision_bench PRIVATE ${PCL_INCLUDE_DIRS})
+
   add_executable(rvc_vision_demo apps/vision_demo.cpp)
   target_link_libraries(rvc_vision_demo PRIVATE rvc::vision)
   add_test(NAME apps.vision_demo COMMAND rvc_vision_demo)

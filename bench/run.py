@@ -203,6 +203,9 @@ def main() -> int:
     splines(rtb)
     cartesian_bench()
     robot_bench(rtb)
+    from vision import vision_bench
+
+    vision_bench(best, row)
     print(f"(best of repeats; {time.strftime('%Y-%m-%d %H:%M')}; numpy {np.__version__})")
     return 0
 
