@@ -93,31 +93,6 @@ double plane_rms(const double* p, const Plane& pl) {
   return pl.inliers.empty() ? 0.0 : std::sqrt(s / pl.inliers.size());
 }
 
-// Least-squares rounds starting from a hypothesis's inliers.
-void refine_plane(const double* p, std::size_t n, const RansacOptions& o, Plane& best) {
-  const double thr = o.threshold;
-  for (int r = 0; r < o.refine_iterations && best.inliers.size() >= 3; ++r) {
-    Plane ls = plane_through(p, best.inliers);
-    const Eigen::Vector3d nn = ls.normal;
-    const double d = ls.d;
-    ls.inliers = select(p, n, thr, [&](const double* q) { return std::fabs(nn[0] * q[0] + nn[1] * q[1] + nn[2] * q[2] + d); });
-    if (ls.inliers.size() < 3) break;
-    const bool same = ls.inliers == best.inliers;
-    ls.iterations = best.iterations;
-    best = std::move(ls);
-    if (same) break;
-  }
-  // Final least-squares plane on the final inliers.
-  if (best.inliers.size() >= 3) {
-    Plane ls = plane_through(p, best.inliers);
-    ls.inliers = std::move(best.inliers);
-    ls.iterations = best.iterations;
-    best = std::move(ls);
-  }
-  orient_plane(best);
-  best.rms = plane_rms(p, best);
-}
-
 }  // namespace
 
 Plane plane_through(const double* p, const std::vector<std::int64_t>& s) {
@@ -144,6 +119,31 @@ Line line_through(const double* p, const std::vector<std::int64_t>& s) {
   orient_line(l);
   l.inliers = s;
   return l;
+}
+
+// Least-squares rounds starting from a hypothesis's inliers.
+void refine_plane(const double* p, std::size_t n, const RansacOptions& o, Plane& best) {
+  const double thr = o.threshold;
+  for (int r = 0; r < o.refine_iterations && best.inliers.size() >= 3; ++r) {
+    Plane ls = plane_through(p, best.inliers);
+    const Eigen::Vector3d nn = ls.normal;
+    const double d = ls.d;
+    ls.inliers = select(p, n, thr, [&](const double* q) { return std::fabs(nn[0] * q[0] + nn[1] * q[1] + nn[2] * q[2] + d); });
+    if (ls.inliers.size() < 3) break;
+    const bool same = ls.inliers == best.inliers;
+    ls.iterations = best.iterations;
+    best = std::move(ls);
+    if (same) break;
+  }
+  // Final least-squares plane on the final inliers.
+  if (best.inliers.size() >= 3) {
+    Plane ls = plane_through(p, best.inliers);
+    ls.inliers = std::move(best.inliers);
+    ls.iterations = best.iterations;
+    best = std::move(ls);
+  }
+  orient_plane(best);
+  best.rms = plane_rms(p, best);
 }
 
 Plane fit_plane(const double* p, std::size_t n, const RansacOptions& o) {

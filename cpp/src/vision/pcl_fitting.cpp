@@ -39,18 +39,9 @@ Plane fit_plane_pcl(const double* p, std::size_t n, const RansacOptions& o) {
   std::vector<std::int64_t> in(inliers.indices.begin(), inliers.indices.end());
   std::sort(in.begin(), in.end());
   // Least squares in double on PCL's inliers, then the same re-selection as fit_plane.
-  Plane pl = plane_through(p, in);
-  for (int r = 0; r < o.refine_iterations; ++r) {
-    std::vector<std::int64_t> sel;
-    for (std::size_t i = 0; i < n; ++i)
-      if (std::fabs(pl.distance(Eigen::Map<const Eigen::Vector3d>(p + 3 * i))) <= o.threshold)
-        sel.push_back(static_cast<std::int64_t>(i));
-    if (sel.size() < 3 || sel == pl.inliers) break;
-    pl = plane_through(p, sel);
-  }
-  double s = 0;
-  for (std::int64_t i : pl.inliers) s += std::pow(pl.distance(Eigen::Map<const Eigen::Vector3d>(p + 3 * i)), 2);
-  pl.rms = std::sqrt(s / pl.inliers.size());
+  Plane pl;
+  pl.inliers = std::move(in);
+  refine_plane(p, n, o, pl);
   pl.iterations = -1;  // PCL does not report it
   return pl;
 }

@@ -50,6 +50,11 @@ Plane fit_plane(const double* points, std::size_t n, const RansacOptions& option
 /// followed by the same least-squares refinement.
 Plane fit_plane_pcl(const double* points, std::size_t n, const RansacOptions& options);
 
+/// Least-squares rounds from `plane`'s inliers: total least squares, inliers re-selected with
+/// the refined plane, until they stop changing (at most refine_iterations); then orientation
+/// and RMS. Shared by both hypothesis stages.
+void refine_plane(const double* points, std::size_t n, const RansacOptions& options, Plane& plane);
+
 /// RANSAC with 2-point hypotheses, then the principal axis of the inliers, re-selected.
 Line fit_line(const double* points, std::size_t n, const RansacOptions& options);
 
