@@ -159,8 +159,7 @@ def canonical() -> Section:
         import matplotlib.pyplot as plt
 
         fig = plt.figure(figsize=(10, 4.6), constrained_layout=True)
-        for k, (P, R, c, title) in enumerate([(pts, np.eye(3), np.zeros(3), "as captured (world axes in red)"),
-                                              (canon, f.axes.T, -f.axes.T @ f.centroid, "canonical pose")]):
+        for k, (P, title) in enumerate([(pts, "as captured (world axes in red)"), (canon, "canonical pose")]):
             ax = _ax3d(fig, 121 + k, title)
             _scatter(ax, P, s=0.6)
             L = 0.12
@@ -170,13 +169,11 @@ def canonical() -> Section:
                 for j in range(3):
                     ax.quiver(*f.centroid, *(L * f.axes[:, j]), color="blue", linewidth=2)
                 ax.scatter(*f.centroid, color="green", s=40)
-                _equal(ax, np.vstack([P, np.zeros((1, 3))]))
             else:
                 for j in range(3):
                     ax.quiver(*np.zeros(3), *(L * np.eye(3)[:, j]), color="blue", linewidth=2)
                 ax.scatter(0, 0, 0, color="green", s=40)
-                _equal(ax, np.vstack([P, np.zeros((1, 3))]))
-            del R, c
+            _equal(ax, np.vstack([P, np.zeros((1, 3))]))
         fig.suptitle("Figure 2.2")
         return fig
 

@@ -162,14 +162,11 @@ def test_line_with_outliers():
 
 
 def test_intersection_of_two_lines():
-    rng = np.random.default_rng(10)
     c = np.array([0.2, -0.1, 0.9])
-    a = np.array([[0, 0, 0], [1, 0, 0.0]])
     la = vision.fit_line(c + np.linspace(-1, 1, 50)[:, None] * [1, 0, 0], threshold=1e-3)
     lb = vision.fit_line(c + np.linspace(0, 1, 50)[:, None] * [0, 1, 0.2], threshold=1e-3)
     np.testing.assert_allclose(vision.intersect_lines(la, lb), c, atol=1e-12)
     assert vision.intersect_lines(la, la) is None
-    del a, rng
 
 
 @pytest.mark.parametrize(
