@@ -75,7 +75,7 @@ rvc_add_module(robot
   LINK Eigen3::Eigen ${orocos_kdl_LIBRARIES})
 target_include_directories(rvc_robot PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 
-# PCL headers are included by io.cpp and pcl_fitting.cpp only; OpenCV by boundary.cpp.
+# PCL headers are included by io.cpp and pcl_fitting.cpp only; OpenCV by boundary.cpp and regions.cpp.
 rvc_add_module(vision
   SOURCES
     cpp/src/vision/cloud.cpp
@@ -85,6 +85,8 @@ rvc_add_module(vision
     cpp/src/vision/pcl_fitting.cpp
     cpp/src/vision/boundary.cpp
     cpp/src/vision/io.cpp
+    cpp/src/vision/morphology.cpp
+    cpp/src/vision/regions.cpp
   LINK Eigen3::Eigen opencv_core opencv_imgproc pcl_common pcl_io pcl_sample_consensus pcl_segmentation)
 target_include_directories(rvc_vision PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 find_package(Threads REQUIRED)
@@ -98,6 +100,7 @@ if(RVC_BUILD_PYTHON)
     cpp/bindings/traj.cpp
     cpp/bindings/robot.cpp
     cpp/bindings/vision.cpp
+    cpp/bindings/image.cpp
     cpp/bindings/buffer_pool.cpp)
   target_link_libraries(_rvc PRIVATE rvc::traj rvc::robot rvc::vision)
   install(TARGETS _rvc LIBRARY DESTINATION rvc)

@@ -8,6 +8,7 @@ namespace py = pybind11;
 void bind_traj(py::module_& m);
 void bind_robot(py::module_& m);
 void bind_vision(py::module_& m);
+void bind_image(py::module_& m);
 
 namespace {
 
@@ -56,4 +57,5 @@ PYBIND11_MODULE(_rvc, m) {
   bind_robot(robot);
   py::module_ vision = m.def_submodule("vision", "3D and 2D vision: clouds, meshes, PCA, fitting, boundaries.");
   bind_vision(vision);
+  bind_image(vision);
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "arrays.hpp"
 #include "buffer_pool.hpp"
 #include "rvc/error.hpp"
 #include "rvc/vision/boundary.hpp"
@@ -21,31 +22,15 @@ namespace py = pybind11;
 namespace v = rvc::vision;
 using rvc::InvalidInput;
 using rvc::str;
+using rvc::bindings::as_numeric;
 using rvc::bindings::pooled_array;
+using rvc::bindings::shape_of;
 
 namespace {
 
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 using ByteArray = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>;
-
-std::string shape_of(const py::array& a) {
-  std::string s = "(";
-  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
-  return s + (a.ndim() == 1 ? ",)" : ")");
-}
-
-py::array as_numeric(py::handle h, const char* name) {
-  py::array a = py::array::ensure(h);
-  if (!a) {
-    PyErr_Clear();
-    throw InvalidInput(str(name, " must be an array"));
-  }
-  const char k = a.dtype().kind();
-  if (k != 'f' && k != 'i' && k != 'u' && k != 'b')
-    throw InvalidInput(str(name, " must be numeric, got dtype ", std::string(py::str(a.dtype()))));
-  return a;
-}
 
 // (N, 3) points as C-contiguous doubles (no copy for float64 input).
 DoubleArray as_points(py::handle h, const char* name = "points") {

@@ -1,5 +1,6 @@
 """Vision: RGB-D back-projection, organised meshes, PCA canonical frames, robust plane and
-line fitting, object boundaries with corners, and cloud/mesh files.
+line fitting, object boundaries with corners, cloud/mesh files, and 2D image analysis
+(:mod:`rvc.vision.morph`, :func:`regionprops`, polynomial size calibration).
 
 Arrays, not objects: a cloud is an (N, 3) array or an organised (H, W, 3) array with a
 validity mask; a mesh is vertices (N, 3) and faces (M, 3); an image is (H, W[, C]).
@@ -16,12 +17,15 @@ import numpy as np
 from rvc._rvc import InvalidInputError
 from rvc._rvc import vision as _v
 from rvc._rvc.vision import Boundary, Frame, Intrinsics, Line, Plane, label
+from rvc.vision import morph
+from rvc.vision.regions import PolynomialCalibration, fit_calibration, regionprops, to_skimage
 
 __all__ = [
     "Intrinsics", "OrganizedCloud", "Mesh", "Frame", "Plane", "Line", "Boundary",
     "as_intrinsics", "cloud_from_depth", "mesh_from_organized", "canonical_frame", "canonicalize",
     "fit_plane", "fit_planes", "fit_line", "fit_boundary", "intersect_lines", "label",
     "read_cloud", "write_cloud", "read_mesh", "write_mesh",
+    "morph", "regionprops", "to_skimage", "PolynomialCalibration", "fit_calibration",
 ]
 
 IntrinsicsLike = Union[Intrinsics, np.ndarray, Sequence[Sequence[float]]]
