@@ -124,7 +124,7 @@ if(RVC_BUILD_TESTS)
   target_link_libraries(rvc_robot_tests PRIVATE rvc::robot GTest::gtest_main)
   gtest_discover_tests(rvc_robot_tests DISCOVERY_MODE PRE_TEST)
 
-  add_executable(rvc_vision_tests tests/cpp/vision/test_vision.cpp)
+  add_executable(rvc_vision_tests tests/cpp/vision/test_vision.cpp tests/cpp/vision/test_image.cpp)
   target_link_libraries(rvc_vision_tests PRIVATE rvc::vision GTest::gtest_main)
   gtest_discover_tests(rvc_vision_tests DISCOVERY_MODE PRE_TEST)
 
@@ -136,6 +136,11 @@ if(RVC_BUILD_TESTS)
   target_link_libraries(rvc_vision_demo PRIVATE rvc::vision)
   add_test(NAME apps.vision_demo COMMAND rvc_vision_demo)
   set_tests_properties(apps.vision_demo PROPERTIES PASS_REGULAR_EXPRESSION "4 corners")
+
+  add_executable(rvc_image_demo apps/image_demo.cpp)
+  target_link_libraries(rvc_image_demo PRIVATE rvc::vision)
+  add_test(NAME apps.image_demo COMMAND rvc_image_demo)
+  set_tests_properties(apps.image_demo PROPERTIES PASS_REGULAR_EXPRESSION "3 disks, 1 bar")
 
   add_executable(rvc_robot_bench bench/robot_bench.cpp)
   target_link_libraries(rvc_robot_bench PRIVATE rvc::robot)

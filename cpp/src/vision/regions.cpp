@@ -214,7 +214,7 @@ RegionProps regionprops(const std::int32_t* labels, int height, int width, const
     }
     if (num == 0 && den == 0) p.orientation[i] = 0;
     else if (den == 0) p.orientation[i] = 90;
-    else p.orientation[i] = std::atan(num / den) * 180 / M_PI;
+    else p.orientation[i] = std::atan(num / den) * 180 / M_PI + 0.0;  // no -0
 
     // The region alone in its bounding box with a one-pixel empty margin.
     const int rw = bw + 2, rh = bh + 2;
