@@ -36,7 +36,7 @@ class Section:
 
 def sections() -> List[Section]:
     """All sections of the report, in the report's order."""
-    from rvc.report import cartesian_section, robot_section, traj_section, vision_section
+    from rvc.report import cartesian_section, image_section, robot_section, traj_section, vision_section
 
     return [
         traj_section.polynomials(),
@@ -49,6 +49,7 @@ def sections() -> List[Section]:
         robot_section.section(),
         vision_section.clouds_and_meshes(),
         vision_section.canonical(),
+        image_section.morphology(),
         vision_section.analysis(),
     ]
 
