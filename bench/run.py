@@ -206,6 +206,9 @@ def main() -> int:
     from vision import vision_bench
 
     vision_bench(best, row)
+    from image import image_bench
+
+    image_bench(best, row)
     print(f"(best of repeats; {time.strftime('%Y-%m-%d %H:%M')}; numpy {np.__version__})")
     return 0
 
