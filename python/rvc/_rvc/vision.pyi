@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Boundary', 'Frame', 'Intrinsics', 'Line', 'Plane', 'back_project', 'canonical_frame', 'fit_boundary', 'fit_line', 'fit_plane', 'fit_planes', 'gather_valid', 'intersect_lines', 'label', 'mesh_from_organized', 'read_cloud', 'read_mesh', 'write_cloud', 'write_mesh']
+__all__: list[str] = ['Boundary', 'Frame', 'Intrinsics', 'Line', 'Plane', 'area_open', 'back_project', 'canonical_frame', 'disk', 'fill_holes', 'fit_boundary', 'fit_line', 'fit_plane', 'fit_planes', 'gather_valid', 'intersect_lines', 'label', 'mesh_from_organized', 'morphology', 'otsu_threshold', 'read_cloud', 'read_mesh', 'regionprops', 'write_cloud', 'write_mesh']
 class Boundary:
     """
     Outer contour of a mask, its 3D points, side lines and corners.
@@ -157,6 +157,10 @@ class Plane:
         """
         RMS distance of the inliers.
         """
+def area_open(mask: typing.Any, min_area: typing.SupportsInt | typing.SupportsIndex, connectivity: typing.SupportsInt | typing.SupportsIndex = 8) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+    """
+    The mask without its components of fewer than `min_area` pixels.
+    """
 def back_project(depth: typing.Any, K: Intrinsics, zmin: typing.SupportsFloat | typing.SupportsIndex, zmax: typing.SupportsFloat | typing.SupportsIndex, depth_scale: typing.SupportsFloat | typing.SupportsIndex) -> tuple[numpy.typing.NDArray[numpy.float32], numpy.ndarray[typing.Any, numpy.dtype[typing.Any]], int]:
     """
     Organised back-projection: (xyz (H, W, 3) float32 with NaN where invalid, valid (H, W) bool, count).
@@ -164,6 +168,14 @@ def back_project(depth: typing.Any, K: Intrinsics, zmin: typing.SupportsFloat | 
 def canonical_frame(points: typing.Any) -> Frame:
     """
     PCA in double precision; axes signed by the third moment (heavier tail positive), right-handed.
+    """
+def disk(radius: typing.SupportsInt | typing.SupportsIndex) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+    """
+    The exact disk x^2 + y^2 <= r^2 as a (2r+1, 2r+1) bool array.
+    """
+def fill_holes(mask: typing.Any) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+    """
+    The mask with its holes (background not 4-connected to the border) set.
     """
 def fit_boundary(xyz: typing.Any, valid: typing.Any, mask: typing.Any, plane: rvc._rvc.vision.Plane | None, line_threshold: typing.SupportsFloat | typing.SupportsIndex, epsilon: typing.SupportsFloat | typing.SupportsIndex, trim: typing.SupportsFloat | typing.SupportsIndex, min_points: typing.SupportsInt | typing.SupportsIndex, close_radius: typing.SupportsInt | typing.SupportsIndex, max_parallel_deg: typing.SupportsFloat | typing.SupportsIndex, seed: typing.SupportsInt | typing.SupportsIndex) -> Boundary:
     ...
@@ -189,10 +201,22 @@ def mesh_from_organized(xyz: typing.Any, valid: typing.Any, max_edge: typing.Sup
     """
     Organised triangulation: (vertices (N, 3) float32, faces (M, 3) int32, pixel (N,) int64).
     """
+def morphology(image: typing.Any, op: str, radius: typing.SupportsInt | typing.SupportsIndex) -> numpy.ndarray[typing.Any, numpy.dtype[typing.Any]]:
+    """
+    Grey-scale morphology with the exact disk of `radius`; the result has the input's dtype.
+    """
+def otsu_threshold(image: typing.Any) -> float:
+    """
+    Otsu's threshold t: foreground is image > t.
+    """
 def read_cloud(path: str) -> tuple[numpy.typing.NDArray[numpy.float32], typing.Any]:
     ...
 def read_mesh(path: str) -> tuple[numpy.typing.NDArray[numpy.float32], numpy.typing.NDArray[numpy.int32], typing.Any]:
     ...
+def regionprops(labels: typing.Any, intensity: typing.Any = None) -> dict:
+    """
+    Region properties (MATLAB semantics, 0-based pixel coordinates) as a dict of arrays, one row per label 1..max(labels).
+    """
 def write_cloud(path: str, points: typing.Any, colors: typing.Any = None, binary: bool = True) -> None:
     ...
 def write_mesh(path: str, vertices: typing.Any, faces: typing.Any, colors: typing.Any = None, binary: bool = True) -> None:
