@@ -87,6 +87,9 @@ rvc_add_module(vision
     cpp/src/vision/io.cpp
     cpp/src/vision/morphology.cpp
     cpp/src/vision/regions.cpp
+    cpp/src/vision/pnp_fiore.cpp
+    cpp/src/vision/refine_pose.cpp
+    cpp/src/vision/pnp_ransac.cpp
   LINK Eigen3::Eigen opencv_core opencv_imgproc pcl_common pcl_io pcl_sample_consensus pcl_segmentation)
 target_include_directories(rvc_vision PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 find_package(Threads REQUIRED)
@@ -101,6 +104,7 @@ if(RVC_BUILD_PYTHON)
     cpp/bindings/robot.cpp
     cpp/bindings/vision.cpp
     cpp/bindings/image.cpp
+    cpp/bindings/pose.cpp
     cpp/bindings/buffer_pool.cpp)
   target_link_libraries(_rvc PRIVATE rvc::traj rvc::robot rvc::vision)
   install(TARGETS _rvc LIBRARY DESTINATION rvc)
@@ -124,7 +128,8 @@ if(RVC_BUILD_TESTS)
   target_link_libraries(rvc_robot_tests PRIVATE rvc::robot GTest::gtest_main)
   gtest_discover_tests(rvc_robot_tests DISCOVERY_MODE PRE_TEST)
 
-  add_executable(rvc_vision_tests tests/cpp/vision/test_vision.cpp tests/cpp/vision/test_image.cpp)
+  add_executable(rvc_vision_tests tests/cpp/vision/test_vision.cpp tests/cpp/vision/test_image.cpp
+    tests/cpp/vision/test_pose.cpp)
   target_link_libraries(rvc_vision_tests PRIVATE rvc::vision GTest::gtest_main)
   gtest_discover_tests(rvc_vision_tests DISCOVERY_MODE PRE_TEST)
 

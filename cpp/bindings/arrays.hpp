@@ -29,4 +29,14 @@ inline pybind11::array as_numeric(pybind11::handle h, const char* name) {
   return a;
 }
 
+using DoubleRows = pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>;
+
+// (N, cols) values as C-contiguous doubles (no copy for float64 input).
+inline DoubleRows as_rows(pybind11::handle h, const char* name, pybind11::ssize_t cols) {
+  const pybind11::array a = as_numeric(h, name);
+  if (a.ndim() != 2 || a.shape(1) != cols)
+    throw InvalidInput(str(name, " must have shape (N, ", cols, "), got ", shape_of(a)));
+  return DoubleRows::ensure(a);
+}
+
 }  // namespace rvc::bindings

@@ -9,6 +9,7 @@ void bind_traj(py::module_& m);
 void bind_robot(py::module_& m);
 void bind_vision(py::module_& m);
 void bind_image(py::module_& m);
+void bind_pose(py::module_& m);
 
 namespace {
 
@@ -55,7 +56,8 @@ PYBIND11_MODULE(_rvc, m) {
   bind_traj(traj);
   py::module_ robot = m.def_submodule("robot", "Robot kinematics.");
   bind_robot(robot);
-  py::module_ vision = m.def_submodule("vision", "3D and 2D vision: clouds, meshes, PCA, fitting, boundaries.");
+  py::module_ vision = m.def_submodule("vision", "3D and 2D vision: clouds, meshes, PCA, fitting, boundaries, images, camera pose.");
   bind_vision(vision);
   bind_image(vision);
+  bind_pose(vision);
 }

@@ -33,11 +33,7 @@ using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>
 using ByteArray = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>;
 
 // (N, 3) points as C-contiguous doubles (no copy for float64 input).
-DoubleArray as_points(py::handle h, const char* name = "points") {
-  const py::array a = as_numeric(h, name);
-  if (a.ndim() != 2 || a.shape(1) != 3) throw InvalidInput(str(name, " must have shape (N, 3), got ", shape_of(a)));
-  return DoubleArray::ensure(a);
-}
+DoubleArray as_points(py::handle h, const char* name = "points") { return rvc::bindings::as_rows(h, name, 3); }
 
 // An H x W mask (any numeric or bool dtype; nonzero = set) as bytes.
 ByteArray as_mask(py::handle h, const char* name, py::ssize_t height = -1, py::ssize_t width = -1) {

@@ -1,4 +1,5 @@
 #include "rvc/vision/fitting.hpp"
+#include "ransac_support.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -20,6 +21,9 @@ void RansacOptions::validate() const {
 }
 
 namespace {
+
+using detail::adaptive_iterations;
+using detail::draw;
 
 void check_points(const double* p, std::size_t n, std::size_t minimum, const char* what) {
   if (n < minimum) throw InvalidInput(str(what, " needs at least ", minimum, " points, got ", n));
@@ -45,22 +49,6 @@ void subset_moments(const double* p, const std::vector<std::int64_t>& s, Eigen::
   m1 *= inv;
   cov = m2 * inv - m1 * m1.transpose();
   centroid = shift + m1;
-}
-
-// Uniform index in [0, n) from a 64-bit generator (Lemire's multiply-shift; the same
-// sequence on every platform, unlike std::uniform_int_distribution).
-__extension__ typedef unsigned __int128 uint128;
-std::size_t draw(std::mt19937_64& rng, std::size_t n) {
-  return static_cast<std::size_t>((static_cast<uint128>(rng()) * n) >> 64);
-}
-
-int adaptive_iterations(std::size_t inliers, std::size_t n, int sample, double probability, int cap) {
-  const double w = static_cast<double>(inliers) / static_cast<double>(n);
-  const double all = std::pow(w, sample);
-  if (all >= 1.0) return 1;
-  if (all <= 0.0) return cap;
-  const double k = std::log(1.0 - probability) / std::log(1.0 - all);
-  return static_cast<int>(std::min<double>(cap, std::ceil(k)));
 }
 
 void orient_plane(Plane& pl) {

@@ -1,0 +1,288 @@
+// Bindings of the camera pose estimation (rvc/vision/pose.hpp): points as (N, 3) and (N, 2)
+// arrays, K as an Intrinsics or a 3 x 3 matrix, poses as Pose objects (R, t).
+#include <Eigen/Geometry>
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <string>
+
+#include "arrays.hpp"
+#include "rvc/error.hpp"
+#include "rvc/vision/pose.hpp"
+
+namespace py = pybind11;
+namespace v = rvc::vision;
+using rvc::InvalidInput;
+using rvc::str;
+using rvc::bindings::as_numeric;
+using rvc::bindings::as_rows;
+using rvc::bindings::DoubleRows;
+using rvc::bindings::shape_of;
+
+namespace {
+
+// An Intrinsics, or a 3 x 3 camera matrix [[fx, 0, cx], [0, fy, cy], [0, 0, 1]].
+v::Intrinsics intrinsics_of(py::handle h) {
+  if (py::isinstance<v::Intrinsics>(h)) return h.cast<v::Intrinsics>();
+  const py::array a = as_numeric(h, "K");
+  if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 3)
+    throw InvalidInput(str("K must be an Intrinsics or a 3 x 3 matrix, got shape ", shape_of(a)));
+  const DoubleRows M = DoubleRows::ensure(a);
+  const double* k = M.data();
+  if (k[1] != 0.0 || k[3] != 0.0 || k[6] != 0.0 || k[7] != 0.0 || k[8] != 1.0)
+    throw InvalidInput(str("K must be [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] (no skew), got [[", k[0], ", ", k[1],
+                           ", ", k[2], "], [", k[3], ", ", k[4], ", ", k[5], "], [", k[6], ", ", k[7], ", ", k[8], "]]"));
+  v::Intrinsics K{k[0], k[4], k[2], k[5]};
+  K.validate();
+  return K;
+}
+
+// Matching (N, 3) and (N, 2) correspondences.
+std::pair<DoubleRows, DoubleRows> correspondences(py::handle p3, py::handle p2) {
+  DoubleRows X = as_rows(p3, "points3d", 3);
+  DoubleRows x = as_rows(p2, "points2d", 2);
+  if (X.shape(0) != x.shape(0))
+    throw InvalidInput(str("points3d has ", X.shape(0), " rows but points2d has ", x.shape(0)));
+  return {X, x};
+}
+
+Eigen::Matrix3d rotation_of(const Eigen::Matrix3d& R) {
+  if (!R.allFinite()) throw InvalidInput("R is not finite");
+  const double orth = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
+  if (orth > 1e-6 || R.determinant() < 0)
+    throw InvalidInput(str("R is not a rotation: |R^T R - I|=", orth, " (limit 1e-6), det R=", R.determinant()));
+  return R;
+}
+
+// A Pose, an (R, t) pair or a 4 x 4 homogeneous world-to-camera matrix.
+v::Pose pose_of(py::handle h) {
+  if (py::isinstance<v::Pose>(h)) return h.cast<v::Pose>();
+  v::Pose p;
+  if (py::isinstance<py::tuple>(h) || py::isinstance<py::list>(h)) {
+    const py::sequence s = h.cast<py::sequence>();
+    if (s.size() != 2) throw InvalidInput(str("a pose as a sequence must be (R, t), got ", s.size(), " items"));
+    p.R = rotation_of(s[0].cast<Eigen::Matrix3d>());
+    p.t = s[1].cast<Eigen::Vector3d>();
+  } else {
+    const py::array a = as_numeric(h, "pose");
+    if (a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
+      throw InvalidInput(str("pose must be a Pose, (R, t) or a 4 x 4 matrix, got shape ", shape_of(a)));
+    const Eigen::Matrix4d T = a.cast<Eigen::Matrix4d>();
+    p.R = rotation_of(T.topLeftCorner<3, 3>());
+    p.t = T.topRightCorner<3, 1>();
+  }
+  if (!p.t.allFinite()) throw InvalidInput("t is not finite");
+  return p;
+}
+
+py::array_t<double> new_rows(py::ssize_t n, py::ssize_t cols) {
+  return cols == 1 ? py::array_t<double>({n}) : py::array_t<double>({n, cols});
+}
+
+}  // namespace
+
+void bind_pose(py::module_& m) {
+  py::class_<v::Pose>(m, "Pose",
+                      "World-to-camera pose: x_cam = R x_world + t (OpenCV axes: x right, y down, z forward).")
+      .def(py::init([](const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
+             v::Pose p;
+             p.R = rotation_of(R);
+             if (!t.allFinite()) throw InvalidInput("t is not finite");
+             p.t = t;
+             return p;
+           }),
+           py::arg("R"), py::arg("t"))
+      .def_property_readonly("R", [](const v::Pose& p) { return Eigen::Matrix3d(p.R); }, "(3, 3) rotation.")
+      .def_property_readonly("t", [](const v::Pose& p) { return Eigen::Vector3d(p.t); }, "(3,) translation.")
+      .def_property_readonly(
+          "center", [](const v::Pose& p) { return Eigen::Vector3d(-p.R.transpose() * p.t); },
+          "(3,) camera centre in the world, -R^T t.")
+      .def_property_readonly(
+          "matrix",
+          [](const v::Pose& p) {
+            Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+            T.topLeftCorner<3, 3>() = p.R;
+            T.topRightCorner<3, 1>() = p.t;
+            return T;
+          },
+          "(4, 4) world-to-camera homogeneous matrix.")
+      .def(
+          "inverse",
+          [](const v::Pose& p) {
+            v::Pose q;
+            q.R = p.R.transpose();
+            q.t = -(q.R * p.t);
+            return q;
+          },
+          "The camera-to-world pose.")
+      .def("__repr__", [](const v::Pose& p) {
+        const Eigen::AngleAxisd aa(p.R);
+        return str("Pose(angle=", aa.angle() * 180.0 / M_PI, " deg about [", aa.axis()[0], ", ", aa.axis()[1], ", ",
+                   aa.axis()[2], "], t=[", p.t[0], ", ", p.t[1], ", ", p.t[2], "])");
+      });
+
+  m.def(
+      "pnp_fiore",
+      [](py::handle p3, py::handle p2, py::handle K_obj, double planar_tolerance) {
+        const v::Intrinsics K = intrinsics_of(K_obj);
+        const auto [X, x] = correspondences(p3, p2);
+        py::gil_scoped_release release;
+        return v::pnp_fiore(X.data(), x.data(), static_cast<std::size_t>(X.shape(0)), K, planar_tolerance);
+      },
+      py::arg("points3d"), py::arg("points2d"), py::arg("K"), py::kw_only(), py::arg("planar_tolerance") = 1e-9,
+      R"(Camera pose by Fiore's linear exterior orientation (TPAMI 2001), in O(n).
+
+points3d (N, 3) model points, points2d (N, 2) pixels, K an Intrinsics or 3 x 3 matrix.
+N >= 6, or N >= 4 when the model points are coplanar (smallest principal spread at most
+planar_tolerance times the largest). Raises InvalidInputError for too few, collinear or
+non-finite points.)");
+
+  m.def(
+      "coplanar",
+      [](py::handle p3, double tolerance) {
+        const DoubleRows X = as_rows(p3, "points3d", 3);
+        return v::coplanar(X.data(), static_cast<std::size_t>(X.shape(0)), tolerance);
+      },
+      py::arg("points3d"), py::kw_only(), py::arg("tolerance") = 1e-9,
+      "Whether the smallest principal spread of the points is at most tolerance times the largest.");
+
+  py::class_<v::Similarity>(m, "Similarity", "dst = scale R src + t.")
+      .def_property_readonly("R", [](const v::Similarity& s) { return Eigen::Matrix3d(s.R); })
+      .def_property_readonly("t", [](const v::Similarity& s) { return Eigen::Vector3d(s.t); })
+      .def_readonly("scale", &v::Similarity::scale)
+      .def(
+          "apply",
+          [](const v::Similarity& s, py::handle pts) {
+            const DoubleRows P = as_rows(pts, "points", 3);
+            py::array_t<double> out = new_rows(P.shape(0), 3);
+            double* o = out.mutable_data();
+            for (py::ssize_t i = 0; i < P.shape(0); ++i)
+              Eigen::Vector3d::Map(o + 3 * i) = s.scale * (s.R * Eigen::Vector3d::Map(P.data() + 3 * i)) + s.t;
+            return out;
+          },
+          py::arg("points"), "scale R p + t for each row of an (N, 3) array.")
+      .def("__repr__", [](const v::Similarity& s) {
+        return str("Similarity(scale=", s.scale, ", t=[", s.t[0], ", ", s.t[1], ", ", s.t[2], "])");
+      });
+
+  m.def(
+      "align_similarity",
+      [](py::handle src_obj, py::handle dst_obj, bool with_scale) {
+        const DoubleRows S = as_rows(src_obj, "src", 3);
+        const DoubleRows D = as_rows(dst_obj, "dst", 3);
+        if (S.shape(0) != D.shape(0)) throw InvalidInput(str("src has ", S.shape(0), " rows but dst has ", D.shape(0)));
+        for (py::ssize_t i = 0; i < S.size(); ++i)
+          if (!std::isfinite(S.data()[i]) || !std::isfinite(D.data()[i]))
+            throw InvalidInput(str("row ", i / 3, " of src or dst is not finite"));
+        return v::umeyama(S.data(), D.data(), static_cast<std::size_t>(S.shape(0)), with_scale);
+      },
+      py::arg("src"), py::arg("dst"), py::kw_only(), py::arg("scale") = true,
+      "Least-squares similarity (Umeyama 1991) with dst ~ scale R src + t; scale=False fixes it at 1.");
+
+  m.def(
+      "project",
+      [](py::handle p3, py::handle pose_obj, py::handle K_obj) {
+        const v::Intrinsics K = intrinsics_of(K_obj);
+        const v::Pose pose = pose_of(pose_obj);
+        const DoubleRows X = as_rows(p3, "points3d", 3);
+        py::array_t<double> uv = new_rows(X.shape(0), 2);
+        double* out = uv.mutable_data();
+        {
+          py::gil_scoped_release release;
+          v::project(X.data(), static_cast<std::size_t>(X.shape(0)), pose, K, out);
+        }
+        return uv;
+      },
+      py::arg("points3d"), py::arg("pose"), py::arg("K"),
+      "Pixels (N, 2) of world points (N, 3) seen by a camera at `pose` (Pose, (R, t) or 4 x 4); NaN behind it.");
+
+  m.def(
+      "reprojection_error",
+      [](py::handle p3, py::handle p2, py::handle pose_obj, py::handle K_obj) {
+        const v::Intrinsics K = intrinsics_of(K_obj);
+        const v::Pose pose = pose_of(pose_obj);
+        const auto [X, x] = correspondences(p3, p2);
+        py::array_t<double> e = new_rows(X.shape(0), 1);
+        double* out = e.mutable_data();
+        {
+          py::gil_scoped_release release;
+          v::reprojection_errors(X.data(), x.data(), static_cast<std::size_t>(X.shape(0)), pose, K, out);
+        }
+        return e;
+      },
+      py::arg("points3d"), py::arg("points2d"), py::arg("pose"), py::arg("K"),
+      "Per-correspondence reprojection error (N,) in pixels; inf for a point behind the camera.");
+
+  py::class_<v::Refinement>(m, "Refinement", "A pose refined by Levenberg-Marquardt.")
+      .def_readonly("pose", &v::Refinement::pose)
+      .def_property_readonly("R", [](const v::Refinement& r) { return Eigen::Matrix3d(r.pose.R); })
+      .def_property_readonly("t", [](const v::Refinement& r) { return Eigen::Vector3d(r.pose.t); })
+      .def_readonly("rms_px", &v::Refinement::rms_px)
+      .def_readonly("iterations", &v::Refinement::iterations)
+      .def_readonly("converged", &v::Refinement::converged)
+      .def("__repr__", [](const v::Refinement& r) {
+        return str("Refinement(rms_px=", r.rms_px, ", iterations=", r.iterations,
+                   ", converged=", r.converged ? "True" : "False", ")");
+      });
+
+  m.def(
+      "refine_pose",
+      [](py::handle p3, py::handle p2, py::handle K_obj, py::handle pose_obj, int max_iterations, double tolerance) {
+        const v::Intrinsics K = intrinsics_of(K_obj);
+        const v::Pose pose = pose_of(pose_obj);
+        const auto [X, x] = correspondences(p3, p2);
+        v::RefineOptions o;
+        o.max_iterations = max_iterations;
+        o.tolerance = tolerance;
+        py::gil_scoped_release release;
+        return v::refine_pose(X.data(), x.data(), static_cast<std::size_t>(X.shape(0)), K, pose, o);
+      },
+      py::arg("points3d"), py::arg("points2d"), py::arg("K"), py::arg("pose"), py::kw_only(),
+      py::arg("max_iterations") = 100, py::arg("tolerance") = 1e-12,
+      "Levenberg-Marquardt on the squared reprojection error from `pose` (N >= 3 points in front of it).");
+
+  py::class_<v::PnpRansacResult>(m, "PnpRansacResult", "A robust pose with its inliers.")
+      .def_readonly("pose", &v::PnpRansacResult::pose)
+      .def_property_readonly("R", [](const v::PnpRansacResult& r) { return Eigen::Matrix3d(r.pose.R); })
+      .def_property_readonly("t", [](const v::PnpRansacResult& r) { return Eigen::Vector3d(r.pose.t); })
+      .def_property_readonly(
+          "inliers",
+          [](const v::PnpRansacResult& r) {
+            py::array_t<std::int64_t> a(static_cast<py::ssize_t>(r.inliers.size()));
+            std::copy(r.inliers.begin(), r.inliers.end(), a.mutable_data());
+            return a;
+          },
+          "Indices of the inliers, increasing.")
+      .def_readonly("rms_px", &v::PnpRansacResult::rms_px)
+      .def_readonly("iterations", &v::PnpRansacResult::iterations)
+      .def("__repr__", [](const v::PnpRansacResult& r) {
+        return str("PnpRansacResult(inliers=", r.inliers.size(), ", rms_px=", r.rms_px, ", iterations=", r.iterations,
+                   ")");
+      });
+
+  m.def(
+      "pnp_ransac",
+      [](py::handle p3, py::handle p2, py::handle K_obj, const std::string& solver, double threshold_px,
+         std::uint64_t seed, int max_iterations, double probability, int sample_size, bool refine) {
+        if (solver != "fiore") throw InvalidInput(str("solver='", solver, "' is not known; available: 'fiore'"));
+        const v::Intrinsics K = intrinsics_of(K_obj);
+        const auto [X, x] = correspondences(p3, p2);
+        v::PnpRansacOptions o;
+        o.threshold_px = threshold_px;
+        o.seed = seed;
+        o.max_iterations = max_iterations;
+        o.probability = probability;
+        o.sample_size = sample_size;
+        o.refine = refine;
+        py::gil_scoped_release release;
+        return v::pnp_ransac(X.data(), x.data(), static_cast<std::size_t>(X.shape(0)), K, o);
+      },
+      py::arg("points3d"), py::arg("points2d"), py::arg("K"), py::kw_only(), py::arg("solver") = "fiore",
+      py::arg("threshold_px") = 2.0, py::arg("seed") = 0, py::arg("max_iterations") = 2000,
+      py::arg("probability") = 0.999, py::arg("sample_size") = 0, py::arg("refine") = true,
+      R"(Robust pose: RANSAC over minimal Fiore samples (6 points, 4 for a coplanar model),
+MSAC scoring with threshold_px, re-estimation on the inliers, then Levenberg-Marquardt.)");
+}
