@@ -75,7 +75,8 @@ rvc_add_module(robot
   LINK Eigen3::Eigen ${orocos_kdl_LIBRARIES})
 target_include_directories(rvc_robot PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 
-# PCL headers are included by io.cpp and pcl_fitting.cpp only; OpenCV by boundary.cpp and regions.cpp.
+# PCL headers are included by io.cpp and pcl_fitting.cpp only; OpenCV by boundary.cpp, regions.cpp,
+# features.cpp and calibration.cpp.
 rvc_add_module(vision
   SOURCES
     cpp/src/vision/cloud.cpp
@@ -90,7 +91,10 @@ rvc_add_module(vision
     cpp/src/vision/pnp_fiore.cpp
     cpp/src/vision/refine_pose.cpp
     cpp/src/vision/pnp_ransac.cpp
-  LINK Eigen3::Eigen opencv_core opencv_imgproc pcl_common pcl_io pcl_sample_consensus pcl_segmentation)
+    cpp/src/vision/render.cpp
+    cpp/src/vision/features.cpp
+    cpp/src/vision/calibration.cpp
+  LINK Eigen3::Eigen opencv_core opencv_imgproc opencv_features2d opencv_calib3d pcl_common pcl_io pcl_sample_consensus pcl_segmentation)
 target_include_directories(rvc_vision PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 find_package(Threads REQUIRED)
 target_link_libraries(rvc_vision PUBLIC Threads::Threads)
@@ -105,6 +109,7 @@ if(RVC_BUILD_PYTHON)
     cpp/bindings/vision.cpp
     cpp/bindings/image.cpp
     cpp/bindings/pose.cpp
+    cpp/bindings/camera.cpp
     cpp/bindings/buffer_pool.cpp)
   target_link_libraries(_rvc PRIVATE rvc::traj rvc::robot rvc::vision)
   install(TARGETS _rvc LIBRARY DESTINATION rvc)

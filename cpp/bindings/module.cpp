@@ -10,6 +10,7 @@ void bind_robot(py::module_& m);
 void bind_vision(py::module_& m);
 void bind_image(py::module_& m);
 void bind_pose(py::module_& m);
+void bind_camera(py::module_& m);
 
 namespace {
 
@@ -60,4 +61,5 @@ PYBIND11_MODULE(_rvc, m) {
   bind_vision(vision);
   bind_image(vision);
   bind_pose(vision);
+  bind_camera(vision);
 }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "arrays.hpp"
+#include "camera_args.hpp"
 #include "rvc/error.hpp"
 #include "rvc/vision/pose.hpp"
 
@@ -24,8 +25,32 @@ using rvc::bindings::shape_of;
 
 namespace {
 
-// An Intrinsics, or a 3 x 3 camera matrix [[fx, 0, cx], [0, fy, cy], [0, 0, 1]].
-v::Intrinsics intrinsics_of(py::handle h) {
+Eigen::Matrix3d rotation_of(const Eigen::Matrix3d& R) {
+  if (!R.allFinite()) throw InvalidInput("R is not finite");
+  const double orth = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
+  if (orth > 1e-6 || R.determinant() < 0)
+    throw InvalidInput(str("R is not a rotation: |R^T R - I|=", orth, " (limit 1e-6), det R=", R.determinant()));
+  return R;
+}
+
+// Matching (N, 3) and (N, 2) correspondences.
+std::pair<DoubleRows, DoubleRows> correspondences(py::handle p3, py::handle p2) {
+  DoubleRows X = as_rows(p3, "points3d", 3);
+  DoubleRows x = as_rows(p2, "points2d", 2);
+  if (X.shape(0) != x.shape(0))
+    throw InvalidInput(str("points3d has ", X.shape(0), " rows but points2d has ", x.shape(0)));
+  return {X, x};
+}
+
+py::array_t<double> new_rows(py::ssize_t n, py::ssize_t cols) {
+  return cols == 1 ? py::array_t<double>({n}) : py::array_t<double>({n, cols});
+}
+
+}  // namespace
+
+namespace rvc::bindings {
+
+vision::Intrinsics intrinsics_of(py::handle h) {
   if (py::isinstance<v::Intrinsics>(h)) return h.cast<v::Intrinsics>();
   const py::array a = as_numeric(h, "K");
   if (a.ndim() != 2 || a.shape(0) != 3 || a.shape(1) != 3)
@@ -40,25 +65,7 @@ v::Intrinsics intrinsics_of(py::handle h) {
   return K;
 }
 
-// Matching (N, 3) and (N, 2) correspondences.
-std::pair<DoubleRows, DoubleRows> correspondences(py::handle p3, py::handle p2) {
-  DoubleRows X = as_rows(p3, "points3d", 3);
-  DoubleRows x = as_rows(p2, "points2d", 2);
-  if (X.shape(0) != x.shape(0))
-    throw InvalidInput(str("points3d has ", X.shape(0), " rows but points2d has ", x.shape(0)));
-  return {X, x};
-}
-
-Eigen::Matrix3d rotation_of(const Eigen::Matrix3d& R) {
-  if (!R.allFinite()) throw InvalidInput("R is not finite");
-  const double orth = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
-  if (orth > 1e-6 || R.determinant() < 0)
-    throw InvalidInput(str("R is not a rotation: |R^T R - I|=", orth, " (limit 1e-6), det R=", R.determinant()));
-  return R;
-}
-
-// A Pose, an (R, t) pair or a 4 x 4 homogeneous world-to-camera matrix.
-v::Pose pose_of(py::handle h) {
+vision::Pose pose_of(py::handle h) {
   if (py::isinstance<v::Pose>(h)) return h.cast<v::Pose>();
   v::Pose p;
   if (py::isinstance<py::tuple>(h) || py::isinstance<py::list>(h)) {
@@ -78,11 +85,10 @@ v::Pose pose_of(py::handle h) {
   return p;
 }
 
-py::array_t<double> new_rows(py::ssize_t n, py::ssize_t cols) {
-  return cols == 1 ? py::array_t<double>({n}) : py::array_t<double>({n, cols});
-}
+}  // namespace rvc::bindings
 
-}  // namespace
+using rvc::bindings::intrinsics_of;
+using rvc::bindings::pose_of;
 
 void bind_pose(py::module_& m) {
   py::class_<v::Pose>(m, "Pose",

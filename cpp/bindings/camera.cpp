@@ -1,0 +1,244 @@
+// Bindings of the camera tools: rendering views of textured meshes (rvc/vision/render.hpp),
+// SIFT features and matching (features.hpp), chessboard calibration (calibration.hpp).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "arrays.hpp"
+#include "camera_args.hpp"
+#include "rvc/error.hpp"
+#include "rvc/vision/calibration.hpp"
+#include "rvc/vision/features.hpp"
+#include "rvc/vision/render.hpp"
+
+namespace py = pybind11;
+namespace v = rvc::vision;
+using rvc::InvalidInput;
+using rvc::str;
+using rvc::bindings::as_numeric;
+using rvc::bindings::as_rows;
+using rvc::bindings::DoubleRows;
+using rvc::bindings::intrinsics_of;
+using rvc::bindings::pose_of;
+using rvc::bindings::shape_of;
+
+namespace {
+
+using Bytes = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>;
+using Floats = py::array_t<float, py::array::c_style | py::array::forcecast>;
+using Indices = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
+
+// A grey (H, W) uint8 image; an (H, W, 3) RGB one is converted with ITU-R 601 weights.
+Bytes grey_of(py::handle h, const char* name) {
+  const py::array a = as_numeric(h, name);
+  if (a.ndim() == 3 && a.shape(2) == 3) {
+    if (a.dtype().kind() != 'u' || a.dtype().itemsize() != 1)
+      throw InvalidInput(str(name, " as a colour image must be uint8, got dtype ", std::string(py::str(a.dtype()))));
+    const Bytes rgb = Bytes::ensure(a);
+    Bytes g({a.shape(0), a.shape(1)});
+    const std::uint8_t* s = rgb.data();
+    std::uint8_t* d = g.mutable_data();
+    for (py::ssize_t i = 0; i < g.size(); ++i)
+      d[i] = static_cast<std::uint8_t>(std::lround(0.299 * s[3 * i] + 0.587 * s[3 * i + 1] + 0.114 * s[3 * i + 2]));
+    return g;
+  }
+  if (a.ndim() != 2) throw InvalidInput(str(name, " must be (H, W) grey or (H, W, 3) RGB, got shape ", shape_of(a)));
+  if (a.dtype().kind() != 'u' || a.dtype().itemsize() != 1)
+    throw InvalidInput(str(name, " must be uint8, got dtype ", std::string(py::str(a.dtype()))));
+  if (a.shape(0) == 0 || a.shape(1) == 0) throw InvalidInput(str(name, " is empty: shape ", shape_of(a)));
+  return Bytes::ensure(a);
+}
+
+py::dict features_dict(const v::Features& f) {
+  const auto n = static_cast<py::ssize_t>(f.size());
+  py::array_t<double> kp({n, py::ssize_t{2}});
+  std::copy(f.keypoints.begin(), f.keypoints.end(), kp.mutable_data());
+  py::array_t<float> size(n), angle(n), desc({n, py::ssize_t{128}});
+  std::copy(f.sizes.begin(), f.sizes.end(), size.mutable_data());
+  std::copy(f.angles.begin(), f.angles.end(), angle.mutable_data());
+  std::copy(f.descriptors.begin(), f.descriptors.end(), desc.mutable_data());
+  py::dict d;
+  d["keypoints"] = kp;
+  d["sizes"] = size;
+  d["angles"] = angle;
+  d["descriptors"] = desc;
+  return d;
+}
+
+}  // namespace
+
+void bind_camera(py::module_& m) {
+  m.def(
+      "render_mesh",
+      [](py::handle vertices_obj, py::handle faces_obj, py::handle K_obj, py::handle pose_obj, int width, int height,
+         py::handle uv_obj, py::handle texture_obj, py::handle colors_obj, int supersample, double ambient,
+         std::vector<int> background) {
+        const v::Intrinsics K = intrinsics_of(K_obj);
+        const v::Pose pose = pose_of(pose_obj);
+        const DoubleRows V = as_rows(vertices_obj, "vertices", 3);
+        const py::array fa = as_numeric(faces_obj, "faces");
+        if (fa.ndim() != 2 || fa.shape(1) != 3) throw InvalidInput(str("faces must have shape (M, 3), got ", shape_of(fa)));
+        if (fa.dtype().kind() == 'f') throw InvalidInput("faces must be integer vertex indices");
+        const Indices F = Indices::ensure(fa);
+        v::MeshView mesh;
+        mesh.vertices = V.data();
+        mesh.vertex_count = static_cast<std::size_t>(V.shape(0));
+        mesh.faces = F.data();
+        mesh.face_count = static_cast<std::size_t>(F.shape(0));
+        DoubleRows uv;
+        Bytes tex, colors;
+        if (!uv_obj.is_none()) {
+          uv = as_rows(uv_obj, "uv", 2);
+          if (uv.shape(0) != V.shape(0))
+            throw InvalidInput(str("uv has ", uv.shape(0), " rows, vertices ", V.shape(0)));
+          if (texture_obj.is_none()) throw InvalidInput("uv needs a texture");
+          const py::array ta = as_numeric(texture_obj, "texture");
+          if (ta.ndim() != 3 || ta.shape(2) != 3 || ta.dtype().kind() != 'u' || ta.dtype().itemsize() != 1)
+            throw InvalidInput(str("texture must be an (H, W, 3) uint8 image, got shape ", shape_of(ta), " dtype ",
+                                   std::string(py::str(ta.dtype()))));
+          tex = Bytes::ensure(ta);
+          mesh.uv = uv.data();
+          mesh.texture = tex.data();
+          mesh.tex_height = static_cast<int>(ta.shape(0));
+          mesh.tex_width = static_cast<int>(ta.shape(1));
+        }
+        if (!colors_obj.is_none()) {
+          const py::array ca = as_numeric(colors_obj, "colors");
+          if (ca.ndim() != 2 || ca.shape(1) != 3 || ca.shape(0) != V.shape(0) || ca.dtype().kind() != 'u' ||
+              ca.dtype().itemsize() != 1)
+            throw InvalidInput(str("colors must be (", V.shape(0), ", 3) uint8, got shape ", shape_of(ca)));
+          colors = Bytes::ensure(ca);
+          mesh.colors = colors.data();
+        }
+        v::RenderOptions o;
+        o.width = width;
+        o.height = height;
+        o.supersample = supersample;
+        o.ambient = ambient;
+        if (background.size() != 3) throw InvalidInput(str("background must have 3 values, got ", background.size()));
+        for (int c = 0; c < 3; ++c) {
+          if (background[c] < 0 || background[c] > 255)
+            throw InvalidInput(str("background[", c, "]=", background[c], " must lie in [0, 255]"));
+          o.background[c] = static_cast<std::uint8_t>(background[c]);
+        }
+        o.validate();
+        py::array_t<std::uint8_t> image({py::ssize_t{height}, py::ssize_t{width}, py::ssize_t{3}});
+        py::array_t<float> depth({py::ssize_t{height}, py::ssize_t{width}});
+        std::uint8_t* img = image.mutable_data();
+        float* dep = depth.mutable_data();
+        {
+          py::gil_scoped_release release;
+          v::render_mesh(mesh, K, pose, o, img, dep);
+        }
+        return py::make_tuple(image, depth);
+      },
+      py::arg("vertices"), py::arg("faces"), py::arg("K"), py::arg("pose"), py::kw_only(), py::arg("width"),
+      py::arg("height"), py::arg("uv") = py::none(), py::arg("texture") = py::none(), py::arg("colors") = py::none(),
+      py::arg("supersample") = 3, py::arg("ambient") = 0.35, py::arg("background") = std::vector<int>{0, 0, 0},
+      R"(Renders a triangle mesh seen from `pose` (world to camera) with intrinsics K.
+
+Returns (image (H, W, 3) uint8, depth (H, W) float32 camera z, inf where empty). Give uv
+(N, 2) in [0, 1] with texture (h, w, 3) uint8, or colors (N, 3) uint8 per vertex.)");
+
+  m.def(
+      "detect_sift",
+      [](py::handle image_obj, int max_features, double contrast_threshold, double edge_threshold, double sigma) {
+        const Bytes g = grey_of(image_obj, "image");
+        v::SiftOptions o;
+        o.max_features = max_features;
+        o.contrast_threshold = contrast_threshold;
+        o.edge_threshold = edge_threshold;
+        o.sigma = sigma;
+        v::Features f;
+        {
+          py::gil_scoped_release release;
+          f = v::detect_sift(g.data(), static_cast<int>(g.shape(0)), static_cast<int>(g.shape(1)), o);
+        }
+        return features_dict(f);
+      },
+      py::arg("image"), py::kw_only(), py::arg("max_features") = 0, py::arg("contrast_threshold") = 0.04,
+      py::arg("edge_threshold") = 10.0, py::arg("sigma") = 1.6,
+      "SIFT keypoints of a grey or RGB uint8 image: dict of keypoints (N, 2) x, y pixels, sizes, angles, "
+      "descriptors (N, 128) float32.");
+
+  m.def(
+      "match_descriptors",
+      [](py::handle q_obj, py::handle t_obj, double ratio, bool cross_check) {
+        const py::array qa = as_numeric(q_obj, "query"), ta = as_numeric(t_obj, "train");
+        if (qa.ndim() != 2 || ta.ndim() != 2 || qa.shape(1) != ta.shape(1) || qa.shape(1) < 1)
+          throw InvalidInput(str("descriptors must be (N, D) arrays of one D, got ", shape_of(qa), " and ",
+                                 shape_of(ta)));
+        const Floats q = Floats::ensure(qa), t = Floats::ensure(ta);
+        v::Matches mt;
+        {
+          py::gil_scoped_release release;
+          mt = v::match_descriptors(q.data(), static_cast<std::size_t>(q.shape(0)), t.data(),
+                                    static_cast<std::size_t>(t.shape(0)), static_cast<int>(q.shape(1)), ratio,
+                                    cross_check);
+        }
+        const auto n = static_cast<py::ssize_t>(mt.query.size());
+        py::array_t<std::int64_t> pairs({n, py::ssize_t{2}});
+        py::array_t<float> dist(n);
+        for (py::ssize_t i = 0; i < n; ++i) {
+          pairs.mutable_at(i, 0) = mt.query[static_cast<std::size_t>(i)];
+          pairs.mutable_at(i, 1) = mt.train[static_cast<std::size_t>(i)];
+          dist.mutable_at(i) = mt.distance[static_cast<std::size_t>(i)];
+        }
+        return py::make_tuple(pairs, dist);
+      },
+      py::arg("query"), py::arg("train"), py::kw_only(), py::arg("ratio") = 0.8, py::arg("cross_check") = false,
+      "Exact L2 nearest neighbours with Lowe's ratio test: (pairs (K, 2) query/train indices, distances (K,)).");
+
+  m.def(
+      "find_chessboard",
+      [](py::handle image_obj, std::pair<int, int> pattern) -> py::object {
+        const Bytes g = grey_of(image_obj, "image");
+        std::vector<double> corners;
+        bool found;
+        {
+          py::gil_scoped_release release;
+          found = v::find_chessboard({g.data(), static_cast<int>(g.shape(0)), static_cast<int>(g.shape(1))},
+                                     pattern.first, pattern.second, corners);
+        }
+        if (!found) return py::none();
+        py::array_t<double> out({static_cast<py::ssize_t>(corners.size() / 2), py::ssize_t{2}});
+        std::copy(corners.begin(), corners.end(), out.mutable_data());
+        return std::move(out);
+      },
+      py::arg("image"), py::arg("pattern"),
+      "Subpixel inner corners (cols * rows, 2) of a chessboard with pattern = (cols, rows) inner corners, or None.");
+
+  py::class_<v::ChessboardCalibration>(m, "ChessboardCalibration", "Intrinsics from chessboard views.")
+      .def_readonly("K", &v::ChessboardCalibration::K)
+      .def_readonly("distortion", &v::ChessboardCalibration::distortion, "OpenCV's (k1, k2, p1, p2, k3).")
+      .def_readonly("rms_px", &v::ChessboardCalibration::rms_px)
+      .def_readonly("used", &v::ChessboardCalibration::used, "Indices of the images that showed the board.")
+      .def_readonly("poses", &v::ChessboardCalibration::poses, "Board-to-camera pose per used image.")
+      .def("__repr__", [](const v::ChessboardCalibration& c) {
+        return str("ChessboardCalibration(fx=", c.K.fx, ", fy=", c.K.fy, ", cx=", c.K.cx, ", cy=", c.K.cy,
+                   ", rms_px=", c.rms_px, ", used=", c.used.size(), ")");
+      });
+
+  m.def(
+      "calibrate_chessboard",
+      [](py::sequence images_obj, std::pair<int, int> pattern, double square, bool fix_distortion) {
+        std::vector<Bytes> keep;
+        std::vector<v::GreyImage> images;
+        for (std::size_t i = 0; i < images_obj.size(); ++i) {
+          const std::string name = str("images[", i, "]");
+          keep.push_back(grey_of(images_obj[i], name.c_str()));
+          images.push_back({keep.back().data(), static_cast<int>(keep.back().shape(0)),
+                            static_cast<int>(keep.back().shape(1))});
+        }
+        py::gil_scoped_release release;
+        return v::calibrate_chessboard(images, pattern.first, pattern.second, square, fix_distortion);
+      },
+      py::arg("images"), py::arg("pattern"), py::arg("square"), py::kw_only(), py::arg("fix_distortion") = false,
+      R"(Zhang's calibration (OpenCV calibrateCamera) from views of a chessboard with pattern =
+(cols, rows) inner corners of side `square`; at least 3 views must show the board.)");
+}
