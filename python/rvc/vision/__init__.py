@@ -1,6 +1,9 @@
 """Vision: RGB-D back-projection, organised meshes, PCA canonical frames, robust plane and
-line fitting, object boundaries with corners, cloud/mesh files, and 2D image analysis
-(:mod:`rvc.vision.morph`, :func:`regionprops`, polynomial size calibration).
+line fitting, object boundaries with corners, cloud/mesh files, 2D image analysis
+(:mod:`rvc.vision.morph`, :func:`regionprops`, polynomial size calibration), and cameras:
+pose from 2D-3D correspondences (:func:`pnp_fiore`, :func:`pnp_ransac`, :func:`refine_pose`),
+rendering of textured models (:mod:`rvc.vision.models`), SIFT matching, chessboard
+calibration and the reference-model pipeline (:mod:`rvc.vision.reference`).
 
 Arrays, not objects: a cloud is an (N, 3) array or an organised (H, W, 3) array with a
 validity mask; a mesh is vertices (N, 3) and faces (M, 3); an image is (H, W[, C]).
@@ -16,8 +19,28 @@ import numpy as np
 
 from rvc._rvc import InvalidInputError
 from rvc._rvc import vision as _v
-from rvc._rvc.vision import Boundary, Frame, Intrinsics, Line, Plane, label
+from rvc._rvc.vision import Boundary, Frame, Intrinsics, Line, Plane, detect_sift, label, match_descriptors, render_mesh
 from rvc.vision import morph
+from rvc.vision.camera import (
+    ChessboardCalibration,
+    PnpRansacResult,
+    Pose,
+    Refinement,
+    Similarity,
+    align_similarity,
+    calibrate_chessboard,
+    coplanar,
+    find_chessboard,
+    intrinsics_from_35mm,
+    look_at,
+    pnp_fiore,
+    pnp_ransac,
+    pose_errors,
+    project,
+    refine_pose,
+    reprojection_error,
+    rotation_error_deg,
+)
 from rvc.vision.regions import PolynomialCalibration, fit_calibration, regionprops, to_skimage
 
 __all__ = [
@@ -26,6 +49,10 @@ __all__ = [
     "fit_plane", "fit_planes", "fit_line", "fit_boundary", "intersect_lines", "label",
     "read_cloud", "write_cloud", "read_mesh", "write_mesh",
     "morph", "regionprops", "to_skimage", "PolynomialCalibration", "fit_calibration",
+    "Pose", "Refinement", "PnpRansacResult", "Similarity", "ChessboardCalibration",
+    "pnp_fiore", "refine_pose", "pnp_ransac", "project", "reprojection_error", "coplanar", "align_similarity",
+    "find_chessboard", "calibrate_chessboard", "intrinsics_from_35mm", "look_at", "rotation_error_deg",
+    "pose_errors", "render_mesh", "detect_sift", "match_descriptors",
 ]
 
 IntrinsicsLike = Union[Intrinsics, np.ndarray, Sequence[Sequence[float]]]

@@ -1,0 +1,93 @@
+"""Cameras: poses from 2D-3D correspondences (Fiore's linear method, Levenberg-Marquardt
+refinement, RANSAC), projection, intrinsics from a chessboard or a 35 mm-equivalent focal
+length, and camera placement helpers.
+
+Conventions (OpenCV's): a :class:`Pose` maps world to camera, ``x_cam = R x_world + t``;
+camera x to the right, y down, z forward; pixel centres at integer coordinates.
+"""
+
+from __future__ import annotations
+
+from typing import Sequence, Tuple
+
+import numpy as np
+
+from rvc._rvc import InvalidInputError
+from rvc._rvc.vision import (
+    ChessboardCalibration,
+    Intrinsics,
+    PnpRansacResult,
+    Pose,
+    Refinement,
+    Similarity,
+    align_similarity,
+    calibrate_chessboard,
+    coplanar,
+    find_chessboard,
+    pnp_fiore,
+    pnp_ransac,
+    project,
+    refine_pose,
+    reprojection_error,
+)
+
+__all__ = [
+    "Pose", "Refinement", "PnpRansacResult", "Similarity", "ChessboardCalibration",
+    "pnp_fiore", "refine_pose", "pnp_ransac", "project", "reprojection_error", "coplanar",
+    "align_similarity", "find_chessboard", "calibrate_chessboard",
+    "intrinsics_from_35mm", "look_at", "rotation_error_deg", "pose_errors",
+]
+
+SENSOR_WIDTH_35MM = 36.0  # mm: the long side of a full-frame ("35 mm") sensor
+
+
+def intrinsics_from_35mm(focal_35mm: float, width: int, height: int) -> Intrinsics:
+    """Pinhole intrinsics from an EXIF-style focal length in 35 mm equivalent.
+
+    The long side of the image spans the 36 mm of a full-frame sensor, so
+    ``fx = fy = focal_35mm * max(width, height) / 36``; the principal point is the image
+    centre ``((width - 1) / 2, (height - 1) / 2)`` in OpenCV's pixel convention.
+    """
+    f = float(focal_35mm)
+    if not np.isfinite(f) or f <= 0:
+        raise InvalidInputError(f"focal_35mm={focal_35mm} must be finite and positive")
+    if int(width) != width or int(height) != height or width < 1 or height < 1:
+        raise InvalidInputError(f"image size {width} x {height} must be positive integers")
+    fx = f * max(width, height) / SENSOR_WIDTH_35MM
+    return Intrinsics(fx, fx, (width - 1) / 2.0, (height - 1) / 2.0)
+
+
+def look_at(eye: Sequence[float], target: Sequence[float], up: Sequence[float] = (0.0, 0.0, 1.0)) -> Pose:
+    """The world-to-camera pose of a camera at `eye` looking at `target`, image y down and
+    the world's `up` pointing up in the image."""
+    e = np.asarray(eye, dtype=float)
+    g = np.asarray(target, dtype=float)
+    u = np.asarray(up, dtype=float)
+    if e.shape != (3,) or g.shape != (3,) or u.shape != (3,):
+        raise InvalidInputError("eye, target and up must be 3-vectors")
+    if not (np.isfinite(e).all() and np.isfinite(g).all() and np.isfinite(u).all()):
+        raise InvalidInputError("eye, target and up must be finite")
+    z = g - e
+    if np.linalg.norm(z) == 0:
+        raise InvalidInputError(f"eye and target coincide at {e.tolist()}")
+    z /= np.linalg.norm(z)
+    x = np.cross(z, u)
+    if np.linalg.norm(x) < 1e-9 * max(1.0, np.linalg.norm(u)):
+        raise InvalidInputError(f"the viewing direction {z.tolist()} is parallel to up={u.tolist()}")
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    R = np.stack([x, y, z])  # rows: camera axes in world coordinates
+    return Pose(R, -R @ e)
+
+
+def rotation_error_deg(Ra: np.ndarray, Rb: np.ndarray) -> float:
+    """Angle in degrees of the rotation Ra^T Rb."""
+    c = (np.trace(np.asarray(Ra).T @ np.asarray(Rb)) - 1.0) / 2.0
+    return float(np.degrees(np.arccos(np.clip(c, -1.0, 1.0))))
+
+
+def pose_errors(estimate: Pose, truth: Pose) -> Tuple[float, float]:
+    """(rotation error in degrees, camera-centre error relative to the distance of the true
+    camera from the world origin)."""
+    d = np.linalg.norm(truth.center)
+    return rotation_error_deg(estimate.R, truth.R), float(np.linalg.norm(estimate.center - truth.center) / d)

@@ -1,0 +1,250 @@
+"""Object-to-camera pose from a reference model: the workflow of report section 2.6.
+
+A reference model is one image of the object with known intrinsics K and pose (R, t) and
+a 3D point for each of its SIFT keypoints. The points come from the object's model (a
+mesh or a point cloud): the model points visible in the reference image are found with a
+z-buffer, and each keypoint takes the 3D point under it. A new image of the object is then
+located by matching its SIFT features to the reference ones (Lowe's ratio test) and
+solving the 2D-3D correspondences with Fiore's method inside RANSAC, refined by
+Levenberg-Marquardt.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional, Sequence
+
+import numpy as np
+
+from rvc._rvc import InvalidInputError
+from rvc._rvc.vision import Intrinsics, Pose, detect_sift, match_descriptors, pnp_ransac, project, render_mesh
+
+__all__ = ["ReferenceModel", "Localization", "visible_points", "plot_localization", "plot_cameras"]
+
+
+def _check_image(image: np.ndarray, name: str = "image") -> np.ndarray:
+    a = np.asarray(image)
+    if a.dtype != np.uint8 or a.ndim not in (2, 3) or (a.ndim == 3 and a.shape[2] != 3) or a.size == 0:
+        raise InvalidInputError(f"{name} must be a non-empty (H, W) or (H, W, 3) uint8 image, got shape "
+                                f"{a.shape} dtype {a.dtype}")
+    return a
+
+
+def visible_points(points: np.ndarray, K: Intrinsics, pose: Pose, width: int, height: int, *,
+                   depth: Optional[np.ndarray] = None, tolerance: float = 0.01, splat_px: int = 1) -> np.ndarray:
+    """Boolean mask of the model points that a camera sees: in front of it, inside the
+    image and not hidden. With a `depth` map (H, W) a point is visible where its depth is
+    within `tolerance` (relative) of the map at its pixel; without one, the points build
+    their own z-buffer (each splatted over (2 * splat_px + 1)^2 pixels, nearest depth wins).
+    """
+    P = np.asarray(points, dtype=float)
+    if P.ndim != 2 or P.shape[1] != 3:
+        raise InvalidInputError(f"points must have shape (N, 3), got {P.shape}")
+    uv = project(P, pose, K)
+    z = P @ pose.R[2] + pose.t[2]
+    iu = np.rint(uv[:, 0])
+    iv = np.rint(uv[:, 1])
+    inside = (z > 0) & (iu >= 0) & (iu < width) & (iv >= 0) & (iv < height)
+    idx = np.flatnonzero(inside)
+    pix = iv[idx].astype(np.int64) * width + iu[idx].astype(np.int64)
+    if depth is None:
+        zbuf = np.full(width * height, np.inf)
+        for dv in range(-splat_px, splat_px + 1):
+            for du in range(-splat_px, splat_px + 1):
+                u2 = iu[idx].astype(np.int64) + du
+                v2 = iv[idx].astype(np.int64) + dv
+                ok = (u2 >= 0) & (u2 < width) & (v2 >= 0) & (v2 < height)
+                np.minimum.at(zbuf, v2[ok] * width + u2[ok], z[idx][ok])
+    else:
+        zbuf = np.asarray(depth, dtype=float).ravel()
+        if zbuf.size != width * height:
+            raise InvalidInputError(f"depth has {zbuf.size} pixels, the image {width} x {height}")
+    out = np.zeros(len(P), bool)
+    out[idx] = z[idx] <= zbuf[pix] * (1.0 + tolerance)
+    return out
+
+
+@dataclass
+class Localization:
+    """The pose of a new image and the evidence for it: matched keypoints (points2d) and
+    their model points (points3d), the RANSAC inliers among them, their RMS reprojection
+    error, and the number of matches that passed the ratio test."""
+
+    pose: Pose
+    points2d: np.ndarray
+    points3d: np.ndarray
+    inliers: np.ndarray
+    rms_px: float
+    matches: int
+    K: Intrinsics
+
+    @property
+    def reprojected(self) -> np.ndarray:
+        return project(self.points3d, self.pose, self.K)
+
+
+@dataclass
+class ReferenceModel:
+    """A reference image with K, its true pose, and SIFT keypoints with 3D model points."""
+
+    image: np.ndarray
+    K: Intrinsics
+    pose: Pose
+    keypoints: np.ndarray    # (N, 2) pixels
+    descriptors: np.ndarray  # (N, 128) float32
+    points3d: np.ndarray     # (N, 3) model points, world frame
+
+    @staticmethod
+    def _sift(image, max_features, contrast_threshold):
+        return detect_sift(_check_image(image), max_features=max_features, contrast_threshold=contrast_threshold)
+
+    @classmethod
+    def from_mesh(cls, image: np.ndarray, K: Intrinsics, pose: Pose, vertices: np.ndarray, faces: np.ndarray, *,
+                  max_features: int = 0, contrast_threshold: float = 0.04,
+                  max_depth_step: float = 0.01) -> "ReferenceModel":
+        """Each keypoint is back-projected through the mesh's z-buffer in the reference view
+        (bilinear depth at its subpixel position); keypoints on a depth discontinuity (the
+        four depths differ by more than `max_depth_step`, relative) or off the mesh are
+        dropped."""
+        img = _check_image(image)
+        h, w = img.shape[:2]
+        colors = np.zeros((len(np.asarray(vertices)), 3), np.uint8)
+        _, depth = render_mesh(vertices, faces, K, pose, width=w, height=h, colors=colors, supersample=1)
+        f = cls._sift(img, max_features, contrast_threshold)
+        kp = f["keypoints"]
+        x0 = np.floor(kp[:, 0]).astype(np.int64)
+        y0 = np.floor(kp[:, 1]).astype(np.int64)
+        ok = (x0 >= 0) & (y0 >= 0) & (x0 + 1 < w) & (y0 + 1 < h)
+        x0, y0, kp_ok = x0[ok], y0[ok], kp[ok]
+        d = np.stack([depth[y0, x0], depth[y0, x0 + 1], depth[y0 + 1, x0], depth[y0 + 1, x0 + 1]], axis=1)
+        finite = np.isfinite(d).all(axis=1)
+        d = np.where(np.isfinite(d), d, 1.0)
+        smooth = finite & ((d.max(axis=1) - d.min(axis=1)) <= max_depth_step * d.min(axis=1))
+        fx, fy = kp_ok[:, 0] - x0, kp_ok[:, 1] - y0
+        z = ((1 - fy) * ((1 - fx) * d[:, 0] + fx * d[:, 1]) + fy * ((1 - fx) * d[:, 2] + fx * d[:, 3]))
+        rays = np.stack([(kp_ok[:, 0] - K.cx) / K.fx, (kp_ok[:, 1] - K.cy) / K.fy, np.ones(len(kp_ok))], axis=1)
+        cam = rays * z[:, None]
+        world = (cam - pose.t) @ pose.R  # R^T (x_cam - t)
+        keep = np.flatnonzero(ok)[smooth]
+        return cls(img, K, pose, kp[keep], f["descriptors"][keep], world[smooth])
+
+    @classmethod
+    def from_points(cls, image: np.ndarray, K: Intrinsics, pose: Pose, points: np.ndarray, *,
+                    max_px: float = 1.0, max_features: int = 0, contrast_threshold: float = 0.04,
+                    depth: Optional[np.ndarray] = None, splat_px: int = 1) -> "ReferenceModel":
+        """Each keypoint takes the nearest visible model point (see :func:`visible_points`)
+        whose projection lies within `max_px` of it; keypoints with none are dropped."""
+        img = _check_image(image)
+        h, w = img.shape[:2]
+        P = np.asarray(points, dtype=float)
+        vis = visible_points(P, K, pose, w, h, depth=depth, splat_px=splat_px)
+        Pv = P[vis]
+        if len(Pv) == 0:
+            raise InvalidInputError("no model point is visible in the reference image")
+        uv = project(Pv, pose, K)
+        f = cls._sift(img, max_features, contrast_threshold)
+        kp = f["keypoints"]
+        # Grid of cells of max_px: candidates for a keypoint are in its 3 x 3 neighbourhood.
+        cell = max(float(max_px), 1e-6)
+        cx = np.floor(uv[:, 0] / cell).astype(np.int64)
+        cy = np.floor(uv[:, 1] / cell).astype(np.int64)
+        ncols = int(np.floor(w / cell)) + 3
+        key = (cy + 1) * ncols + (cx + 1)
+        order = np.argsort(key, kind="stable")
+        sorted_keys = key[order]
+        best = np.full(len(kp), -1, np.int64)
+        best_d = np.full(len(kp), np.inf)
+        kx = np.floor(kp[:, 0] / cell).astype(np.int64)
+        ky = np.floor(kp[:, 1] / cell).astype(np.int64)
+        for dy in (-1, 0, 1):
+            for dx in (-1, 0, 1):
+                q = (ky + dy + 1) * ncols + (kx + dx + 1)
+                lo = np.searchsorted(sorted_keys, q, "left")
+                hi = np.searchsorted(sorted_keys, q, "right")
+                for k in np.flatnonzero(hi > lo):
+                    cand = order[lo[k]:hi[k]]
+                    dist = np.hypot(uv[cand, 0] - kp[k, 0], uv[cand, 1] - kp[k, 1])
+                    j = int(np.argmin(dist))
+                    if dist[j] < best_d[k]:
+                        best_d[k], best[k] = dist[j], cand[j]
+        keep = np.flatnonzero(best_d <= max_px)
+        return cls(img, K, pose, kp[keep], f["descriptors"][keep], Pv[best[keep]])
+
+    def __len__(self) -> int:
+        return len(self.keypoints)
+
+    def localize(self, image: np.ndarray, *, K: Optional[Intrinsics] = None, ratio: float = 0.8,
+                 threshold_px: float = 2.0, seed: int = 0, max_features: int = 0,
+                 contrast_threshold: float = 0.04, min_inliers: int = 12) -> Localization:
+        """The pose of the camera that took `image` (intrinsics K, by default the reference
+        camera's). Raises InvalidInputError when fewer than `min_inliers` matches agree."""
+        K = self.K if K is None else K
+        f = self._sift(image, max_features, contrast_threshold)
+        pairs, _ = match_descriptors(f["descriptors"], self.descriptors, ratio=ratio)
+        if len(pairs) < max(6, min_inliers):
+            raise InvalidInputError(f"only {len(pairs)} features of the image match the reference model "
+                                    f"(at least {max(6, min_inliers)} needed)")
+        x = f["keypoints"][pairs[:, 0]]
+        X = self.points3d[pairs[:, 1]]
+        r = pnp_ransac(X, x, K, threshold_px=threshold_px, seed=seed)
+        if len(r.inliers) < min_inliers:
+            raise InvalidInputError(f"only {len(r.inliers)} of {len(pairs)} matches agree on a pose "
+                                    f"(min_inliers={min_inliers})")
+        return Localization(r.pose, x, X, r.inliers, r.rms_px, len(pairs), K)
+
+
+def plot_localization(ax, image: np.ndarray, loc: Localization, *, title: str = "", inliers_only: bool = True,
+                      markersize: float = 3.0) -> None:
+    """The report's figure: detected feature points in red, the model points reprojected
+    with the estimated pose in blue."""
+    ax.imshow(image)
+    sel = loc.inliers if inliers_only else np.arange(len(loc.points2d))
+    d = loc.points2d[sel]
+    r = loc.reprojected[sel]
+    ax.plot(d[:, 0], d[:, 1], "o", mfc="none", mec="red", ms=markersize * 1.6, mew=0.8, label="detected")
+    ax.plot(r[:, 0], r[:, 1], "+", color="blue", ms=markersize * 1.6, mew=0.8, label="reprojected")
+    ax.set_title(title or f"{len(sel)} inliers of {loc.matches} matches, RMS {loc.rms_px:.2f} px", fontsize=8)
+    ax.set_axis_off()
+
+
+def _frustum(ax, pose: Pose, K: Intrinsics, width: int, height: int, scale: float, color, label=None, lw=1.0):
+    corners = np.array([[0, 0], [width - 1, 0], [width - 1, height - 1], [0, height - 1]], float)
+    rays = np.stack([(corners[:, 0] - K.cx) / K.fx, (corners[:, 1] - K.cy) / K.fy, np.ones(4)], axis=1) * scale
+    world = (rays - pose.t) @ pose.R
+    c = pose.center
+    for p in world:
+        ax.plot(*np.stack([c, p]).T, color=color, lw=lw)
+    loop = np.vstack([world, world[:1]])
+    ax.plot(*loop.T, color=color, lw=lw, label=label)
+
+
+def plot_cameras(ax, poses: Sequence[Pose], K: Intrinsics, width: int, height: int, *,
+                 truth: Optional[Sequence[Pose]] = None, points: Optional[np.ndarray] = None,
+                 scale: float = 0.08, labels: Optional[Sequence[str]] = None) -> None:
+    """Camera frustums in 3D (estimated in blue, true in green dashed when given) around the
+    model points."""
+    if points is not None and len(points):
+        P = np.asarray(points)
+        step = max(1, len(P) // 3000)
+        ax.scatter(P[::step, 0], P[::step, 1], P[::step, 2], s=0.5, c="0.5", depthshade=False)
+    for k, p in enumerate(poses):
+        _frustum(ax, p, K, width, height, scale, "tab:blue", "estimated" if k == 0 else None)
+        if labels is not None:
+            ax.text(*p.center, f" {labels[k]}", fontsize=7)
+    if truth is not None:
+        for k, p in enumerate(truth):
+            _frustum(ax, p, K, width, height, scale, "tab:green", "true" if k == 0 else None, lw=0.6)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    ax.legend(fontsize=7, loc="upper left")
+    try:
+        ax.set_box_aspect((1, 1, 1))
+        centers = np.array([p.center for p in poses])
+        lo, hi = centers.min(axis=0), centers.max(axis=0)
+        mid, half = (lo + hi) / 2, (hi - lo).max() / 2 + scale
+        ax.set_xlim(mid[0] - half, mid[0] + half)
+        ax.set_ylim(mid[1] - half, mid[1] + half)
+        ax.set_zlim(mid[2] - half, mid[2] + half)
+    except AttributeError:  # older matplotlib
+        pass
