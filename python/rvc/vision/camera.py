@@ -81,9 +81,10 @@ def look_at(eye: Sequence[float], target: Sequence[float], up: Sequence[float] =
 
 
 def rotation_error_deg(Ra: np.ndarray, Rb: np.ndarray) -> float:
-    """Angle in degrees of the rotation Ra^T Rb."""
-    c = (np.trace(np.asarray(Ra).T @ np.asarray(Rb)) - 1.0) / 2.0
-    return float(np.degrees(np.arccos(np.clip(c, -1.0, 1.0))))
+    """Angle in degrees of the rotation Ra^T Rb, from |Ra - Rb|_F = 2 sqrt(2) sin(angle / 2),
+    which unlike the arccos of the trace stays accurate for tiny angles."""
+    d = np.linalg.norm(np.asarray(Ra, dtype=float) - np.asarray(Rb, dtype=float))
+    return float(np.degrees(2.0 * np.arcsin(min(1.0, d / (2.0 * np.sqrt(2.0))))))
 
 
 def pose_errors(estimate: Pose, truth: Pose) -> Tuple[float, float]:
