@@ -31,12 +31,18 @@ def _check_image(image: np.ndarray, name: str = "image") -> np.ndarray:
 
 
 def visible_points(points: np.ndarray, K: Intrinsics, pose: Pose, width: int, height: int, *,
-                   depth: Optional[np.ndarray] = None, tolerance: float = 0.01, splat_px: int = 1) -> np.ndarray:
+                   depth: Optional[np.ndarray] = None, tolerance: Optional[float] = None,
+                   splat_px: int = 1) -> np.ndarray:
     """Boolean mask of the model points that a camera sees: in front of it, inside the
     image and not hidden. With a `depth` map (H, W) a point is visible where its depth is
-    within `tolerance` (relative) of the map at its pixel; without one, the points build
-    their own z-buffer (each splatted over (2 * splat_px + 1)^2 pixels, nearest depth wins).
+    within `tolerance` (relative, default 1 %) of the map at its pixel; without one, the
+    points build their own z-buffer, each splatted over (2 splat_px + 1)^2 pixels with the
+    nearest depth winning, which needs about a point per pixel to close the surface, and a
+    larger default tolerance (3 %) for surfaces seen at a slant, whose depth changes across
+    the splat. Points closer than the tolerance to an occluding edge are ambiguous.
     """
+    if tolerance is None:
+        tolerance = 0.01 if depth is not None else 0.03
     P = np.asarray(points, dtype=float)
     if P.ndim != 2 or P.shape[1] != 3:
         raise InvalidInputError(f"points must have shape (N, 3), got {P.shape}")
@@ -132,8 +138,10 @@ class ReferenceModel:
     def from_points(cls, image: np.ndarray, K: Intrinsics, pose: Pose, points: np.ndarray, *,
                     max_px: float = 1.0, max_features: int = 0, contrast_threshold: float = 0.04,
                     depth: Optional[np.ndarray] = None, splat_px: int = 1) -> "ReferenceModel":
-        """Each keypoint takes the nearest visible model point (see :func:`visible_points`)
-        whose projection lies within `max_px` of it; keypoints with none are dropped."""
+        """Each keypoint takes the nearest (in the image) of the visible model points (see
+        :func:`visible_points`) that project within `max_px` of it and lie on the surface
+        nearest the camera there (within 1 % of the smallest depth); keypoints with none
+        are dropped. The cloud should be dense: about a point per pixel."""
         img = _check_image(image)
         h, w = img.shape[:2]
         P = np.asarray(points, dtype=float)
@@ -144,29 +152,36 @@ class ReferenceModel:
         uv = project(Pv, pose, K)
         f = cls._sift(img, max_features, contrast_threshold)
         kp = f["keypoints"]
+        zv = Pv @ pose.R[2] + pose.t[2]
         # Grid of cells of max_px: candidates for a keypoint are in its 3 x 3 neighbourhood.
         cell = max(float(max_px), 1e-6)
-        cx = np.floor(uv[:, 0] / cell).astype(np.int64)
-        cy = np.floor(uv[:, 1] / cell).astype(np.int64)
         ncols = int(np.floor(w / cell)) + 3
-        key = (cy + 1) * ncols + (cx + 1)
+        key = (np.floor(uv[:, 1] / cell).astype(np.int64) + 1) * ncols + np.floor(uv[:, 0] / cell).astype(np.int64) + 1
         order = np.argsort(key, kind="stable")
         sorted_keys = key[order]
-        best = np.full(len(kp), -1, np.int64)
-        best_d = np.full(len(kp), np.inf)
         kx = np.floor(kp[:, 0] / cell).astype(np.int64)
         ky = np.floor(kp[:, 1] / cell).astype(np.int64)
+        cands = [[] for _ in range(len(kp))]
         for dy in (-1, 0, 1):
             for dx in (-1, 0, 1):
                 q = (ky + dy + 1) * ncols + (kx + dx + 1)
                 lo = np.searchsorted(sorted_keys, q, "left")
                 hi = np.searchsorted(sorted_keys, q, "right")
                 for k in np.flatnonzero(hi > lo):
-                    cand = order[lo[k]:hi[k]]
-                    dist = np.hypot(uv[cand, 0] - kp[k, 0], uv[cand, 1] - kp[k, 1])
-                    j = int(np.argmin(dist))
-                    if dist[j] < best_d[k]:
-                        best_d[k], best[k] = dist[j], cand[j]
+                    cands[k].append(order[lo[k]:hi[k]])
+        best = np.full(len(kp), -1, np.int64)
+        best_d = np.full(len(kp), np.inf)
+        for k, c in enumerate(cands):
+            if not c:
+                continue
+            c = np.concatenate(c)
+            dist = np.hypot(uv[c, 0] - kp[k, 0], uv[c, 1] - kp[k, 1])
+            c, dist = c[dist <= max_px], dist[dist <= max_px]
+            if len(c) == 0:
+                continue
+            front = zv[c] <= zv[c].min() * 1.01  # the nearest surface under the keypoint
+            j = np.argmin(np.where(front, dist, np.inf))
+            best[k], best_d[k] = c[j], dist[j]
         keep = np.flatnonzero(best_d <= max_px)
         return cls(img, K, pose, kp[keep], f["descriptors"][keep], Pv[best[keep]])
 
