@@ -36,7 +36,14 @@ class Section:
 
 def sections() -> List[Section]:
     """All sections of the report, in the report's order."""
-    from rvc.report import cartesian_section, image_section, robot_section, traj_section, vision_section
+    from rvc.report import (
+        cartesian_section,
+        image_section,
+        pose_section,
+        robot_section,
+        traj_section,
+        vision_section,
+    )
 
     return [
         traj_section.polynomials(),
@@ -51,6 +58,7 @@ def sections() -> List[Section]:
         vision_section.canonical(),
         image_section.morphology(),
         vision_section.analysis(),
+        pose_section.section(),
     ]
 
 

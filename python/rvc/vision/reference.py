@@ -222,15 +222,16 @@ def plot_localization(ax, image: np.ndarray, loc: Localization, *, title: str = 
     ax.set_axis_off()
 
 
-def _frustum(ax, pose: Pose, K: Intrinsics, width: int, height: int, scale: float, color, label=None, lw=1.0):
+def _frustum(ax, pose: Pose, K: Intrinsics, width: int, height: int, scale: float, color, label=None, lw=1.0,
+             ls="-"):
     corners = np.array([[0, 0], [width - 1, 0], [width - 1, height - 1], [0, height - 1]], float)
     rays = np.stack([(corners[:, 0] - K.cx) / K.fx, (corners[:, 1] - K.cy) / K.fy, np.ones(4)], axis=1) * scale
     world = (rays - pose.t) @ pose.R
     c = pose.center
     for p in world:
-        ax.plot(*np.stack([c, p]).T, color=color, lw=lw)
+        ax.plot(*np.stack([c, p]).T, color=color, lw=lw, ls=ls)
     loop = np.vstack([world, world[:1]])
-    ax.plot(*loop.T, color=color, lw=lw, label=label)
+    ax.plot(*loop.T, color=color, lw=lw, ls=ls, label=label)
 
 
 def plot_cameras(ax, poses: Sequence[Pose], K: Intrinsics, width: int, height: int, *,
@@ -243,20 +244,22 @@ def plot_cameras(ax, poses: Sequence[Pose], K: Intrinsics, width: int, height: i
         step = max(1, len(P) // 3000)
         ax.scatter(P[::step, 0], P[::step, 1], P[::step, 2], s=0.5, c="0.5", depthshade=False)
     for k, p in enumerate(poses):
-        _frustum(ax, p, K, width, height, scale, "tab:blue", "estimated" if k == 0 else None)
+        _frustum(ax, p, K, width, height, scale, "tab:blue", "estimated" if k == 0 else None, lw=1.6)
         if labels is not None:
             ax.text(*p.center, f" {labels[k]}", fontsize=7)
     if truth is not None:
         for k, p in enumerate(truth):
-            _frustum(ax, p, K, width, height, scale, "tab:green", "true" if k == 0 else None, lw=0.6)
+            _frustum(ax, p, K, width, height, scale, "tab:green", "true" if k == 0 else None, lw=0.9, ls="--")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_zlabel("z [m]")
     ax.legend(fontsize=7, loc="upper left")
     try:
         ax.set_box_aspect((1, 1, 1))
-        centers = np.array([p.center for p in poses])
-        lo, hi = centers.min(axis=0), centers.max(axis=0)
+        extent = np.array([p.center for p in poses])
+        if points is not None and len(points):
+            extent = np.vstack([extent, np.asarray(points)])
+        lo, hi = extent.min(axis=0), extent.max(axis=0)
         mid, half = (lo + hi) / 2, (hi - lo).max() / 2 + scale
         ax.set_xlim(mid[0] - half, mid[0] + half)
         ax.set_ylim(mid[1] - half, mid[1] + half)
