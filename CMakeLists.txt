@@ -134,7 +134,7 @@ if(RVC_BUILD_TESTS)
   gtest_discover_tests(rvc_robot_tests DISCOVERY_MODE PRE_TEST)
 
   add_executable(rvc_vision_tests tests/cpp/vision/test_vision.cpp tests/cpp/vision/test_image.cpp
-    tests/cpp/vision/test_pose.cpp)
+    tests/cpp/vision/test_pose.cpp tests/cpp/vision/test_render.cpp)
   target_link_libraries(rvc_vision_tests PRIVATE rvc::vision GTest::gtest_main)
   gtest_discover_tests(rvc_vision_tests DISCOVERY_MODE PRE_TEST)
 
@@ -151,6 +151,11 @@ if(RVC_BUILD_TESTS)
   target_link_libraries(rvc_image_demo PRIVATE rvc::vision)
   add_test(NAME apps.image_demo COMMAND rvc_image_demo)
   set_tests_properties(apps.image_demo PROPERTIES PASS_REGULAR_EXPRESSION "3 disks, 1 bar")
+
+  add_executable(rvc_pose_demo apps/pose_demo.cpp)
+  target_link_libraries(rvc_pose_demo PRIVATE rvc::vision)
+  add_test(NAME apps.pose_demo COMMAND rvc_pose_demo)
+  set_tests_properties(apps.pose_demo PROPERTIES PASS_REGULAR_EXPRESSION "poses recovered")
 
   add_executable(rvc_robot_bench bench/robot_bench.cpp)
   target_link_libraries(rvc_robot_bench PRIVATE rvc::robot)
