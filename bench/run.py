@@ -209,6 +209,9 @@ def main() -> int:
     from image import image_bench
 
     image_bench(best, row)
+    from pose import pose_bench
+
+    pose_bench(best, row)
     print(f"(best of repeats; {time.strftime('%Y-%m-%d %H:%M')}; numpy {np.__version__})")
     return 0
 

@@ -32,19 +32,32 @@ struct Spread {
 Spread principal_spread(const double* points, std::size_t n) {
   Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> X(points, 3, static_cast<Index>(n));
   Spread s;
-  s.mean = X.rowwise().mean();
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  // One pass of sums shifted by the first point (no cancellation for far-off clouds).
+  const Eigen::Vector3d p0 = X.col(0);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d sq = Eigen::Matrix3d::Zero();
   for (Index i = 0; i < X.cols(); ++i) {
-    const Eigen::Vector3d p = X.col(i) - s.mean;
-    scatter.noalias() += p * p.transpose();
+    const Eigen::Vector3d p = X.col(i) - p0;
+    sum += p;
+    sq.noalias() += p * p.transpose();
   }
+  const double inv = 1.0 / static_cast<double>(n);
+  s.mean = p0 + sum * inv;
+  const Eigen::Matrix3d scatter = sq - sum * sum.transpose() * inv;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
   s.axes = eig.eigenvectors();
-  // Spreads from the projections rather than sqrt(eigenvalue), which would bury a flat
-  // direction under the eigenvalues' absolute error (eps times the largest).
-  s.sigma.setZero();
-  for (Index i = 0; i < X.cols(); ++i) s.sigma += (s.axes.transpose() * (X.col(i) - s.mean)).cwiseAbs2();
-  s.sigma = s.sigma.cwiseSqrt();
+  s.sigma = (s.axes.transpose() * scatter * s.axes).diagonal().cwiseMax(0.0).cwiseSqrt();
+  // A flat direction is buried under the quadratic form's rounding (eps times the largest
+  // spread squared): measure the smallest spreads from the projections then.
+  if (s.sigma(1) < 1e-4 * s.sigma(2)) {
+    s.sigma.setZero();
+    for (Index i = 0; i < X.cols(); ++i) s.sigma += (s.axes.transpose() * (X.col(i) - s.mean)).cwiseAbs2();
+    s.sigma = s.sigma.cwiseSqrt();
+  } else if (s.sigma(0) < 1e-4 * s.sigma(2)) {
+    double flat = 0.0;
+    for (Index i = 0; i < X.cols(); ++i) flat += std::pow(s.axes.col(0).dot(X.col(i) - s.mean), 2);
+    s.sigma(0) = std::sqrt(flat);
+  }
   return s;
 }
 
@@ -78,46 +91,85 @@ template <int M>
 Pose fiore_pose(const double* points3d, const double* points2d, std::size_t n, const Intrinsics& K,
                 const Spread& s) {
   constexpr int D = 3 * M;
+  constexpr int P = M - 1;                    // centred coordinates in the row-space basis
+  constexpr int F = 1 + P + P * (P + 1) / 2;  // monomials 1, q_a, q_a q_b (a <= b)
   const Index nn = static_cast<Index>(n);
-  // Row-space basis Q: the constant column and the centred coordinates along the M - 1
-  // largest principal axes, each scaled to unit norm. Column i of Ct is row i of
-  // C = [D_1 Q, D_2 Q, D_3 Q] = kron(u_i, q_i).
-  thread_local Eigen::Matrix<double, D, Eigen::Dynamic> Ct;
+  // Row-space basis Q of [X; 1^T]: the constant column q0 = 1/sqrt(n) and the centred
+  // coordinates q_a along the P largest principal axes, each of unit norm. Row i of
+  // C = [D_1 Q, D_2 Q, D_3 Q] is kron(u_i, q_i), so block (r, s) of C^T C is
+  // sum_i u_ri u_si q_i q_i^T: 6 ray products times F monomials, accumulated in O(n).
+  thread_local Eigen::Matrix<double, P, Eigen::Dynamic> Q;
   thread_local Eigen::Matrix3Xd rays;
-  Ct.resize(D, nn);
+  Q.resize(P, nn);
   rays.resize(3, nn);
-  const double q0 = 1.0 / std::sqrt(static_cast<double>(n));
-  Eigen::Matrix<double, M - 1, 3> proj;
-  for (int k = 0; k < M - 1; ++k) proj.row(k) = s.axes.col(2 - k).transpose() / s.sigma(2 - k);
+  double* const q_out = Q.data();  // plain pointers: no thread_local access in the loops
+  double* const u_out = rays.data();
+  Eigen::Matrix<double, P, 3> proj;
+  for (int k = 0; k < P; ++k) proj.row(k) = s.axes.col(2 - k).transpose() / s.sigma(2 - k);
   const double ifx = 1.0 / K.fx, ify = 1.0 / K.fy;
+  Eigen::Matrix<double, 6, F> S = Eigen::Matrix<double, 6, F>::Zero();
   for (Index i = 0; i < nn; ++i) {
-    Eigen::Matrix<double, M, 1> q;
-    q(0) = q0;
-    q.template tail<M - 1>() = proj * (Eigen::Vector3d::Map(points3d + 3 * i) - s.mean);
+    const Eigen::Matrix<double, P, 1> q = proj * (Eigen::Vector3d::Map(points3d + 3 * i) - s.mean);
     Eigen::Vector3d u((points2d[2 * i] - K.cx) * ifx, (points2d[2 * i + 1] - K.cy) * ify, 1.0);
-    u /= u.norm();
-    rays.col(i) = u;
-    for (int r = 0; r < 3; ++r) Ct.col(i).template segment<M>(r * M) = u(r) * q;
+    u *= 1.0 / u.norm();
+    Eigen::Matrix<double, P, 1>::Map(q_out + P * i) = q;
+    Eigen::Vector3d::Map(u_out + 3 * i) = u;
+    Eigen::Matrix<double, 6, 1> w;
+    w << u(0) * u(0), u(0) * u(1), u(0) * u(2), u(1) * u(1), u(1) * u(2), u(2) * u(2);
+    Eigen::Matrix<double, F, 1> f;
+    f(0) = 1.0;
+    f.template segment<P>(1) = q;
+    for (int a = 0, k = 1 + P; a < P; ++a)
+      for (int b = a; b < P; ++b) f(k++) = q(a) * q(b);
+    S.noalias() += w * f.transpose();
   }
+  const double q0 = 1.0 / std::sqrt(static_cast<double>(n));
+  int pair_index[P][P];
+  for (int a = 0, k = 1 + P; a < P; ++a)
+    for (int b = a; b < P; ++b) pair_index[a][b] = pair_index[b][a] = k++;
+  constexpr int ray_pair[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
   Eigen::Matrix<double, D, D> CtC;
-  CtC.noalias() = Ct * Ct.transpose();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      const auto row = S.row(ray_pair[r][c]);
+      for (int a = 0; a < M; ++a)
+        for (int b = 0; b < M; ++b) {
+          double value;
+          if (a == 0 && b == 0) value = q0 * q0 * row(0);
+          else if (a == 0) value = q0 * row(b);
+          else if (b == 0) value = q0 * row(a);
+          else value = row(pair_index[a - 1][b - 1]);
+          CtC(r * M + a, c * M + b) = value;
+        }
+    }
   const Eigen::Matrix<double, D, 1> v = leading_eigenvector<D>(CtC);
 
-  // Depths lambda = C v, signed positive; then Umeyama from the model points to the
-  // scaled rays, accumulated in the same pass (the model points are centred, so the
-  // cross-covariance needs no mean of the rays).
-  double sign_sum = 0.0;
-  for (Index i = 0; i < nn; ++i) sign_sum += Ct.col(i).dot(v);
-  const double sign = sign_sum < 0.0 ? -1.0 : 1.0;
+  // Depths lambda_i = sum_r u_ri (q_i . v_r), then Umeyama from the model points to the
+  // scaled rays, in one pass: the sums are linear in lambda, so the sign that makes the
+  // depths positive is applied at the end; the model points are centred, so the
+  // cross-covariance needs no mean of the rays.
+  Eigen::Matrix<double, 3, P> V;
+  Eigen::Vector3d v0;
+  for (int r = 0; r < 3; ++r) {
+    v0(r) = q0 * v(r * M);
+    V.row(r) = v.template segment<P>(r * M + 1).transpose();
+  }
+  double lambda_sum = 0.0, xvar = 0.0;
   Eigen::Vector3d ysum = Eigen::Vector3d::Zero();
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  double xvar = 0.0;
   for (Index i = 0; i < nn; ++i) {
-    const Eigen::Vector3d y = (sign * Ct.col(i).dot(v)) * rays.col(i);
+    const Eigen::Vector3d u = Eigen::Vector3d::Map(u_out + 3 * i);
+    const double lambda = u.dot(v0 + V * Eigen::Matrix<double, P, 1>::Map(q_out + P * i));
+    const Eigen::Vector3d y = lambda * u;
     const Eigen::Vector3d p = Eigen::Vector3d::Map(points3d + 3 * i) - s.mean;
+    lambda_sum += lambda;
     ysum += y;
     cov.noalias() += y * p.transpose();
     xvar += p.squaredNorm();
+  }
+  if (lambda_sum < 0.0) {
+    ysum = -ysum;
+    cov = -cov;
   }
   const Eigen::Vector3d ymean = ysum / static_cast<double>(n);
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov, Eigen::ComputeFullU | Eigen::ComputeFullV);
