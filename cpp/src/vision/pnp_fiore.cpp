@@ -243,7 +243,7 @@ void reprojection_errors(const double* points3d, const double* points2d, std::si
     if (c.z() > 0.0) {
       const double du = K.fx * c.x() / c.z() + K.cx - points2d[2 * i];
       const double dv = K.fy * c.y() / c.z() + K.cy - points2d[2 * i + 1];
-      errors[i] = std::hypot(du, dv);
+      errors[i] = std::sqrt(du * du + dv * dv);
     } else {
       errors[i] = HUGE_VAL;
     }

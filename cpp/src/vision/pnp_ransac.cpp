@@ -87,6 +87,26 @@ PnpRansacResult pnp_ransac(const double* points3d, const double* points2d, std::
   PnpRansacResult out;
   Score best;
   bool found = false;
+  // Fiore on the inliers of `pose`, re-selected, while the score improves.
+  auto local_optimisation = [&](Pose& pose, Score& score_of_pose) {
+    for (int round = 0; round < 10; ++round) {
+      reprojection_errors(points3d, points2d, n, pose, K, errors.data());
+      const std::vector<std::int64_t> in = select(errors, o.threshold_px);
+      if (in.size() < std::max<std::size_t>(s, 8)) return;
+      gather(points3d, points2d, in, Xs, xs);
+      Pose p;
+      try {
+        p = pnp_fiore(Xs.data(), xs.data(), in.size(), K);
+      } catch (const InvalidInput&) {
+        return;
+      }
+      reprojection_errors(points3d, points2d, n, p, K, errors.data());
+      const Score sc = score(errors, o.threshold_px);
+      if (!(sc.cost < score_of_pose.cost)) return;
+      score_of_pose = sc;
+      pose = p;
+    }
+  };
   long long needed = o.max_iterations;
   while (out.iterations < needed && out.iterations < o.max_iterations) {
     ++out.iterations;
@@ -110,36 +130,20 @@ PnpRansacResult pnp_ransac(const double* points3d, const double* points2d, std::
       best = sc;
       out.pose = hypothesis;
       found = true;
-      needed = adaptive_iterations(sc.count, n, static_cast<int>(s), o.probability, o.max_iterations);
+      // A minimal sample's pose is noisy: re-estimate it from its inliers (LO-RANSAC), so
+      // that the inlier ratio behind the stopping rule is not underestimated.
+      local_optimisation(out.pose, best);
+      needed = adaptive_iterations(best.count, n, static_cast<int>(s), o.probability, o.max_iterations);
     }
   }
   if (!found) {
     out.pose = pnp_fiore(points3d, points2d, n, K);  // every sample degenerate: use all points
     reprojection_errors(points3d, points2d, n, out.pose, K, errors.data());
     best = score(errors, o.threshold_px);
+    local_optimisation(out.pose, best);
   }
-
-  // Local optimisation: Fiore on the inliers until they stop changing.
   reprojection_errors(points3d, points2d, n, out.pose, K, errors.data());
   out.inliers = select(errors, o.threshold_px);
-  for (int round = 0; round < 10 && out.inliers.size() >= s; ++round) {
-    gather(points3d, points2d, out.inliers, Xs, xs);
-    Pose p;
-    try {
-      p = pnp_fiore(Xs.data(), xs.data(), out.inliers.size(), K);
-    } catch (const InvalidInput&) {
-      break;
-    }
-    reprojection_errors(points3d, points2d, n, p, K, errors.data());
-    const Score sc = score(errors, o.threshold_px);
-    if (!(sc.cost < best.cost)) break;
-    best = sc;
-    out.pose = p;
-    std::vector<std::int64_t> in = select(errors, o.threshold_px);
-    const bool same = in == out.inliers;
-    out.inliers = std::move(in);
-    if (same) break;
-  }
   if (o.refine && out.inliers.size() >= 3) {
     for (int round = 0; round < 3; ++round) {
       gather(points3d, points2d, out.inliers, Xs, xs);

@@ -90,10 +90,10 @@ struct PnpRansacResult {
   int iterations = 0;                 ///< hypotheses drawn
 };
 
-/// RANSAC with Fiore hypotheses on random minimal samples (adaptive number of iterations),
-/// each hypothesis scored by its inlier count; the best one is re-estimated from its inliers
-/// by Fiore and the inliers re-selected until they stop changing, then refined by
-/// Levenberg-Marquardt and re-selected once more. Throws InvalidInput for bad options,
+/// RANSAC with Fiore hypotheses on random minimal samples, scored by MSAC (truncated
+/// squared reprojection error); each new best is re-estimated by Fiore from its inliers
+/// while that improves the score (LO-RANSAC), and the adaptive number of iterations follows
+/// its inlier ratio. The final inliers are refined by Levenberg-Marquardt and re-selected. Throws InvalidInput for bad options,
 /// non-finite input or too few points; when fewer points than a sample agree with any
 /// hypothesis the best one is still returned with its few inliers.
 PnpRansacResult pnp_ransac(const double* points3d, const double* points2d, std::size_t n, const Intrinsics& K,
