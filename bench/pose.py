@@ -34,8 +34,9 @@ def pose_bench(best, row) -> None:
         peers = {}
         if cv2 is not None:
             for name, flag in (("SQPnP", cv2.SOLVEPNP_SQPNP), ("EPnP", cv2.SOLVEPNP_EPNP)):
-                peers[f"cv2 {name}"] = best(lambda flag=flag: cv2.solvePnP(X, x, K, None, flags=flag), repeat=200)
-        row(f"Fiore pose, {n} points", best(lambda: vision.pnp_fiore(X, x, K), repeat=200), peers)
+                peers[f"cv2 {name}"] = best(lambda flag=flag, X=X, x=x: cv2.solvePnP(X, x, K, None, flags=flag),
+                                            repeat=200)
+        row(f"Fiore pose, {n} points", best(lambda X=X, x=x: vision.pnp_fiore(X, x, K), repeat=200), peers)
     X, x, R = _scene(100, rng)
     start = vision.pnp_fiore(X, x, K)
     peers = {}
