@@ -1,5 +1,6 @@
 // Bindings of the camera tools: rendering views of textured meshes (rvc/vision/render.hpp),
-// SIFT features and matching (features.hpp), chessboard calibration (calibration.hpp).
+// SIFT features and matching (features.hpp), chessboard calibration (calibration.hpp),
+// ArUco markers (markers.hpp).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -14,6 +15,7 @@
 #include "rvc/error.hpp"
 #include "rvc/vision/calibration.hpp"
 #include "rvc/vision/features.hpp"
+#include "rvc/vision/markers.hpp"
 #include "rvc/vision/render.hpp"
 
 namespace py = pybind11;
@@ -241,4 +243,35 @@ Returns (image (H, W, 3) uint8, depth (H, W) float32 camera z, inf where empty).
       py::arg("images"), py::arg("pattern"), py::arg("square"), py::kw_only(), py::arg("fix_distortion") = false,
       R"(Zhang's calibration (OpenCV calibrateCamera) from views of a chessboard with pattern =
 (cols, rows) inner corners of side `square`; at least 3 views must show the board.)");
+
+  m.def(
+      "marker_image",
+      [](int id, int side, const std::string& dictionary, int border_bits) {
+        const std::vector<std::uint8_t> img = v::marker_image(dictionary, id, side, border_bits);
+        py::array_t<std::uint8_t> out({py::ssize_t{side}, py::ssize_t{side}});
+        std::copy(img.begin(), img.end(), out.mutable_data());
+        return out;
+      },
+      py::arg("id"), py::arg("side"), py::kw_only(), py::arg("dictionary") = "4X4_50", py::arg("border_bits") = 1,
+      "The (side, side) uint8 image of ArUco marker `id` (black 0, white 255), border included.");
+
+  m.def(
+      "detect_markers",
+      [](py::handle image_obj, const std::string& dictionary) {
+        const Bytes g = grey_of(image_obj, "image");
+        v::MarkerDetections d;
+        {
+          py::gil_scoped_release release;
+          d = v::detect_markers(g.data(), static_cast<int>(g.shape(0)), static_cast<int>(g.shape(1)), dictionary);
+        }
+        const auto n = static_cast<py::ssize_t>(d.ids.size());
+        py::array_t<std::int64_t> ids(n);
+        py::array_t<double> corners({n, py::ssize_t{4}, py::ssize_t{2}});
+        std::copy(d.ids.begin(), d.ids.end(), ids.mutable_data());
+        std::copy(d.corners.begin(), d.corners.end(), corners.mutable_data());
+        return py::make_tuple(ids, corners);
+      },
+      py::arg("image"), py::kw_only(), py::arg("dictionary") = "4X4_50",
+      "ArUco markers in a grey or RGB uint8 image: (ids (N,), corners (N, 4, 2) pixels, clockwise from the "
+      "marker's top-left).");
 }

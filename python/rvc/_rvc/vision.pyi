@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Boundary', 'ChessboardCalibration', 'Frame', 'Intrinsics', 'Line', 'Plane', 'PnpRansacResult', 'Pose', 'Refinement', 'Similarity', 'align_similarity', 'area_open', 'back_project', 'calibrate_chessboard', 'canonical_frame', 'coplanar', 'detect_sift', 'disk', 'fill_holes', 'find_chessboard', 'fit_boundary', 'fit_line', 'fit_plane', 'fit_planes', 'gather_valid', 'intersect_lines', 'label', 'match_descriptors', 'mesh_from_organized', 'morphology', 'otsu_threshold', 'pnp_fiore', 'pnp_ransac', 'project', 'read_cloud', 'read_mesh', 'refine_pose', 'regionprops', 'render_mesh', 'reprojection_error', 'write_cloud', 'write_mesh']
+__all__: list[str] = ['Boundary', 'ChessboardCalibration', 'Frame', 'Intrinsics', 'Line', 'Plane', 'PnpRansacResult', 'Pose', 'Refinement', 'Similarity', 'align_similarity', 'area_open', 'back_project', 'calibrate_chessboard', 'canonical_frame', 'coplanar', 'detect_markers', 'detect_sift', 'disk', 'fill_holes', 'find_chessboard', 'fit_boundary', 'fit_line', 'fit_plane', 'fit_planes', 'gather_valid', 'intersect_lines', 'label', 'marker_image', 'match_descriptors', 'mesh_from_organized', 'morphology', 'otsu_threshold', 'pnp_fiore', 'pnp_ransac', 'project', 'read_cloud', 'read_mesh', 'refine_pose', 'regionprops', 'render_mesh', 'reprojection_error', 'write_cloud', 'write_mesh']
 class Boundary:
     """
     Outer contour of a mask, its 3D points, side lines and corners.
@@ -311,6 +311,10 @@ def coplanar(points3d: typing.Any, *, tolerance: typing.SupportsFloat | typing.S
     """
     Whether the smallest principal spread of the points is at most tolerance times the largest.
     """
+def detect_markers(image: typing.Any, *, dictionary: str = '4X4_50') -> tuple[numpy.typing.NDArray[numpy.int64], numpy.typing.NDArray[numpy.float64]]:
+    """
+    ArUco markers in a grey or RGB uint8 image: (ids (N,), corners (N, 4, 2) pixels, clockwise from the marker's top-left).
+    """
 def detect_sift(image: typing.Any, *, max_features: typing.SupportsInt | typing.SupportsIndex = 0, contrast_threshold: typing.SupportsFloat | typing.SupportsIndex = 0.04, edge_threshold: typing.SupportsFloat | typing.SupportsIndex = 10.0, sigma: typing.SupportsFloat | typing.SupportsIndex = 1.6) -> dict:
     """
     SIFT keypoints of a grey or RGB uint8 image: dict of keypoints (N, 2) x, y pixels, sizes, angles, descriptors (N, 128) float32.
@@ -346,6 +350,10 @@ def intersect_lines(a: Line, b: Line, max_parallel_deg: typing.SupportsFloat | t
 def label(mask: typing.Any, connectivity: typing.SupportsInt | typing.SupportsIndex = 8) -> tuple[numpy.typing.NDArray[numpy.int32], int]:
     """
     Connected components: (labels (H, W) int32 with 1..count, 0 background; count).
+    """
+def marker_image(id: typing.SupportsInt | typing.SupportsIndex, side: typing.SupportsInt | typing.SupportsIndex, *, dictionary: str = '4X4_50', border_bits: typing.SupportsInt | typing.SupportsIndex = 1) -> numpy.typing.NDArray[numpy.uint8]:
+    """
+    The (side, side) uint8 image of ArUco marker `id` (black 0, white 255), border included.
     """
 def match_descriptors(query: typing.Any, train: typing.Any, *, ratio: typing.SupportsFloat | typing.SupportsIndex = 0.8, cross_check: bool = False) -> tuple[numpy.typing.NDArray[numpy.int64], numpy.typing.NDArray[numpy.float32]]:
     """

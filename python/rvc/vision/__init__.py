@@ -30,9 +30,13 @@ from rvc.vision.camera import (
     align_similarity,
     calibrate_chessboard,
     coplanar,
+    detect_markers,
     find_chessboard,
     intrinsics_from_35mm,
     look_at,
+    marker_corners,
+    marker_image,
+    marker_pose,
     pnp_fiore,
     pnp_ransac,
     pose_errors,
@@ -53,6 +57,7 @@ __all__ = [
     "pnp_fiore", "refine_pose", "pnp_ransac", "project", "reprojection_error", "coplanar", "align_similarity",
     "find_chessboard", "calibrate_chessboard", "intrinsics_from_35mm", "look_at", "rotation_error_deg",
     "pose_errors", "render_mesh", "detect_sift", "match_descriptors",
+    "marker_image", "detect_markers", "marker_corners", "marker_pose",
 ]
 
 IntrinsicsLike = Union[Intrinsics, np.ndarray, Sequence[Sequence[float]]]

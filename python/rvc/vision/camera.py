@@ -23,7 +23,9 @@ from rvc._rvc.vision import (
     align_similarity,
     calibrate_chessboard,
     coplanar,
+    detect_markers,
     find_chessboard,
+    marker_image,
     pnp_fiore,
     pnp_ransac,
     project,
@@ -36,6 +38,7 @@ __all__ = [
     "pnp_fiore", "refine_pose", "pnp_ransac", "project", "reprojection_error", "coplanar",
     "align_similarity", "find_chessboard", "calibrate_chessboard",
     "intrinsics_from_35mm", "look_at", "rotation_error_deg", "pose_errors",
+    "marker_image", "detect_markers", "marker_corners", "marker_pose",
 ]
 
 SENSOR_WIDTH_35MM = 36.0  # mm: the long side of a full-frame ("35 mm") sensor
@@ -92,3 +95,20 @@ def pose_errors(estimate: Pose, truth: Pose) -> Tuple[float, float]:
     camera from the world origin)."""
     d = np.linalg.norm(truth.center)
     return rotation_error_deg(estimate.R, truth.R), float(np.linalg.norm(estimate.center - truth.center) / d)
+
+
+def marker_corners(side: float) -> np.ndarray:
+    """The 3D corners (4, 3) of a square marker of `side` in its own frame, in the order
+    :func:`detect_markers` gives them: x to the right of the marker image, y up, z out of
+    the marker towards the viewer, origin at the centre."""
+    h = float(side) / 2.0
+    return np.array([[-h, h, 0.0], [h, h, 0.0], [h, -h, 0.0], [-h, -h, 0.0]])
+
+
+def marker_pose(corners: np.ndarray, side: float, K, *, refine: bool = True) -> Pose:
+    """Marker-to-camera pose from its 4 detected corners (4, 2): Fiore's method on the
+    coplanar corners, then Levenberg-Marquardt on their reprojection error."""
+    c = np.asarray(corners, dtype=float).reshape(4, 2)
+    X = marker_corners(side)
+    pose = pnp_fiore(X, c, K)
+    return refine_pose(X, c, K, pose).pose if refine else pose
