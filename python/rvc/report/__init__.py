@@ -25,6 +25,10 @@ class Figure:
     draw: Callable[[], "object"]  # returns a matplotlib Figure
     notes: str = ""
     file: str = ""
+    # Optional extra file (an animation, say): called with the output directory, writes the
+    # file and returns its path relative to it; the caption links to it.
+    media: Optional[Callable[[str], str]] = None
+    media_file: str = ""
 
 
 @dataclass
@@ -41,6 +45,7 @@ def sections() -> List[Section]:
         image_section,
         pose_section,
         robot_section,
+        task_section,
         traj_section,
         vision_section,
     )
@@ -54,6 +59,7 @@ def sections() -> List[Section]:
         cartesian_section.section(),
         cartesian_section.sphere_section(),
         robot_section.section(),
+        task_section.section(),
         vision_section.clouds_and_meshes(),
         vision_section.canonical(),
         image_section.morphology(),
@@ -92,6 +98,8 @@ def build_report(out_dir: str, *, only: Optional[Sequence[str]] = None, stream=N
             f.file = f"figures/fig_{f.number.replace('.', '_')}.png"
             fig.savefig(os.path.join(out_dir, f.file), dpi=110)
             plt.close(fig)
+            if f.media is not None:
+                f.media_file = f.media(out_dir)
     elapsed = time.perf_counter() - start
 
     parts = [
@@ -112,6 +120,8 @@ def build_report(out_dir: str, *, only: Optional[Sequence[str]] = None, stream=N
                 f"<tr><td>{html.escape(k)}</td><td>{html.escape(_fmt(v))}</td></tr>" for k, v in f.params.items()
             )
             notes = f"<br>{html.escape(f.notes)}" if f.notes else ""
+            if f.media_file:
+                notes += f"<br><a href='{html.escape(f.media_file)}'>{html.escape(f.media_file)}</a>"
             parts.append(
                 f"<figure><img src='{f.file}' alt='Figure {f.number}'><figcaption><b>Figure {f.number}.</b> "
                 f"{html.escape(f.caption)}{notes}<table class='p'>{rows}</table></figcaption></figure>"

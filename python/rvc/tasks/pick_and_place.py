@@ -60,6 +60,7 @@ class Detection:
     yaw: float
     pixels: float
     pnp_position: np.ndarray  # the centre as Fiore + refinement gave it, before the plane prior
+    corners: np.ndarray = field(default_factory=lambda: np.zeros((4, 2)))  # in the image (px)
 
 
 @dataclass
@@ -245,7 +246,7 @@ def detect(image: np.ndarray, T_world_cam: np.ndarray, K, t: float) -> List[Dete
         z_plane = MARKER_PLANES["cube"] if i in _cell.CUBE_IDS else MARKER_PLANES["destination"]
         on_plane = centre + ray * (z_plane - centre[2]) / ray[2]
         pixels = float(np.sqrt(abs(np.cross(c[2] - c[0], c[3] - c[1])) / 2))
-        out.append(Detection(i, t, on_plane, W[:3, 2], float(np.arctan2(x[1], x[0])), pixels, W[:3, 3]))
+        out.append(Detection(i, t, on_plane, W[:3, 2], float(np.arctan2(x[1], x[0])), pixels, W[:3, 3], c))
     return out
 
 
@@ -297,7 +298,8 @@ class TaskResult:
     fused: Dict[int, Dict[str, float]] = field(default_factory=dict)
     frames: List[Tuple[float, np.ndarray, List[Detection]]] = field(default_factory=list)
     snapshots: Dict[str, List[Tuple[int, np.ndarray]]] = field(default_factory=dict)
-    scan: Optional[object] = None
+    scan: Optional[object] = None            # JointTrajectoryResult of the scan
+    scan_cartesian: Optional[object] = None  # its CartesianTrajectory
     log: Dict[str, np.ndarray] = field(default_factory=dict)
     animation: List[np.ndarray] = field(default_factory=list)
     layout: Optional[_cell.CellLayout] = None
@@ -438,4 +440,4 @@ def run(config: Optional[TaskConfig] = None, *, progress: Optional[Callable[[str
     log = {"t": np.array(sim.log_t), "q": np.array(sim.log_q), "q_cmd": np.array(sim.log_cmd),
            "gripper": np.array(sim.log_grip)}
     return TaskResult(results, sum(r.placed for r in results), sim.t, time.perf_counter() - wall0, detections,
-                      fused, frames, snapshots, scan, log, sim.animation, layout)
+                      fused, frames, snapshots, scan, ct, log, sim.animation, layout)
