@@ -1,6 +1,7 @@
 import os
 
 os.environ.setdefault("MPLBACKEND", "Agg")
+os.environ.setdefault("MUJOCO_GL", "egl")  # headless MuJoCo, before any test imports it
 
 from hypothesis import settings  # noqa: E402
 

@@ -165,8 +165,11 @@ def build_model_xml(layout: CellLayout, ur5=None) -> Tuple[str, Dict[str, bytes]
     ur5 = ur5 or _robot.UR5()
     assets: Dict[str, bytes] = {}
     materials = []
+    cube_pad = int(round(120 * (0.98 * CUBE_SIZE / MARKER_SIDE_CUBE - 1) / 2))
+    # The marker plate's half side, so that the printed marker is exactly MARKER_SIDE_CUBE.
+    plate = MARKER_SIDE_CUBE / 2 * (120 + 2 * cube_pad) / 120
     for i in CUBE_IDS:
-        assets[f"marker{i}.png"] = _png(marker_texture(i, 120, (CUBE_SIZE / MARKER_SIDE_CUBE - 1) / 2))
+        assets[f"marker{i}.png"] = _png(marker_texture(i, 120, cube_pad / 120))
     for i in DEST_IDS:
         assets[f"marker{i}.png"] = _png(marker_texture(i, 120, 0.25))
     for name in assets:
@@ -182,7 +185,7 @@ def build_model_xml(layout: CellLayout, ur5=None) -> Tuple[str, Dict[str, bytes]
             '<freejoint/>'
             f'<geom name="cube{i}" type="box" size="{h} {h} {h}" rgba="{colours[i]}" mass="{CUBE_MASS}" '
             'friction="1.2 0.02 0.002" condim="4"/>'
-            f'<geom type="box" pos="0 0 {h + 2e-4:.6g}" size="{h * 0.98:.6g} {h * 0.98:.6g} 0.0002" '
+            f'<geom type="box" pos="0 0 {h + 2e-4:.6g}" size="{plate:.6g} {plate:.6g} 0.0002" '
             f'material="marker{i}" contype="0" conaffinity="0" mass="0.0001"/>'
             '</body>')
     for i, (x, y, yaw) in layout.destinations.items():

@@ -235,7 +235,9 @@ def detect(image: np.ndarray, T_world_cam: np.ndarray, K, t: float) -> List[Dete
         side = _cell.MARKER_SIDE_CUBE if i in _cell.CUBE_IDS else _cell.MARKER_SIDE_DEST
         if i not in _cell.CUBE_IDS and i not in _cell.DEST_IDS:
             continue
-        pose = vision.marker_pose(c, side, K)
+        # Markers lie flat: of the two planar poses a small marker allows, take the one
+        # whose normal is nearer the world's up seen from the camera.
+        pose = vision.marker_pose(c, side, K, normal_hint=T_world_cam[2, :3])
         W = T_world_cam @ _T(pose.R, pose.t)
         x = W[:3, 0]
         # The marker's distance along the viewing ray is the weak direction of a small
@@ -245,7 +247,8 @@ def detect(image: np.ndarray, T_world_cam: np.ndarray, K, t: float) -> List[Dete
         ray = W[:3, 3] - centre
         z_plane = MARKER_PLANES["cube"] if i in _cell.CUBE_IDS else MARKER_PLANES["destination"]
         on_plane = centre + ray * (z_plane - centre[2]) / ray[2]
-        pixels = float(np.sqrt(abs(np.cross(c[2] - c[0], c[3] - c[1])) / 2))
+        d1, d2 = c[2] - c[0], c[3] - c[1]
+        pixels = float(np.sqrt(abs(d1[0] * d2[1] - d1[1] * d2[0]) / 2))  # sqrt of the quadrilateral's area
         out.append(Detection(i, t, on_plane, W[:3, 2], float(np.arctan2(x[1], x[0])), pixels, W[:3, 3], c))
     return out
 

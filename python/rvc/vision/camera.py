@@ -8,7 +8,7 @@ camera x to the right, y down, z forward; pixel centres at integer coordinates.
 
 from __future__ import annotations
 
-from typing import Sequence, Tuple
+from typing import Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -105,10 +105,40 @@ def marker_corners(side: float) -> np.ndarray:
     return np.array([[-h, h, 0.0], [h, h, 0.0], [h, -h, 0.0], [-h, -h, 0.0]])
 
 
-def marker_pose(corners: np.ndarray, side: float, K, *, refine: bool = True) -> Pose:
+def marker_pose(corners: np.ndarray, side: float, K, *, refine: bool = True,
+                normal_hint: Optional[Sequence[float]] = None) -> Pose:
     """Marker-to-camera pose from its 4 detected corners (4, 2): Fiore's method on the
-    coplanar corners, then Levenberg-Marquardt on their reprojection error."""
+    coplanar corners, then Levenberg-Marquardt on their reprojection error.
+
+    A small or distant square has two poses that explain its corners almost equally well
+    (the plane tilted either way about the line of sight). With `refine`, the mirrored
+    start (the normal reflected about the ray to the marker's centre) is refined too; the
+    pose returned is the one with the smaller reprojection error or, given `normal_hint`
+    (the direction, in camera coordinates, that the marker's z axis is known to be near,
+    e.g. up for markers lying on a table), the one whose normal is closer to it."""
     c = np.asarray(corners, dtype=float).reshape(4, 2)
     X = marker_corners(side)
     pose = pnp_fiore(X, c, K)
-    return refine_pose(X, c, K, pose).pose if refine else pose
+    if not refine:
+        return pose
+    candidates = [refine_pose(X, c, K, pose)]
+    best = candidates[0]
+    v = best.t / np.linalg.norm(best.t)
+    n = best.R[:, 2]
+    mirrored = 2.0 * (n @ v) * v - n
+    axis = np.cross(n, mirrored)
+    s_, c_ = np.linalg.norm(axis), float(np.clip(n @ mirrored, -1.0, 1.0))
+    if s_ > 1e-9:
+        k = axis / s_
+        Kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+        Q = np.eye(3) + s_ * Kx + (1 - c_) * Kx @ Kx  # Rodrigues: n onto its mirror image
+        try:
+            candidates.append(refine_pose(X, c, K, Pose(Q @ best.R, best.t)))
+        except InvalidInputError:  # the mirrored start puts a corner behind the camera
+            pass
+    if normal_hint is not None:
+        h = np.asarray(normal_hint, dtype=float)
+        if h.shape != (3,) or not np.isfinite(h).all() or np.linalg.norm(h) == 0:
+            raise InvalidInputError(f"normal_hint must be a finite non-zero 3-vector, got {h.tolist()}")
+        return max(candidates, key=lambda r: r.R[:, 2] @ h / np.linalg.norm(h)).pose
+    return min(candidates, key=lambda r: r.rms_px).pose
