@@ -1,6 +1,7 @@
 // A textured plane and a cube of points seen by a camera: render the plane, detect SIFT,
 // match it against the texture, and recover the camera by Fiore + RANSAC + Levenberg-
-// Marquardt; then the same on noisy 3D-2D correspondences with 30 % outliers.
+// Marquardt; then the same on noisy 3D-2D correspondences with 30 % outliers; then an
+// ArUco marker on a quad, rendered, detected and located from its four corners.
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "rvc/vision/features.hpp"
+#include "rvc/vision/markers.hpp"
 #include "rvc/vision/pose.hpp"
 #include "rvc/vision/render.hpp"
 
@@ -100,6 +102,37 @@ int main() {
   const double err = angle_deg(robust.pose.R, truth2.R);
   std::printf("cube, 30 %% outliers: Fiore on all points %.2f deg off; RANSAC %zu inliers, %.3f deg off\n",
               angle_deg(linear.R, truth2.R), robust.inliers.size(), err);
-  if (err < 0.5 && angle_deg(r.pose.R, truth.R) < 0.5) std::printf("poses recovered\n");
+
+  // A 5 cm ArUco marker (id 7) in a white frame, seen at a slant from 40 cm.
+  const int M = 120, pad = 30, S = M + 2 * pad;
+  const std::vector<std::uint8_t> marker = v::marker_image("4X4_50", 7, M);
+  std::vector<std::uint8_t> mtex(S * S * 3, 255);
+  for (int y = 0; y < M; ++y)
+    for (int x = 0; x < M; ++x)
+      for (int ch = 0; ch < 3; ++ch) mtex[3 * ((y + pad) * S + x + pad) + ch] = marker[y * M + x];
+  const double h = 0.025 * S / M;  // half side of the quad: the marker itself is 5 cm
+  const double MV[] = {-h, h, 0, h, h, 0, h, -h, 0, -h, -h, 0};
+  v::MeshView quad = mesh;
+  quad.vertices = MV;
+  quad.texture = mtex.data();
+  quad.tex_width = quad.tex_height = S;
+  v::Pose cam;
+  cam.R = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+          Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+  cam.t = Eigen::Vector3d(0.01, -0.02, 0.4);
+  v::render_mesh(quad, K, cam, ro, rgb.data(), nullptr);
+  for (int i = 0; i < 640 * 480; ++i)
+    grey[i] = static_cast<std::uint8_t>(std::lround(0.299 * rgb[3 * i] + 0.587 * rgb[3 * i + 1] + 0.114 * rgb[3 * i + 2]));
+  const v::MarkerDetections md = v::detect_markers(grey.data(), 480, 640, "4X4_50");
+  double marker_err = 1e9;
+  if (md.ids.size() == 1 && md.ids[0] == 7) {
+    const double c[] = {-0.025, 0.025, 0, 0.025, 0.025, 0, 0.025, -0.025, 0, -0.025, -0.025, 0};
+    const v::Pose p0 = v::pnp_fiore(c, md.corners.data(), 4, K);
+    const v::Refinement rp = v::refine_pose(c, md.corners.data(), 4, K, p0);
+    marker_err = angle_deg(rp.pose.R, cam.R);
+    std::printf("ArUco marker 7: rotation error %.2f deg, position error %.2f mm\n", marker_err,
+                1000 * (rp.pose.t - cam.t).norm());
+  }
+  if (err < 0.5 && angle_deg(r.pose.R, truth.R) < 0.5 && marker_err < 2.0) std::printf("poses recovered\n");
   return 0;
 }
