@@ -75,8 +75,8 @@ rvc_add_module(robot
   LINK Eigen3::Eigen ${orocos_kdl_LIBRARIES})
 target_include_directories(rvc_robot PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 
-# PCL headers are included by io.cpp and pcl_fitting.cpp only; OpenCV by boundary.cpp, regions.cpp,
-# features.cpp, calibration.cpp and markers.cpp.
+# PCL headers are included by io.cpp, pcl_fitting.cpp and surface.cpp only; OpenCV by boundary.cpp, regions.cpp,
+# features.cpp, calibration.cpp, markers.cpp and stereo.cpp.
 rvc_add_module(vision
   SOURCES
     cpp/src/vision/cloud.cpp
@@ -95,7 +95,9 @@ rvc_add_module(vision
     cpp/src/vision/features.cpp
     cpp/src/vision/calibration.cpp
     cpp/src/vision/markers.cpp
-  LINK Eigen3::Eigen opencv_core opencv_imgproc opencv_features2d opencv_calib3d opencv_aruco pcl_common pcl_io pcl_sample_consensus pcl_segmentation)
+    cpp/src/vision/stereo.cpp
+    cpp/src/vision/surface.cpp
+  LINK Eigen3::Eigen opencv_core opencv_imgproc opencv_features2d opencv_calib3d opencv_aruco pcl_common pcl_io pcl_sample_consensus pcl_segmentation pcl_surface pcl_kdtree)
 target_include_directories(rvc_vision PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 find_package(Threads REQUIRED)
 target_link_libraries(rvc_vision PUBLIC Threads::Threads)

@@ -1,6 +1,6 @@
 // Bindings of the camera tools: rendering views of textured meshes (rvc/vision/render.hpp),
 // SIFT features and matching (features.hpp), chessboard calibration (calibration.hpp),
-// ArUco markers (markers.hpp).
+// ArUco markers (markers.hpp), dense depth from calibrated pairs (stereo.hpp).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -17,6 +17,8 @@
 #include "rvc/vision/features.hpp"
 #include "rvc/vision/markers.hpp"
 #include "rvc/vision/render.hpp"
+#include "rvc/vision/stereo.hpp"
+#include "rvc/vision/surface.hpp"
 
 namespace py = pybind11;
 namespace v = rvc::vision;
@@ -274,4 +276,88 @@ Returns (image (H, W, 3) uint8, depth (H, W) float32 camera z, inf where empty).
       py::arg("image"), py::kw_only(), py::arg("dictionary") = "4X4_50",
       "ArUco markers in a grey or RGB uint8 image: (ids (N,), corners (N, 4, 2) pixels, clockwise from the "
       "marker's top-left).");
+
+  m.def(
+      "pair_depth",
+      [](py::handle image_a, py::handle K_a, py::handle pose_a, py::handle image_b, py::handle K_b,
+         py::handle pose_b, double zmin, double zmax, int block_size, int uniqueness, int max_disparities) {
+        const Bytes ga = grey_of(image_a, "image_a"), gb = grey_of(image_b, "image_b");
+        v::StereoView a{ga.data(), static_cast<int>(ga.shape(1)), static_cast<int>(ga.shape(0)), intrinsics_of(K_a),
+                        pose_of(pose_a)};
+        v::StereoView b{gb.data(), static_cast<int>(gb.shape(1)), static_cast<int>(gb.shape(0)), intrinsics_of(K_b),
+                        pose_of(pose_b)};
+        v::StereoOptions o;
+        o.zmin = zmin;
+        o.zmax = zmax;
+        o.block_size = block_size;
+        o.uniqueness = uniqueness;
+        o.max_disparities = max_disparities;
+        py::array_t<float> depth({ga.shape(0), ga.shape(1)});
+        float* out = depth.mutable_data();
+        {
+          py::gil_scoped_release release;
+          v::pair_depth(a, b, o, out);
+        }
+        return depth;
+      },
+      py::arg("image_a"), py::arg("K_a"), py::arg("pose_a"), py::arg("image_b"), py::arg("K_b"), py::arg("pose_b"),
+      py::kw_only(), py::arg("zmin"), py::arg("zmax"), py::arg("block_size") = 5, py::arg("uniqueness") = 10,
+      py::arg("max_disparities") = 512,
+      R"(Depth map (H, W) float32 of view a (camera z, NaN where unknown) from the calibrated pair (a, b):
+rectified by rvc onto a plane parallel to the baseline, matched by OpenCV's StereoSGBM over the
+disparities that the depth range [zmin, zmax] implies, triangulated and written back into view a.)");
+
+  m.def(
+      "consistent_depth",
+      [](py::handle a_obj, py::handle b_obj, double tolerance) {
+        const Floats a = Floats::ensure(as_numeric(a_obj, "a")), b = Floats::ensure(as_numeric(b_obj, "b"));
+        if (a.ndim() != 2 || b.ndim() != 2 || a.shape(0) != b.shape(0) || a.shape(1) != b.shape(1))
+          throw InvalidInput(str("depth maps must be 2-D of one shape, got ", shape_of(a), " and ", shape_of(b)));
+        py::array_t<float> out({a.shape(0), a.shape(1)});
+        v::consistent_depth(a.data(), b.data(), static_cast<int>(a.size()), tolerance, out.mutable_data());
+        return out;
+      },
+      py::arg("a"), py::arg("b"), py::kw_only(), py::arg("tolerance") = 0.01,
+      "Depths two maps agree on within tolerance (relative): their mean; NaN elsewhere.");
+
+  m.def(
+      "poisson_mesh",
+      [](py::handle points_obj, py::handle normals_obj, py::handle colors_obj, int depth, double trim_distance) {
+        const DoubleRows P = as_rows(points_obj, "points", 3), N = as_rows(normals_obj, "normals", 3);
+        if (P.shape(0) != N.shape(0))
+          throw InvalidInput(str("points has ", P.shape(0), " rows but normals has ", N.shape(0)));
+        Bytes C;
+        if (!colors_obj.is_none()) {
+          const py::array ca = as_numeric(colors_obj, "colors");
+          if (ca.ndim() != 2 || ca.shape(1) != 3 || ca.shape(0) != P.shape(0) || ca.dtype().kind() != 'u' ||
+              ca.dtype().itemsize() != 1)
+            throw InvalidInput(str("colors must be (", P.shape(0), ", 3) uint8, got shape ", shape_of(ca)));
+          C = Bytes::ensure(ca);
+        }
+        v::PoissonOptions o;
+        o.depth = depth;
+        o.trim_distance = trim_distance;
+        v::ColoredMesh mesh;
+        {
+          py::gil_scoped_release release;
+          mesh = v::poisson_mesh(P.data(), N.data(), C ? C.data() : nullptr, static_cast<std::size_t>(P.shape(0)), o);
+        }
+        const auto nv = static_cast<py::ssize_t>(mesh.vertices.size() / 3);
+        const auto nf = static_cast<py::ssize_t>(mesh.faces.size() / 3);
+        py::array_t<double> V({nv, py::ssize_t{3}});
+        py::array_t<std::int64_t> F({nf, py::ssize_t{3}});
+        std::copy(mesh.vertices.begin(), mesh.vertices.end(), V.mutable_data());
+        std::copy(mesh.faces.begin(), mesh.faces.end(), F.mutable_data());
+        py::object colors = py::none();
+        if (!mesh.colors.empty()) {
+          py::array_t<std::uint8_t> Cm({nv, py::ssize_t{3}});
+          std::copy(mesh.colors.begin(), mesh.colors.end(), Cm.mutable_data());
+          colors = Cm;
+        }
+        return py::make_tuple(V, F, colors);
+      },
+      py::arg("points"), py::arg("normals"), py::arg("colors") = py::none(), py::kw_only(), py::arg("depth") = 8,
+      py::arg("trim_distance") = 0.0,
+      "Poisson surface (PCL) of oriented points: (vertices (n, 3), faces (m, 3), colours (n, 3) uint8 or None); "
+      "triangles with a vertex farther than trim_distance from every point are dropped (0: none).");
 }

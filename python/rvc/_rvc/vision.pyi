@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Boundary', 'ChessboardCalibration', 'Frame', 'Intrinsics', 'Line', 'Plane', 'PnpRansacResult', 'Pose', 'Refinement', 'Similarity', 'align_similarity', 'area_open', 'back_project', 'calibrate_chessboard', 'canonical_frame', 'coplanar', 'detect_markers', 'detect_sift', 'disk', 'fill_holes', 'find_chessboard', 'fit_boundary', 'fit_line', 'fit_plane', 'fit_planes', 'gather_valid', 'intersect_lines', 'label', 'marker_image', 'match_descriptors', 'mesh_from_organized', 'morphology', 'otsu_threshold', 'pnp_fiore', 'pnp_ransac', 'project', 'read_cloud', 'read_mesh', 'refine_pose', 'regionprops', 'render_mesh', 'reprojection_error', 'write_cloud', 'write_mesh']
+__all__: list[str] = ['Boundary', 'ChessboardCalibration', 'Frame', 'Intrinsics', 'Line', 'Plane', 'PnpRansacResult', 'Pose', 'Refinement', 'Similarity', 'align_similarity', 'area_open', 'back_project', 'calibrate_chessboard', 'canonical_frame', 'consistent_depth', 'coplanar', 'detect_markers', 'detect_sift', 'disk', 'fill_holes', 'find_chessboard', 'fit_boundary', 'fit_line', 'fit_plane', 'fit_planes', 'gather_valid', 'intersect_lines', 'label', 'marker_image', 'match_descriptors', 'mesh_from_organized', 'morphology', 'otsu_threshold', 'pair_depth', 'pnp_fiore', 'pnp_ransac', 'poisson_mesh', 'project', 'read_cloud', 'read_mesh', 'refine_pose', 'regionprops', 'render_mesh', 'reprojection_error', 'write_cloud', 'write_mesh']
 class Boundary:
     """
     Outer contour of a mask, its 3D points, side lines and corners.
@@ -307,6 +307,10 @@ def canonical_frame(points: typing.Any) -> Frame:
     """
     PCA in double precision; axes signed by the third moment (heavier tail positive), right-handed.
     """
+def consistent_depth(a: typing.Any, b: typing.Any, *, tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> numpy.typing.NDArray[numpy.float32]:
+    """
+    Depths two maps agree on within tolerance (relative): their mean; NaN elsewhere.
+    """
 def coplanar(points3d: typing.Any, *, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09) -> bool:
     """
     Whether the smallest principal spread of the points is at most tolerance times the largest.
@@ -371,6 +375,12 @@ def otsu_threshold(image: typing.Any) -> float:
     """
     Otsu's threshold t: foreground is image > t.
     """
+def pair_depth(image_a: typing.Any, K_a: typing.Any, pose_a: typing.Any, image_b: typing.Any, K_b: typing.Any, pose_b: typing.Any, *, zmin: typing.SupportsFloat | typing.SupportsIndex, zmax: typing.SupportsFloat | typing.SupportsIndex, block_size: typing.SupportsInt | typing.SupportsIndex = 5, uniqueness: typing.SupportsInt | typing.SupportsIndex = 10, max_disparities: typing.SupportsInt | typing.SupportsIndex = 512) -> numpy.typing.NDArray[numpy.float32]:
+    """
+    Depth map (H, W) float32 of view a (camera z, NaN where unknown) from the calibrated pair (a, b):
+    rectified by rvc onto a plane parallel to the baseline, matched by OpenCV's StereoSGBM over the
+    disparities that the depth range [zmin, zmax] implies, triangulated and written back into view a.
+    """
 def pnp_fiore(points3d: typing.Any, points2d: typing.Any, K: typing.Any, *, planar_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09) -> Pose:
     """
     Camera pose by Fiore's linear exterior orientation (TPAMI 2001), in O(n).
@@ -384,6 +394,10 @@ def pnp_ransac(points3d: typing.Any, points2d: typing.Any, K: typing.Any, *, sol
     """
     Robust pose: RANSAC over minimal Fiore samples (6 points, 4 for a coplanar model),
     MSAC scoring with threshold_px, re-estimation on the inliers, then Levenberg-Marquardt.
+    """
+def poisson_mesh(points: typing.Any, normals: typing.Any, colors: typing.Any = None, *, depth: typing.SupportsInt | typing.SupportsIndex = 8, trim_distance: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.int64], typing.Any]:
+    """
+    Poisson surface (PCL) of oriented points: (vertices (n, 3), faces (m, 3), colours (n, 3) uint8 or None); triangles with a vertex farther than trim_distance from every point are dropped (0: none).
     """
 def project(points3d: typing.Any, pose: typing.Any, K: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
     """

@@ -17,7 +17,8 @@ from rvc._rvc import InvalidInputError
 from rvc._rvc.vision import Intrinsics, Pose, render_mesh
 from rvc.vision.camera import look_at
 
-__all__ = ["TexturedMesh", "View", "textured_box", "chessboard_board", "render", "orbit_poses", "render_views"]
+__all__ = ["TexturedMesh", "View", "textured_box", "with_floor", "chessboard_board", "render", "orbit_poses",
+           "render_views"]
 
 BOX_PHOTOS = ("astronaut", "coffee", "chelsea", "rocket", "stereo_motorcycle", "immunohistochemistry")
 
@@ -122,6 +123,33 @@ def textured_box(size: Sequence[float] = (0.24, 0.18, 0.12), *, photos: Sequence
     for (o, du, dv), (u0, v0, u1, v1) in zip(faces, cells):
         parts.append(_grid_face(o, du, dv, subdivisions, (u0, v0), (u1, v1)))
     return _assemble(parts, atlas, "textured box")
+
+
+def with_floor(mesh: TexturedMesh, *, z: Optional[float] = None, half_size: float = 0.5, photo: str = "gravel",
+               tiles: int = 4) -> TexturedMesh:
+    """`mesh` standing on a square floor (side 2 half_size, at height z, by default the
+    mesh's lowest point) textured with a scikit-image photo tiled `tiles` x `tiles` times:
+    the background a photographed object stands on, rich in features."""
+    import skimage.data
+
+    floor = getattr(skimage.data, photo)()
+    if floor.ndim == 2:
+        floor = np.stack([floor] * 3, axis=-1)
+    floor = np.tile(floor[..., :3], (tiles, tiles, 1))
+    th, tw = mesh.texture.shape[:2]
+    fh, fw = floor.shape[:2]
+    W = max(tw, fw)
+    atlas = np.zeros((th + fh, W, 3), np.uint8)
+    atlas[:th, :tw] = mesh.texture
+    atlas[th:, :fw] = floor
+    uv = mesh.uv * [tw / W, th / (th + fh)]
+    z0 = float(mesh.vertices[:, 2].min()) if z is None else float(z)
+    h = float(half_size)
+    inset_u, inset_v = 0.5 / W, 0.5 / (th + fh)
+    fverts, fuv, ffaces = _grid_face(np.array([-h, h, z0]), np.array([2 * h, 0, 0]), np.array([0, -2 * h, 0]), 16,
+                                     (inset_u, th / (th + fh) + inset_v), (fw / W - inset_u, 1.0 - inset_v))
+    return TexturedMesh(np.vstack([mesh.vertices, fverts]), np.vstack([mesh.faces, ffaces + len(mesh.vertices)]),
+                        np.vstack([uv, fuv]), atlas, f"{mesh.name} on a floor")
 
 
 def chessboard_board(cols: int = 9, rows: int = 6, square: float = 0.025, *, margin: int = 1,
