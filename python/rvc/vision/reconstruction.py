@@ -18,6 +18,7 @@ Exported files (see :func:`load_reconstruction`):
 from __future__ import annotations
 
 import csv
+import io
 import json
 import os
 import shutil
@@ -272,7 +273,7 @@ def reconstruct(images, out_dir: Union[str, os.PathLike], *, intrinsics=None, ma
     report = {"images": [os.path.basename(p) for p in paths], "times_s": {}}
     stages = ["features", "matching", "mapping", "export"]
     cpu = pycolmap.Device.cpu
-    with Progress(len(stages), "rvc reconstruct", stream=stream if progress else open(os.devnull, "w")) as bar:
+    with Progress(len(stages), "rvc reconstruct", stream=stream if progress else io.StringIO()) as bar:
         t = time.perf_counter()
         bar.update(f"SIFT features of {len(paths)} images")
         pycolmap.extract_features(db, image_dir, camera_mode=pycolmap.CameraMode.SINGLE, reader_options=reader,
@@ -400,7 +401,7 @@ def densify(rec: Reconstruction, options: Optional[DenseOptions] = None, *, mesh
     times = {}
     t0 = time.perf_counter()
     depth_scale = []
-    with Progress(len(names) + (1 if mesh else 0), "rvc dense", stream=stream if progress else open(os.devnull, "w")) \
+    with Progress(len(names) + (1 if mesh else 0), "rvc dense", stream=stream if progress else io.StringIO()) \
             as bar:
         for n in names:
             bar.update(f"depth of {n}")
