@@ -125,17 +125,22 @@ def textured_box(size: Sequence[float] = (0.24, 0.18, 0.12), *, photos: Sequence
     return _assemble(parts, atlas, "textured box")
 
 
-def with_floor(mesh: TexturedMesh, *, z: Optional[float] = None, half_size: float = 0.5, photo: str = "gravel",
-               tiles: int = 4) -> TexturedMesh:
-    """`mesh` standing on a square floor (side 2 half_size, at height z, by default the
-    mesh's lowest point) textured with a scikit-image photo tiled `tiles` x `tiles` times:
-    the background a photographed object stands on, rich in features."""
-    import skimage.data
+FLOOR_PHOTOS = ("gravel", "grass", "moon", "camera")
 
-    floor = getattr(skimage.data, photo)()
-    if floor.ndim == 2:
-        floor = np.stack([floor] * 3, axis=-1)
-    floor = np.tile(floor[..., :3], (tiles, tiles, 1))
+
+def with_floor(mesh: TexturedMesh, *, z: Optional[float] = None, half_size: float = 0.5,
+               photos: Sequence[str] = FLOOR_PHOTOS) -> TexturedMesh:
+    """`mesh` standing on a square floor (side 2 half_size, at height z, by default the
+    mesh's lowest point) covered by a 2 x 2 mosaic of four different scikit-image photos:
+    a background rich in features and, unlike a tiled texture, without repeats that would
+    make poses ambiguous."""
+    if len(photos) != 4:
+        raise InvalidInputError(f"the floor needs 4 photos, got {len(photos)}")
+    side = 512
+    floor = np.zeros((2 * side, 2 * side, 3), np.uint8)
+    for k, name in enumerate(photos):
+        r, c = divmod(k, 2)
+        floor[r * side:(r + 1) * side, c * side:(c + 1) * side] = _photo(name, side)
     th, tw = mesh.texture.shape[:2]
     fh, fw = floor.shape[:2]
     W = max(tw, fw)

@@ -318,13 +318,13 @@ def reconstruct(images, out_dir: Union[str, os.PathLike], *, intrinsics=None, ma
 
 @dataclass
 class DenseOptions:
-    neighbours: int = 2              # stereo partners per view; depths kept where the pairs agree
+    neighbours: int = 3              # stereo partners per view; depths kept where two pairs agree
     min_angle_deg: float = 6.0       # partners' viewing directions differ by at least this
     max_angle_deg: float = 35.0      # and at most this
     tolerance: float = 0.01          # relative depth agreement between the pairs
     block_size: int = 5              # SGBM window
     voxel: float = 0.0               # fusion voxel (world units); 0: two pixels at the median depth
-    poisson_depth: int = 9
+    poisson_depth: int = 8
     trim_voxels: float = 3.0         # mesh triangles farther than this many voxels from the cloud are cut
 
 
@@ -421,9 +421,12 @@ def densify(rec: Reconstruction, options: Optional[DenseOptions] = None, *, mesh
                     continue
             if len(maps) < 2:
                 continue
-            d = maps[0]
-            for other in maps[1:]:
-                d = consistent_depth(d, other, tolerance=o.tolerance)
+            # A depth stands where two of the partners' maps agree on it.
+            d = np.full(maps[0].shape, np.nan, np.float32)
+            for i in range(len(maps)):
+                for j in range(i + 1, len(maps)):
+                    c = consistent_depth(maps[i], maps[j], tolerance=o.tolerance)
+                    d = np.where(np.isnan(d), c, d)
             cloud = vision.cloud_from_depth(d, cam.intrinsics)
             xyz = cloud.xyz.astype(float)
             normals = _normals(xyz)

@@ -11,6 +11,7 @@ Levenberg-Marquardt.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from typing import Optional, Sequence
 
@@ -184,6 +185,41 @@ class ReferenceModel:
             best[k], best_d[k] = c[j], dist[j]
         keep = np.flatnonzero(best_d <= max_px)
         return cls(img, K, pose, kp[keep], f["descriptors"][keep], Pv[best[keep]])
+
+    @classmethod
+    def from_reconstruction(cls, rec, image: str, *, max_px: float = 1.5, max_features: int = 0,
+                            contrast_threshold: float = 0.04) -> "ReferenceModel":
+        """The report's workflow: the reference image, its K, R, t and its point visibility
+        come from a reconstruction (rvc.vision.reconstruction). Each SIFT keypoint of the
+        reference image takes the sparse point observed nearest to it, within `max_px`."""
+        from PIL import Image
+
+        if image not in rec.cameras:
+            raise InvalidInputError(f"image {image!r} is not registered in the reconstruction")
+        cam = rec.cameras[image]
+        with Image.open(os.path.join(rec.out_dir, "colmap", "images", image)) as im:
+            img = np.asarray(im.convert("RGB"))
+        _, uv, X = rec.observations(image)
+        f = cls._sift(img, max_features, contrast_threshold)
+        kp = f["keypoints"]
+        if len(uv) == 0 or len(kp) == 0:
+            raise InvalidInputError(f"image {image!r} has no observed points or no keypoints")
+        # Nearest observation of each keypoint, by a grid of max_px cells.
+        best = np.full(len(kp), -1)
+        best_d = np.full(len(kp), np.inf)
+        order = np.lexsort((uv[:, 0], np.floor(uv[:, 1] / max_px)))
+        rows = np.floor(uv[order, 1] / max_px)
+        for k, (x, y) in enumerate(kp):
+            r = np.floor(y / max_px)
+            lo, hi = np.searchsorted(rows, r - 1, "left"), np.searchsorted(rows, r + 1, "right")
+            cand = order[lo:hi]
+            if len(cand) == 0:
+                continue
+            d = np.hypot(uv[cand, 0] - x, uv[cand, 1] - y)
+            j = int(np.argmin(d))
+            best[k], best_d[k] = cand[j], d[j]
+        keep = np.flatnonzero(best_d <= max_px)
+        return cls(img, cam.intrinsics, cam.pose, kp[keep], f["descriptors"][keep], X[best[keep]])
 
     def __len__(self) -> int:
         return len(self.keypoints)
