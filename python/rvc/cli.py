@@ -1,5 +1,6 @@
 """The ``rvc`` command line: ``rvc demo [--out DIR]`` writes the report;
-``rvc pick-and-place [--seed N] [--out DIR]`` runs the simulated cell."""
+``rvc pick-and-place [--seed N] [--out DIR]`` runs the simulated cell;
+``rvc reconstruct IMAGES_DIR --out DIR`` builds a 3D model from photos."""
 
 from __future__ import annotations
 
@@ -23,6 +24,15 @@ def main(argv: Optional[List[str]] = None) -> int:
     pp.add_argument("--out", default="out/pick_and_place", metavar="DIR",
                     help="output directory (default: out/pick_and_place)")
     pp.add_argument("--no-animation", action="store_true", help="skip the animation (faster)")
+    rec = sub.add_parser("reconstruct", help="cameras, sparse and dense clouds and a mesh from photos (CPU)")
+    rec.add_argument("images", metavar="IMAGES_DIR", help="folder of photos (png, jpg, tif, bmp)")
+    rec.add_argument("--out", required=True, metavar="DIR", help="output directory")
+    rec.add_argument("--K", metavar="FX,FY,CX,CY", help="known pinhole intrinsics (OpenCV pixel convention)")
+    rec.add_argument("--focal-35mm", type=float, metavar="MM", help="known focal length in 35 mm equivalent")
+    rec.add_argument("--matcher", choices=("exhaustive", "sequential"), default="exhaustive")
+    rec.add_argument("--max-features", type=int, default=8192, metavar="N", help="SIFT features per image")
+    rec.add_argument("--no-dense", action="store_true", help="stop after the sparse stage")
+    rec.add_argument("--no-mesh", action="store_true", help="dense cloud without a mesh")
     args = parser.parse_args(argv)
 
     if args.command == "demo":
@@ -46,6 +56,38 @@ def main(argv: Optional[List[str]] = None) -> int:
         print(f"{result.cubes_placed}/{len(result.cubes)} cubes placed; simulated {result.simulated_time_s:.1f} s "
               f"in {result.wall_time_s:.1f} s; outputs in {os.path.abspath(args.out)} ({len(paths)} files)")
         return 0 if result.cubes_placed == len(result.cubes) else 1
+    elif args.command == "reconstruct":
+        return _reconstruct(args)
+    return 0
+
+
+def _reconstruct(args) -> int:
+    import rvc
+    from rvc import vision
+    from rvc.vision import reconstruction
+
+    K = None
+    try:
+        if args.K:
+            fx, fy, cx, cy = (float(x) for x in args.K.split(","))
+            K = vision.Intrinsics(fx, fy, cx, cy)
+        elif args.focal_35mm:
+            from PIL import Image
+
+            first = sorted(f for f in os.listdir(args.images) if f.lower().endswith(reconstruction.IMAGE_SUFFIXES))
+            with Image.open(os.path.join(args.images, first[0])) as im:
+                K = vision.intrinsics_from_35mm(args.focal_35mm, *im.size)
+        r = reconstruction.reconstruct(args.images, args.out, intrinsics=K, matcher=args.matcher,
+                                       max_features=args.max_features)
+        print(f"{len(r.registered)}/{len(r.images)} images registered, {len(r.points)} sparse points, "
+              f"mean reprojection error {r.report['mean_reprojection_error_px']:.2f} px")
+        if not args.no_dense:
+            r = reconstruction.densify(r, mesh=not args.no_mesh)
+            print(f"{len(r.dense_points)} dense points" + (f", mesh of {len(r.mesh[1])} triangles" if r.mesh else ""))
+    except (rvc.InvalidInputError, ValueError, OSError) as e:
+        print(f"rvc reconstruct: {e}", file=sys.stderr)
+        return 2
+    print(f"written to {os.path.abspath(args.out)}")
     return 0
 
 

@@ -323,6 +323,7 @@ class DenseOptions:
     max_angle_deg: float = 35.0      # and at most this
     tolerance: float = 0.01          # relative depth agreement between the pairs
     block_size: int = 5              # SGBM window
+    uniqueness: int = 5              # SGBM uniqueness ratio (percent); the pair check removes the wrong ones
     voxel: float = 0.0               # fusion voxel (world units); 0: two pixels at the median depth
     poisson_depth: int = 8
     trim_voxels: float = 3.0         # mesh triangles farther than this many voxels from the cloud are cut
@@ -416,7 +417,8 @@ def densify(rec: Reconstruction, options: Optional[DenseOptions] = None, *, mesh
                 c2 = rec.cameras[m]
                 try:
                     maps.append(pair_depth(grey[n], cam.K, cam.pose, grey[m], c2.K, c2.pose, zmin=zmin, zmax=zmax,
-                                           block_size=o.block_size, max_disparities=768))
+                                           block_size=o.block_size, uniqueness=o.uniqueness,
+                                           max_disparities=768))
                 except InvalidInputError:
                     continue
             if len(maps) < 2:
@@ -445,8 +447,11 @@ def densify(rec: Reconstruction, options: Optional[DenseOptions] = None, *, mesh
         N = np.concatenate(nors)
         C = np.concatenate(cols).astype(float)
         voxel = o.voxel or 2.0 * float(np.median(depth_scale))
-        key = np.floor(P / voxel).astype(np.int64)
-        _, inv, counts = np.unique(key, axis=0, return_inverse=True, return_counts=True)
+        cell = np.floor(P / voxel).astype(np.int64)
+        cell -= cell.min(axis=0)
+        span = cell.max(axis=0) + 1
+        key = (cell[:, 0] * span[1] + cell[:, 1]) * span[2] + cell[:, 2]  # one integer per voxel
+        _, inv, counts = np.unique(key, return_inverse=True, return_counts=True)
         inv = inv.ravel()
         k = len(counts)
 

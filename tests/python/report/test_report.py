@@ -15,7 +15,8 @@ def test_report_has_every_trajectory_figure(tmp_path):
         page = fh.read()
     numbers = re.findall(r"<b>Figure ([0-9A-Z]\.\d+)\.</b>", page)
     assert numbers == ([f"1.{i}" for i in range(1, 28)] + ["K.1", "K.2", "K.3"]
-                       + ["1.28", "1.29", "1.30", "1.31", "1.32", "T.1", "T.2", "T.3"] + ["V.1", "V.2", "V.3"]
+                       + ["1.28", "1.29", "1.30", "1.31", "1.32", "T.1", "T.2", "T.3"] + ["2.1", "R.1", "R.2", "R.3"]
+                       + ["V.1", "V.2", "V.3"]
                        + ["2.2", "2.3", "2.4", "I.1", "2.5", "I.2"] + [f"2.{i}" for i in range(6, 20)]
                        + ["2.20", "2.21", "2.22", "P.1", "P.2"])
     for n in numbers:
@@ -23,7 +24,7 @@ def test_report_has_every_trajectory_figure(tmp_path):
         assert png.stat().st_size > 10_000, png
     assert "amax" in page and "duration [s]" in page
     assert (tmp_path / "figures" / "pick_and_place.gif").stat().st_size > 100_000
-    assert "66/66" in log.getvalue()  # the progress bar reached the end
+    assert "70/70" in log.getvalue()  # the progress bar reached the end
 
 
 def test_cli_demo_only_one_section(tmp_path, capsys):
