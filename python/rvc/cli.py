@@ -78,7 +78,7 @@ def _reconstruct(args) -> int:
             with Image.open(os.path.join(args.images, first[0])) as im:
                 K = vision.intrinsics_from_35mm(args.focal_35mm, *im.size)
         r = reconstruction.reconstruct(args.images, args.out, intrinsics=K, matcher=args.matcher,
-                                       max_features=args.max_features)
+                                       max_features=args.max_features, dense=False)
         print(f"{len(r.registered)}/{len(r.images)} images registered, {len(r.points)} sparse points, "
               f"mean reprojection error {r.report['mean_reprojection_error_px']:.2f} px")
         if not args.no_dense:

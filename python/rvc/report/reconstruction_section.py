@@ -47,8 +47,8 @@ def _run():
         Image.fromarray(models.render(scene, K, p, W, H, background=(60, 60, 60)).image).save(
             os.path.join(photos, name))
         truth[name] = p
-    rec = rc.reconstruct(photos, os.path.join(work, "model"), intrinsics=K, max_features=SPARSE["max_features"])
-    rec = rc.densify(rec, DENSE)
+    rec = rc.reconstruct(photos, os.path.join(work, "model"), intrinsics=K, max_features=SPARSE["max_features"],
+                         dense_options=DENSE)
     names = rec.registered
     sim = vision.align_similarity(np.array([rec.cameras[n].center for n in names]),
                                   np.array([truth[n].center for n in names]))
@@ -176,7 +176,8 @@ def section() -> Section:
         "R.2", "Canonical orientation of the reconstructed object (floor removed by a plane fit): principal "
                "axes red, green, blue from the largest spread, centroid green",
         {"object points": int(len(obj)), "centroid [m]": np.round(frame.centroid, 4).tolist(),
-         "true centroid [m]": [0.0, 0.0, 0.0]}, r2))
+         "box centre [m]": [0.0, 0.0, 0.0],
+         "note": "the bottom face is never seen, so the cloud's centroid sits above the box centre"}, r2))
 
     # The pose pipeline on the reconstruction: reference image, K, R, t and visibility from it.
     ref_name = names[0]

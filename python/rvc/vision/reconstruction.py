@@ -232,11 +232,15 @@ def load_reconstruction(path: Union[str, os.PathLike]) -> Reconstruction:
 
 
 def reconstruct(images, out_dir: Union[str, os.PathLike], *, intrinsics=None, matcher: str = "exhaustive",
-                max_features: int = 8192, seed: int = 0, progress: bool = True, stream=None) -> Reconstruction:
+                dense: bool = True, mesh: bool = True, texture: bool = True,
+                dense_options: Optional[DenseOptions] = None, max_features: int = 8192, seed: int = 0,
+                progress: bool = True, stream=None) -> Reconstruction:
     """Cameras and a sparse cloud from photos: pycolmap on the CPU (SIFT, exhaustive or
     sequential matching, incremental mapping; one camera for every image). With
     `intrinsics` (an Intrinsics or 3 x 3 K in OpenCV's pixel convention) the camera is a
     fixed pinhole; without, COLMAP estimates a simple radial camera.
+
+    With `dense`, :func:`densify` follows (`mesh`, `texture` passed on).
 
     Raises InvalidInputError for fewer than 3 images, unreadable files, or when fewer than
     3 images register (the partial results stay in out_dir, report.json lists them)."""
@@ -313,7 +317,10 @@ def reconstruct(images, out_dir: Union[str, os.PathLike], *, intrinsics=None, ma
                 f"images share too few features; the partial results and report.json are in {out!r}")
         report["points"] = int(best.num_points3D())
         report["mean_reprojection_error_px"] = float(best.compute_mean_reprojection_error())
-        return _export(best, out, paths, report)
+        result = _export(best, out, paths, report)
+    if dense:
+        result = densify(result, dense_options, mesh=mesh, texture=texture, progress=progress, stream=stream)
+    return result
 
 
 @dataclass
@@ -376,13 +383,60 @@ def _normals(xyz: np.ndarray) -> np.ndarray:
     return n
 
 
+def best_view_colors(rec: Reconstruction, vertices: np.ndarray, faces: np.ndarray,
+                     images: Dict[str, np.ndarray]) -> np.ndarray:
+    """Vertex colours from the camera that sees each vertex most squarely: the mesh's own
+    z-buffer in every view decides visibility, the angle between the vertex normal and the
+    ray to the camera picks the view, the colour is read bilinearly there."""
+    from rvc import vision
+
+    V = np.asarray(vertices, dtype=float)
+    F = np.asarray(faces)
+    # Vertex normals: the sum of the adjacent faces' (area-weighted) normals.
+    fn = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+    vn = np.zeros_like(V)
+    for k in range(3):
+        np.add.at(vn, F[:, k], fn)
+    vn /= np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-12)
+    best = np.full(len(V), -1.0)
+    colors = np.zeros((len(V), 3))
+    dummy = np.zeros((len(V), 3), np.uint8)
+    for name, cam in rec.cameras.items():
+        img = images[name]
+        h, w = img.shape[:2]
+        _, depth = vision.render_mesh(V, F, cam.K, cam.pose, width=w, height=h, colors=dummy, supersample=1)
+        uv = vision.project(V, cam.pose, cam.K)
+        z = V @ cam.R[2] + cam.t[2]
+        ok = np.isfinite(uv).all(axis=1) & (uv[:, 0] >= 0) & (uv[:, 0] <= w - 1) & (uv[:, 1] >= 0) & \
+            (uv[:, 1] <= h - 1)
+        uv = np.where(np.isfinite(uv), uv, -1.0)
+        iu = np.clip(np.rint(uv[:, 0]).astype(int), 0, w - 1)
+        iv = np.clip(np.rint(uv[:, 1]).astype(int), 0, h - 1)
+        ok &= z <= depth[iv, iu] * 1.01
+        ray = cam.center - V
+        score = np.abs(np.sum(vn * ray, axis=1)) / np.maximum(np.linalg.norm(ray, axis=1), 1e-12)
+        take = ok & (score > best)
+        if not take.any():
+            continue
+        x, y = uv[take, 0], uv[take, 1]
+        x0, y0 = np.floor(x).astype(int), np.floor(y).astype(int)
+        x1, y1 = np.minimum(x0 + 1, w - 1), np.minimum(y0 + 1, h - 1)
+        fx, fy = (x - x0)[:, None], (y - y0)[:, None]
+        c = (img[y0, x0] * (1 - fx) * (1 - fy) + img[y0, x1] * fx * (1 - fy) + img[y1, x0] * (1 - fx) * fy
+             + img[y1, x1] * fx * fy)
+        colors[take] = c
+        best[take] = score[take]
+    return np.clip(np.round(colors), 0, 255).astype(np.uint8)
+
+
 def densify(rec: Reconstruction, options: Optional[DenseOptions] = None, *, mesh: bool = True,
-            progress: bool = True, stream=None) -> Reconstruction:
+            texture: bool = True, progress: bool = True, stream=None) -> Reconstruction:
     """Dense cloud (and mesh) of a reconstruction: for every registered view, depth maps
     from its stereo partners (rvc's rectification, OpenCV's SGBM) kept where they agree,
     back-projected with normals and colours, fused on a voxel grid; then a Poisson mesh
-    (PCL) trimmed to the cloud with colours from its nearest points. Writes dense.ply and
-    mesh.ply next to the sparse results."""
+    (PCL) trimmed to the cloud, its vertex colours from the best-viewing camera (`texture`)
+    or from the nearest cloud point. Writes dense.ply and mesh.ply next to the sparse
+    results."""
     from PIL import Image
 
     from rvc import vision
@@ -471,6 +525,8 @@ def densify(rec: Reconstruction, options: Optional[DenseOptions] = None, *, mesh
             t1 = time.perf_counter()
             V, F, Cm = poisson_mesh(rec.dense_points, rec.dense_normals, rec.dense_colors, depth=o.poisson_depth,
                                     trim_distance=o.trim_voxels * voxel)
+            if texture and len(F):
+                Cm = best_view_colors(rec, V, F, rgb)
             rec.mesh = (V, F, Cm)
             vision.write_mesh(os.path.join(rec.out_dir, "mesh.ply"), vision.Mesh(V, F, Cm))
             times["mesh"] = time.perf_counter() - t1

@@ -50,8 +50,7 @@ def views(tmp_path_factory):
 def result(views, tmp_path_factory):
     folder, _ = views
     out = tmp_path_factory.mktemp("model")
-    r = rc.reconstruct(folder, out, intrinsics=K, max_features=2048, progress=False)
-    return rc.densify(r, rc.DenseOptions(poisson_depth=8), progress=False)
+    return rc.reconstruct(folder, out, intrinsics=K, max_features=2048, progress=False)
 
 
 @pytest.fixture(scope="module")
@@ -113,12 +112,26 @@ def test_dense_cloud_lies_on_the_true_surface(result, alignment):
     assert os.path.getsize(os.path.join(result.out_dir, "dense.ply")) > 100_000
 
 
-def test_mesh_follows_the_surface(result, alignment):
+def test_mesh_follows_the_surface_with_the_photos_colours(result, alignment):
     V, F, C = result.mesh
     assert len(F) > 1000 and C.shape == (len(V), 3)
-    d = surface_distance(alignment.apply(V))
+    Vw = alignment.apply(V)
+    d = surface_distance(Vw)
     assert np.median(d) < 0.003 * SIZE
     assert os.path.exists(os.path.join(result.out_dir, "mesh.ply"))
+    # Best-view colours: on the box's top face they are the texture there (the top photo),
+    # read through the true camera model; compare with a render of the true scene.
+    top = (np.abs(Vw[:, 2] - HALF[2]) < 1e-3) & (np.abs(Vw[:, 0]) < 0.09) & (np.abs(Vw[:, 1]) < 0.06)
+    assert top.sum() > 100
+    cam = vision.look_at([0.0, -0.05, 0.5], [0.0, 0.0, 0.0])
+    img = models.render(scene(), K, cam, W, H, ambient=1.0).image
+    uv = np.rint(vision.project(Vw[top], cam, K)).astype(int)
+    truth = img[uv[:, 1], uv[:, 0]].astype(float)
+    # Shading differs (the photos had a headlight); compare the normalised colours.
+    a = C[top].astype(float) + 1
+    b = truth + 1
+    ratio = (a / a.sum(axis=1, keepdims=True) - b / b.sum(axis=1, keepdims=True))
+    assert np.median(np.abs(ratio)) < 0.05
 
 
 def test_pair_depth_against_the_rendered_depth():
@@ -152,7 +165,7 @@ def test_bad_input(tmp_path):
         rc.reconstruct(folder, tmp_path / "out")
     (folder / "bad.png").unlink()
     with pytest.raises(rvc.InvalidInputError, match="registered"):
-        rc.reconstruct(folder, tmp_path / "out", progress=False)
+        rc.reconstruct(folder, tmp_path / "out", progress=False, dense=False)
     assert (tmp_path / "out" / "report.json").exists()  # the partial report stays
     with pytest.raises(rvc.InvalidInputError, match="matcher"):
         rc.reconstruct(folder, tmp_path / "out", matcher="spatial")
