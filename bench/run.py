@@ -212,6 +212,9 @@ def main() -> int:
     from pose import pose_bench
 
     pose_bench(best, row)
+    from reconstruction import reconstruction_bench
+
+    reconstruction_bench(best, row)
     print(f"(best of repeats; {time.strftime('%Y-%m-%d %H:%M')}; numpy {np.__version__})")
     return 0
 
