@@ -58,8 +58,8 @@ def alignment(result, views):
     _, truth = views
     names = result.registered
     est = np.array([result.cameras[n].center for n in names])
-    tru = np.array([truth[n].center for n in names])
-    return vision.align_similarity(est, tru)
+    real = np.array([truth[n].center for n in names])
+    return vision.align_similarity(est, real)
 
 
 def test_every_view_registers_and_the_cameras_match_the_truth(result, views, alignment):
