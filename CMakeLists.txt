@@ -160,6 +160,11 @@ if(RVC_BUILD_TESTS)
   add_test(NAME apps.pose_demo COMMAND rvc_pose_demo)
   set_tests_properties(apps.pose_demo PROPERTIES PASS_REGULAR_EXPRESSION "poses recovered")
 
+  add_executable(rvc_stereo_demo apps/stereo_demo.cpp)
+  target_link_libraries(rvc_stereo_demo PRIVATE rvc::vision)
+  add_test(NAME apps.stereo_demo COMMAND rvc_stereo_demo)
+  set_tests_properties(apps.stereo_demo PROPERTIES PASS_REGULAR_EXPRESSION "stereo depth ok")
+
   add_executable(rvc_robot_bench bench/robot_bench.cpp)
   target_link_libraries(rvc_robot_bench PRIVATE rvc::robot)
 

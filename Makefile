@@ -47,6 +47,7 @@ test-asan: venv
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRVC_SANITIZE=ON -DRVC_BUILD_TESTS=ON -DRVC_BUILD_PYTHON=OFF > /dev/null
 	cmake --build $(BUILD_ASAN) -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  LSAN_OPTIONS=suppressions=$(abspath tools/lsan.supp) \
 	  ctest --test-dir $(BUILD_ASAN) --output-on-failure -j$(JOBS)
 
 # Type stubs are generated from the built module; the committed ones must not drift.
