@@ -6,7 +6,9 @@ object and the pose pipeline of section 2.6 run on the result, as in the report'
 
 from __future__ import annotations
 
+import atexit
 import os
+import shutil
 import tempfile
 from functools import lru_cache
 
@@ -39,6 +41,7 @@ def _run():
     scene = models.with_floor(models.textured_box(subdivisions=4))
     poses = models.orbit_poses(VIEWS["count"], distance=VIEWS["distance [m]"], elevation_deg=VIEWS["elevations [deg]"])
     work = tempfile.mkdtemp(prefix="rvc_reconstruction_")
+    atexit.register(shutil.rmtree, work, ignore_errors=True)
     photos = os.path.join(work, "photos")
     os.makedirs(photos)
     truth = {}
@@ -118,11 +121,22 @@ def section() -> Section:
         fig.suptitle("Figure 2.1")
         return fig
 
+    def export(out_dir: str) -> str:
+        """The model's files next to the report."""
+        rel = "reconstruction"
+        os.makedirs(os.path.join(out_dir, rel), exist_ok=True)
+        for f in ("cameras.json", "sparse.ply", "sparse_ids.txt", "visibility.csv", "dense.ply", "mesh.ply",
+                  "report.json"):
+            src = os.path.join(rec.out_dir, f)
+            if os.path.exists(src):
+                shutil.copyfile(src, os.path.join(out_dir, rel, f))
+        return os.path.join(rel, "mesh.ply")
+
     sec.figures.append(Figure(
         "2.1", "From left to right: sparse point cloud, dense point cloud, mesh and textured mesh",
         {**VIEWS, **SPARSE, "registered": f"{len(names)}/{VIEWS['count']}",
          "dense: median distance to the true surface [% of size]": round(100 * float(np.median(d[near])) / size, 4),
-         "mesh triangles": len(F), "times [s]": times}, f21))
+         "mesh triangles": len(F), "times [s]": times}, f21, media=export))
 
     def r1():
         import matplotlib.pyplot as plt

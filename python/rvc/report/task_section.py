@@ -63,7 +63,13 @@ def section() -> Section:
             fig.suptitle(f"Figure {number}")
             return fig
 
-        sec.figures.append(Figure(number, outputs.FIGURES[name], params, draw))
+        media = None
+        if name == "place":
+            def media(out_dir: str) -> str:
+                paths = outputs.write(r, os.path.join(out_dir, "pick_and_place"), animation=False)
+                return os.path.relpath(paths["result"], out_dir)
+
+        sec.figures.append(Figure(number, outputs.FIGURES[name], params, draw, media=media))
 
     def filmstrip():
         import matplotlib.pyplot as plt

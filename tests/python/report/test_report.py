@@ -24,6 +24,8 @@ def test_report_has_every_trajectory_figure(tmp_path):
         assert png.stat().st_size > 10_000, png
     assert "amax" in page and "duration [s]" in page
     assert (tmp_path / "figures" / "pick_and_place.gif").stat().st_size > 100_000
+    assert (tmp_path / "pick_and_place" / "result.json").exists()  # the task's files next to the report
+    assert (tmp_path / "reconstruction" / "mesh.ply").stat().st_size > 100_000
     assert "70/70" in log.getvalue()  # the progress bar reached the end
 
 
