@@ -121,8 +121,8 @@ class Simulation:
         self.act = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"a{k}") for k in range(1, 7)])
         self.fingers = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, n)
                                  for n in ("finger_left", "finger_right")])
-        self.kv_over_kp = m.actuator_gainprm[self.act[0], 0] and -m.actuator_biasprm[self.act[0], 2] / \
-            m.actuator_gainprm[self.act[0], 0]
+        # MuJoCo's position actuator: force = kp ctrl - kp q - kv qd (gainprm[0] = kp, biasprm = [0, -kp, -kv]).
+        self.kv_over_kp = float(-m.actuator_biasprm[self.act[0], 2] / m.actuator_gainprm[self.act[0], 0])
         self.cube_body = {i: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"cube{i}") for i in _cell.CUBE_IDS}
         self.dt = m.opt.timestep
         self.renderers: Dict[Tuple[int, int], object] = {}
