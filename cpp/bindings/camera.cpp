@@ -327,7 +327,8 @@ disparities that the depth range [zmin, zmax] implies, triangulated and written 
         if (P.shape(0) != N.shape(0))
           throw InvalidInput(str("points has ", P.shape(0), " rows but normals has ", N.shape(0)));
         Bytes C;
-        if (!colors_obj.is_none()) {
+        const bool has_colors = !colors_obj.is_none();
+        if (has_colors) {
           const py::array ca = as_numeric(colors_obj, "colors");
           if (ca.ndim() != 2 || ca.shape(1) != 3 || ca.shape(0) != P.shape(0) || ca.dtype().kind() != 'u' ||
               ca.dtype().itemsize() != 1)
@@ -340,7 +341,8 @@ disparities that the depth range [zmin, zmax] implies, triangulated and written 
         v::ColoredMesh mesh;
         {
           py::gil_scoped_release release;
-          mesh = v::poisson_mesh(P.data(), N.data(), C ? C.data() : nullptr, static_cast<std::size_t>(P.shape(0)), o);
+          mesh = v::poisson_mesh(P.data(), N.data(), has_colors ? C.data() : nullptr,
+                                 static_cast<std::size_t>(P.shape(0)), o);
         }
         const auto nv = static_cast<py::ssize_t>(mesh.vertices.size() / 3);
         const auto nf = static_cast<py::ssize_t>(mesh.faces.size() / 3);

@@ -71,13 +71,22 @@ vision::Pose pose_of(py::handle h) {
   if (py::isinstance<py::tuple>(h) || py::isinstance<py::list>(h)) {
     const py::sequence s = h.cast<py::sequence>();
     if (s.size() != 2) throw InvalidInput(str("a pose as a sequence must be (R, t), got ", s.size(), " items"));
-    p.R = rotation_of(s[0].cast<Eigen::Matrix3d>());
-    p.t = s[1].cast<Eigen::Vector3d>();
+    const py::array R = as_numeric(s[0], "R"), t = as_numeric(s[1], "t");
+    if (R.ndim() != 2 || R.shape(0) != 3 || R.shape(1) != 3)
+      throw InvalidInput(str("R must be 3 x 3, got shape ", shape_of(R)));
+    if (t.size() != 3) throw InvalidInput(str("t must have 3 values, got shape ", shape_of(t)));
+    const DoubleRows Rm = DoubleRows::ensure(R);
+    p.R = rotation_of(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(Rm.data()));
+    const auto tv = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(t);
+    p.t = Eigen::Vector3d(tv.data()[0], tv.data()[1], tv.data()[2]);
   } else {
     const py::array a = as_numeric(h, "pose");
     if (a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
       throw InvalidInput(str("pose must be a Pose, (R, t) or a 4 x 4 matrix, got shape ", shape_of(a)));
     const Eigen::Matrix4d T = a.cast<Eigen::Matrix4d>();
+    if ((T.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-9)
+      throw InvalidInput(str("a 4 x 4 pose must end with the row [0, 0, 0, 1], got [", T(3, 0), ", ", T(3, 1), ", ",
+                             T(3, 2), ", ", T(3, 3), "]"));
     p.R = rotation_of(T.topLeftCorner<3, 3>());
     p.t = T.topRightCorner<3, 1>();
   }
@@ -93,13 +102,7 @@ using rvc::bindings::pose_of;
 void bind_pose(py::module_& m) {
   py::class_<v::Pose>(m, "Pose",
                       "World-to-camera pose: x_cam = R x_world + t (OpenCV axes: x right, y down, z forward).")
-      .def(py::init([](const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
-             v::Pose p;
-             p.R = rotation_of(R);
-             if (!t.allFinite()) throw InvalidInput("t is not finite");
-             p.t = t;
-             return p;
-           }),
+      .def(py::init([](py::handle R, py::handle t) { return pose_of(py::make_tuple(R, t)); }),
            py::arg("R"), py::arg("t"))
       .def_property_readonly("R", [](const v::Pose& p) { return Eigen::Matrix3d(p.R); }, "(3, 3) rotation.")
       .def_property_readonly("t", [](const v::Pose& p) { return Eigen::Vector3d(p.t); }, "(3,) translation.")
@@ -150,6 +153,8 @@ non-finite points.)");
       "coplanar",
       [](py::handle p3, double tolerance) {
         const DoubleRows X = as_rows(p3, "points3d", 3);
+        for (py::ssize_t i = 0; i < X.size(); ++i)
+          if (!std::isfinite(X.data()[i])) throw InvalidInput(str("points3d row ", i / 3, " is not finite"));
         return v::coplanar(X.data(), static_cast<std::size_t>(X.shape(0)), tolerance);
       },
       py::arg("points3d"), py::kw_only(), py::arg("tolerance") = 1e-9,
@@ -183,6 +188,9 @@ non-finite points.)");
         for (py::ssize_t i = 0; i < S.size(); ++i)
           if (!std::isfinite(S.data()[i]) || !std::isfinite(D.data()[i]))
             throw InvalidInput(str("row ", i / 3, " of src or dst is not finite"));
+        bool spread = false;
+        for (py::ssize_t i = 3; i < S.size() && !spread; ++i) spread = S.data()[i] != S.data()[i % 3];
+        if (!spread) throw InvalidInput("the src points all coincide: no similarity is determined");
         return v::umeyama(S.data(), D.data(), static_cast<std::size_t>(S.shape(0)), with_scale);
       },
       py::arg("src"), py::arg("dst"), py::kw_only(), py::arg("scale") = true,

@@ -1,19 +1,22 @@
 // Poisson reconstruction on PCL (the only translation unit with PCL's surface headers).
 #include "rvc/vision/surface.hpp"
 
+#include <Eigen/Core>
+
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/surface/poisson.h>
 
 #include <cmath>
+#include <mutex>
 
 #include "rvc/error.hpp"
 
 namespace rvc::vision {
 
 void PoissonOptions::validate() const {
-  if (depth < 4 || depth > 12) throw InvalidInput(str("depth=", depth, " must lie in [4, 12]"));
+  if (depth < 5 || depth > 12) throw InvalidInput(str("depth=", depth, " must lie in [5, 12]"));
   if (!(trim_distance >= 0.0) || !std::isfinite(trim_distance))
     throw InvalidInput(str("trim_distance=", trim_distance, " must be finite and non-negative"));
 }
@@ -38,12 +41,26 @@ ColoredMesh poisson_mesh(const double* points, const double* normals, const std:
     p.normal_y = static_cast<float>(n[1] / len);
     p.normal_z = static_cast<float>(n[2] / len);
   }
-  pcl::Poisson<pcl::PointNormal> poisson;
-  poisson.setDepth(o.depth);
-  poisson.setInputCloud(cloud);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL), hi = -lo;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Eigen::Vector3d p = Eigen::Vector3d::Map(points + 3 * i);
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  if (!((hi - lo).maxCoeff() > 0) || !std::isfinite((hi - lo).maxCoeff()) || hi.cwiseAbs().maxCoeff() > 1e30 ||
+      lo.cwiseAbs().maxCoeff() > 1e30)
+    throw InvalidInput(str("the points span ", (hi - lo).maxCoeff(), ": Poisson needs a finite, non-zero extent"));
   pcl::PointCloud<pcl::PointNormal> surface_points;
   std::vector<pcl::Vertices> polygons;
-  poisson.reconstruct(surface_points, polygons);
+  {
+    // PCL's Poisson keeps static allocator state: one reconstruction at a time.
+    static std::mutex guard;
+    const std::lock_guard<std::mutex> lock(guard);
+    pcl::Poisson<pcl::PointNormal> poisson;
+    poisson.setDepth(o.depth);
+    poisson.setInputCloud(cloud);
+    poisson.reconstruct(surface_points, polygons);
+  }
 
   pcl::PointCloud<pcl::PointXYZ>::Ptr xyz(new pcl::PointCloud<pcl::PointXYZ>);
   xyz->resize(count);

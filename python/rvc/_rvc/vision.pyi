@@ -215,7 +215,7 @@ class Pose:
     """
     World-to-camera pose: x_cam = R x_world + t (OpenCV axes: x right, y down, z forward).
     """
-    def __init__(self, R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"], t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+    def __init__(self, R: typing.Any, t: typing.Any) -> None:
         ...
     def __repr__(self) -> str:
         ...

@@ -152,6 +152,7 @@ class Simulation:
         if key not in self.renderers:
             self.renderers[key] = self.mj.Renderer(self.model, height, width)
         r = self.renderers[key]
+        self.mj.mj_forward(self.model, self.data)  # the poses of the state just stepped to
         r.update_scene(self.data, camera=camera)
         return r.render().copy()
 

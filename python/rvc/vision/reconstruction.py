@@ -365,8 +365,30 @@ def _undistorted(image: np.ndarray, cam: CameraView) -> np.ndarray:
     xd = x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x)
     yd = y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y
     coords = np.stack([yd * cam.K[1, 1] + cam.K[1, 2], xd * cam.K[0, 0] + cam.K[0, 2]])
-    out = warp(image, coords, order=1, preserve_range=True)
-    return np.round(out).astype(np.uint8)
+    channels = image[..., None] if image.ndim == 2 else image
+    out = np.stack([warp(channels[..., c], coords, order=1, preserve_range=True) for c in range(channels.shape[2])],
+                   axis=-1)
+    out = out[..., 0] if image.ndim == 2 else out
+    return np.clip(np.round(out), 0, 255).astype(np.uint8)
+
+
+def undistort_points(uv: np.ndarray, cam: CameraView) -> np.ndarray:
+    """Pixels (N, 2) of a distorted camera as its pinhole counterpart sees them (the inverse
+    of OpenCV's distortion model by fixed-point iteration)."""
+    uv = np.asarray(uv, dtype=float)
+    if not len(cam.distortion) or not np.any(cam.distortion):
+        return uv.copy()
+    k1, k2, p1, p2, k3 = cam.distortion
+    xd = (uv[:, 0] - cam.K[0, 2]) / cam.K[0, 0]
+    yd = (uv[:, 1] - cam.K[1, 2]) / cam.K[1, 1]
+    x, y = xd.copy(), yd.copy()
+    for _ in range(20):
+        r2 = x * x + y * y
+        radial = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2 ** 3
+        dx = 2 * p1 * x * y + p2 * (r2 + 2 * x * x)
+        dy = p1 * (r2 + 2 * y * y) + 2 * p2 * x * y
+        x, y = (xd - dx) / radial, (yd - dy) / radial
+    return np.stack([x * cam.K[0, 0] + cam.K[0, 2], y * cam.K[1, 1] + cam.K[1, 2]], axis=1)
 
 
 def _normals(xyz: np.ndarray) -> np.ndarray:

@@ -191,15 +191,22 @@ class ReferenceModel:
                             contrast_threshold: float = 0.04) -> "ReferenceModel":
         """The report's workflow: the reference image, its K, R, t and its point visibility
         come from a reconstruction (rvc.vision.reconstruction). Each SIFT keypoint of the
-        reference image takes the sparse point observed nearest to it, within `max_px`."""
+        reference image takes the sparse point observed nearest to it, within `max_px`.
+        A distorted camera's image and observations are undistorted first, so the model
+        is a pinhole one with the camera's K (new images must be undistorted likewise)."""
         from PIL import Image
 
+        from rvc.vision.reconstruction import _undistorted, undistort_points
+
+        if not max_px > 0:
+            raise InvalidInputError(f"max_px={max_px} must be positive")
         if image not in rec.cameras:
             raise InvalidInputError(f"image {image!r} is not registered in the reconstruction")
         cam = rec.cameras[image]
         with Image.open(os.path.join(rec.out_dir, "colmap", "images", image)) as im:
-            img = np.asarray(im.convert("RGB"))
+            img = _undistorted(np.asarray(im.convert("RGB")), cam)  # the pinhole view K describes
         _, uv, X = rec.observations(image)
+        uv = undistort_points(uv, cam)
         f = cls._sift(img, max_features, contrast_threshold)
         kp = f["keypoints"]
         if len(uv) == 0 or len(kp) == 0:

@@ -254,3 +254,18 @@ def test_fuzz_exact_recovery(seed, n, planar):
     # Exact up to rounding amplified by the conditioning of the depth system: a median of
     # 1e-11 degrees over 3,000 such draws, the worst 2.4e-7 (six points, nearly degenerate).
     assert vision.rotation_error_deg(p.R, R) < 1e-5
+
+
+def test_pose_arguments_are_checked():
+    with pytest.raises(rvc.InvalidInputError, match="3 x 3"):
+        vision.Pose(np.eye(2), [0, 0, 1])
+    with pytest.raises(rvc.InvalidInputError, match="3 values"):
+        vision.Pose(np.eye(3), [0, 1])
+    T = np.eye(4)
+    T[3, 0] = 1.0
+    with pytest.raises(rvc.InvalidInputError, match=r"\[0, 0, 0, 1\]"):
+        vision.project(np.zeros((1, 3)), T, K)
+    with pytest.raises(rvc.InvalidInputError, match="coincide"):
+        vision.align_similarity(np.ones((4, 3)), np.random.default_rng(0).normal(size=(4, 3)))
+    with pytest.raises(rvc.InvalidInputError, match="not finite"):
+        vision.coplanar(np.array([[0, 0, np.nan]] * 5))

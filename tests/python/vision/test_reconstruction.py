@@ -171,3 +171,44 @@ def test_bad_input(tmp_path):
         rc.reconstruct(folder, tmp_path / "out", matcher="spatial")
     with pytest.raises(rvc.InvalidInputError, match="no reconstruction"):
         rc.load_reconstruction(tmp_path / "nowhere")
+
+
+def test_undistortion_matches_opencv():
+    import cv2
+
+    rng = np.random.default_rng(3)
+    img = (rng.integers(0, 255, (60, 80, 3)).astype(float))
+    img = np.round(cv2.GaussianBlur(img, (0, 0), 3)).astype(np.uint8)  # smooth, so interpolation agrees
+    Kmat = np.array([[90.0, 0, 39.5], [0, 90.0, 29.5], [0, 0, 1]])
+    dist = np.array([-0.2, 0.05, 0.001, -0.002, 0.0])
+    cam = rc.CameraView("a", 80, 60, Kmat, dist, np.eye(3), np.zeros(3))
+    ours = rc._undistorted(img, cam).astype(float)
+    ref = cv2.undistort(img, Kmat, dist).astype(float)
+    inner = (slice(8, -8), slice(8, -8))
+    assert np.median(np.abs(ours[inner] - ref[inner])) <= 1.0
+    # Points: undistorting the distortion of a pinhole pixel gives it back.
+    pts = np.array([[10.0, 12.0], [39.5, 29.5], [70.0, 50.0]])
+    rays = np.c_[(pts - Kmat[:2, 2]) / 90.0, np.ones(3)]
+    distorted, _ = cv2.projectPoints(rays, np.zeros(3), np.zeros(3), Kmat, dist)
+    np.testing.assert_allclose(rc.undistort_points(distorted.reshape(-1, 2), cam), pts, atol=1e-6)
+    pinhole = rc.CameraView("b", 80, 60, Kmat, np.zeros(0), np.eye(3), np.zeros(3))
+    assert rc._undistorted(img, pinhole) is img
+
+
+def test_poisson_mesh_of_a_sphere():
+    from rvc._rvc.vision import poisson_mesh
+
+    rng = np.random.default_rng(0)
+    n = rng.normal(size=(4000, 3))
+    n /= np.linalg.norm(n, axis=1, keepdims=True)
+    V, F, C = poisson_mesh(0.5 * n, n, depth=6)
+    assert C is None and len(F) > 500  # no colours given, none made up
+    r = np.linalg.norm(V, axis=1)
+    assert np.abs(r - 0.5).max() < 0.03
+    colors = np.tile(np.array([[10, 200, 30]], np.uint8), (len(n), 1))
+    _, _, C2 = poisson_mesh(0.5 * n, n, colors, depth=6)
+    assert (C2 == [10, 200, 30]).all()
+    with pytest.raises(rvc.InvalidInputError, match="extent"):
+        poisson_mesh(np.zeros((20, 3)), np.ones((20, 3)), depth=6)
+    with pytest.raises(rvc.InvalidInputError, match="depth"):
+        poisson_mesh(0.5 * n, n, depth=3)

@@ -9,7 +9,7 @@
 namespace rvc::vision {
 
 struct PoissonOptions {
-  int depth = 8;               ///< octree depth (resolution 2^depth across the cloud), 4..12
+  int depth = 8;               ///< octree depth (resolution 2^depth across the cloud), 5..12
   double trim_distance = 0.0;  ///< drop triangles with a vertex farther than this from every point (0: keep all)
   void validate() const;
 };
