@@ -40,6 +40,10 @@ void RenderOptions::validate() const {
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     throw InvalidInput(str("image size ", width, " x ", height, " must lie in [1, 16384] per side"));
   if (supersample < 1 || supersample > 8) throw InvalidInput(str("supersample=", supersample, " must lie in [1, 8]"));
+  const double samples = static_cast<double>(width) * height * supersample * supersample;
+  if (samples > 1.5e8)
+    throw InvalidInput(str(width, " x ", height, " pixels with ", supersample, " x ", supersample,
+                           " supersampling need ", samples, " samples; the limit is 1.5e8"));
   if (!(ambient >= 0.0 && ambient <= 1.0)) throw InvalidInput(str("ambient=", ambient, " must lie in [0, 1]"));
   if (!(near > 0.0) || !std::isfinite(near)) throw InvalidInput(str("near=", near, " must be finite and positive"));
 }
@@ -91,11 +95,15 @@ void render_mesh(const MeshView& mesh, const Intrinsics& K, const Pose& pose, co
     const double x2 = to_sample(K.fx * c2.x() / c2.z() + K.cx), y2 = to_sample(K.fy * c2.y() / c2.z() + K.cy);
     const double area = edge(x0, y0, x1, y1, x2, y2);
     if (!(std::abs(area) > 1e-12)) continue;
-    const int jx0 = std::max(0, static_cast<int>(std::ceil(std::min({x0, x1, x2}))));
-    const int jx1 = std::min(W - 1, static_cast<int>(std::floor(std::max({x0, x1, x2}))));
-    const int jy0 = std::max(0, static_cast<int>(std::ceil(std::min({y0, y1, y2}))));
-    const int jy1 = std::min(H - 1, static_cast<int>(std::floor(std::max({y0, y1, y2}))));
-    if (jx0 > jx1 || jy0 > jy1) continue;
+    // The box of samples the triangle covers, clamped in double before any cast (a vertex
+    // just beyond `near` can project arbitrarily far).
+    const double bx0 = std::max(0.0, std::ceil(std::min({x0, x1, x2})));
+    const double bx1 = std::min(W - 1.0, std::floor(std::max({x0, x1, x2})));
+    const double by0 = std::max(0.0, std::ceil(std::min({y0, y1, y2})));
+    const double by1 = std::min(H - 1.0, std::floor(std::max({y0, y1, y2})));
+    if (!(bx0 <= bx1 && by0 <= by1)) continue;
+    const int jx0 = static_cast<int>(bx0), jx1 = static_cast<int>(bx1);
+    const int jy0 = static_cast<int>(by0), jy1 = static_cast<int>(by1);
     const Eigen::Vector3d normal = (c1 - c0).cross(c2 - c0).normalized();
     const Eigen::Vector3d view = -((c0 + c1 + c2) / 3.0).normalized();
     const double shade = o.ambient + (1.0 - o.ambient) * std::abs(normal.dot(view));

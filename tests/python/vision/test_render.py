@@ -179,3 +179,15 @@ def test_chessboard_calibration_recovers_the_intrinsics():
     assert vision.find_chessboard(views[-1], (9, 6)) is None
     with pytest.raises(rvc.InvalidInputError, match="at least 3"):
         vision.calibrate_chessboard(views[-3:], (9, 6), 0.025)
+
+
+def test_a_vertex_just_in_front_of_the_camera_and_huge_images():
+    # A triangle with a vertex barely beyond `near` projects far outside the image: the
+    # covered box is clamped, the rest of the image renders as usual.
+    V = np.array([[-0.5, -0.5, 2.0], [0.5, -0.5, 2.0], [1e3, 1e3, 1.001e-3]])
+    F = np.array([[0, 1, 2]])
+    colors = np.full((3, 3), 255, np.uint8)
+    img, depth = vision.render_mesh(V, F, K, vision.Pose(np.eye(3), np.zeros(3)), width=W, height=H, colors=colors)
+    assert img.shape == (H, W, 3) and np.isfinite(depth).any()
+    with pytest.raises(rvc.InvalidInputError, match="samples"):
+        vision.render_mesh(V, F, K, vision.Pose(np.eye(3), np.zeros(3)), width=16000, height=16000, colors=colors)
