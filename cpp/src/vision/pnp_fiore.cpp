@@ -7,19 +7,13 @@
 #include <vector>
 
 #include "rvc/error.hpp"
+#include "pose_support.hpp"
 #include "rvc/vision/pose.hpp"
 
 namespace rvc::vision {
 namespace {
 
 using Eigen::Index;
-
-void check_finite(const double* values, std::size_t n, int columns, const char* what) {
-  for (std::size_t i = 0; i < n; ++i)
-    for (int c = 0; c < columns; ++c)
-      if (!std::isfinite(values[i * columns + c]))
-        throw InvalidInput(str(what, "[", i, ", ", c, "]=", values[i * columns + c], " is not finite"));
-}
 
 /// Principal axes of a point set: centroid, axes (columns, ascending spread) and the
 /// spreads |(X - mean)^T axis|.
@@ -210,8 +204,7 @@ Pose pnp_fiore(const double* points3d, const double* points2d, std::size_t n, co
   if (!(planar_tolerance >= 0.0 && planar_tolerance < 1.0))
     throw InvalidInput(str("planar_tolerance=", planar_tolerance, " must lie in [0, 1)"));
   if (n < 4) throw InvalidInput(str("Fiore's method needs at least 4 points (coplanar) or 6 (general), got n=", n));
-  check_finite(points3d, n, 3, "points3d");
-  check_finite(points2d, n, 2, "points2d");
+  detail::check_correspondences(points3d, points2d, n);
   const Spread s = principal_spread(points3d, n);
   if (!(s.sigma(1) > planar_tolerance * s.sigma(2)) || s.sigma(2) == 0.0)
     throw InvalidInput(str("the n=", n, " model points are collinear (spread across the line ", s.sigma(1),

@@ -6,6 +6,7 @@
 
 #include "rvc/error.hpp"
 #include "ransac_support.hpp"
+#include "pose_support.hpp"
 #include "rvc/vision/pose.hpp"
 
 namespace rvc::vision {
@@ -67,12 +68,7 @@ PnpRansacResult pnp_ransac(const double* points3d, const double* points2d, std::
                            const PnpRansacOptions& o) {
   K.validate();
   o.validate();
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int c = 0; c < 3; ++c)
-      if (!std::isfinite(points3d[3 * i + c])) throw InvalidInput(str("points3d[", i, ", ", c, "] is not finite"));
-    for (int c = 0; c < 2; ++c)
-      if (!std::isfinite(points2d[2 * i + c])) throw InvalidInput(str("points2d[", i, ", ", c, "] is not finite"));
-  }
+  detail::check_correspondences(points3d, points2d, n);
   const bool planar = coplanar(points3d, n);
   const std::size_t minimum = planar ? 4 : 6;
   const std::size_t s = o.sample_size > 0 ? static_cast<std::size_t>(o.sample_size) : minimum;

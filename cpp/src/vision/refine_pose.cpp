@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rvc/error.hpp"
+#include "pose_support.hpp"
 #include "rvc/vision/pose.hpp"
 
 namespace rvc::vision {
@@ -64,11 +65,8 @@ Refinement refine_pose(const double* points3d, const double* points2d, std::size
     throw InvalidInput(str("the initial R is not a rotation (|R^T R - I|=",
                            (initial.R.transpose() * initial.R - Eigen::Matrix3d::Identity()).norm(), ", det ",
                            initial.R.determinant(), ")"));
+  detail::check_correspondences(points3d, points2d, n);
   for (std::size_t i = 0; i < n; ++i) {
-    for (int c = 0; c < 3; ++c)
-      if (!std::isfinite(points3d[3 * i + c])) throw InvalidInput(str("points3d[", i, ", ", c, "] is not finite"));
-    for (int c = 0; c < 2; ++c)
-      if (!std::isfinite(points2d[2 * i + c])) throw InvalidInput(str("points2d[", i, ", ", c, "] is not finite"));
     const double z = initial.R.row(2).dot(Eigen::Vector3d::Map(points3d + 3 * i)) + initial.t.z();
     if (!(z > 0.0)) throw InvalidInput(str("point ", i, " is at or behind the initial camera (z=", z, ")"));
   }

@@ -114,9 +114,16 @@ def _arm_xml(ur5) -> str:
     return "".join(open_tags), "</body></body>" * 6
 
 
-def _ry(angle: float) -> np.ndarray:
+def rot_y(angle: float) -> np.ndarray:
+    """Rotation by `angle` (rad) about y."""
     c, s = np.cos(angle), np.sin(angle)
     return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def rot_z(angle: float) -> np.ndarray:
+    """Rotation by `angle` (rad) about z."""
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
 def _wrist_camera_quat() -> str:
@@ -124,7 +131,7 @@ def _wrist_camera_quat() -> str:
     -z with image y up)."""
     import mujoco
 
-    R = _ry(np.radians(WRIST_CAMERA["tilt_deg"])) @ np.diag([1.0, -1.0, -1.0])
+    R = rot_y(np.radians(WRIST_CAMERA["tilt_deg"])) @ np.diag([1.0, -1.0, -1.0])
     q = np.zeros(4)
     mujoco.mju_mat2Quat(q, R.ravel())
     return " ".join(f"{v:.12g}" for v in q)
@@ -253,6 +260,6 @@ def camera_in_tcp() -> np.ndarray:
     """TCP-to-camera transform (OpenCV axes: the camera looks along the TCP's z turned by
     the tilt about its y axis, image y along the TCP's y)."""
     T = np.eye(4)
-    T[:3, :3] = _ry(np.radians(WRIST_CAMERA["tilt_deg"]))
+    T[:3, :3] = rot_y(np.radians(WRIST_CAMERA["tilt_deg"]))
     T[:3, 3] = np.array(WRIST_CAMERA["offset"]) - [0.0, 0.0, TOOL_LENGTH]
     return T

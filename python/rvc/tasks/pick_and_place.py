@@ -87,16 +87,6 @@ def _pose_dict(x, y, z, yaw) -> Dict[str, float]:
     return {"x": float(x), "y": float(y), "z": float(z), "yaw_deg": float(np.degrees(yaw))}
 
 
-def _rz(angle: float) -> np.ndarray:
-    c, s = np.cos(angle), np.sin(angle)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
-def _ry(angle: float) -> np.ndarray:
-    c, s = np.cos(angle), np.sin(angle)
-    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
-
-
 def _T(R, p) -> np.ndarray:
     T = np.eye(4)
     T[:3, :3] = R
@@ -288,8 +278,8 @@ def grasp_yaws(mode: str, cube_yaw: float, dest_yaw: float) -> Tuple[float, floa
 
 
 def tcp_rotation(mode: str, yaw: float, tilt_deg: float) -> np.ndarray:
-    R = _rz(yaw) @ R_DOWN
-    return R @ _ry(np.radians(tilt_deg)) if mode == "tilted" else R
+    R = _cell.rot_z(yaw) @ R_DOWN
+    return R @ _cell.rot_y(np.radians(tilt_deg)) if mode == "tilted" else R
 
 
 @dataclass

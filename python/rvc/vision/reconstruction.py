@@ -87,8 +87,7 @@ class Reconstruction:
         """(point ids (k,), pixels (k, 2), points (k, 3)) of the points seen in `image`."""
         sel = self.visibility["image"] == image
         ids = self.visibility["point_id"][sel]
-        index = {int(p): i for i, p in enumerate(self.point_ids)}
-        rows = np.array([index[int(p)] for p in ids], dtype=np.int64)
+        rows = np.searchsorted(self.point_ids, ids)  # point_ids are increasing (as exported)
         uv = np.stack([self.visibility["u"][sel], self.visibility["v"][sel]], axis=1)
         return ids, uv, self.points[rows] if len(rows) else np.zeros((0, 3))
 
