@@ -1,6 +1,11 @@
 cmake_minimum_required(VERSION 3.18...3.31)
+# The version is pyproject.toml's, the single place it is written.
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/pyproject.toml" _rvc_pyproject)
+if(NOT _rvc_pyproject MATCHES "\nversion = \"([0-9]+\\.[0-9]+\\.[0-9]+)\"")
+  message(FATAL_ERROR "rvc: no version = \"X.Y.Z\" line in pyproject.toml")
+endif()
 # C is enabled because PCL's CMake config pulls in VTK, whose MPI target needs it.
-project(rvc VERSION 0.1.0 LANGUAGES C CXX)
+project(rvc VERSION ${CMAKE_MATCH_1} LANGUAGES C CXX)
 # PCL's config reads EIGEN_ROOT and calls FindBoost: take the newer behaviour of both.
 # (PCLConfig sets its own policy scope, so the defaults are set too.)
 foreach(policy CMP0144 CMP0167)
@@ -75,8 +80,28 @@ rvc_add_module(robot
   LINK Eigen3::Eigen ${orocos_kdl_LIBRARIES})
 target_include_directories(rvc_robot PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 
-# PCL headers are included by io.cpp, pcl_fitting.cpp and surface.cpp only; OpenCV by boundary.cpp, regions.cpp,
-# features.cpp, calibration.cpp, markers.cpp and stereo.cpp.
+# The vision family is three modules: vision (clouds, meshes, PCA, fitting, boundaries, files),
+# image (2D morphology and regions) and camera (intrinsics, poses, rendering, features,
+# calibration, markers, stereo, surfaces). PCL headers are included by vision/io.cpp,
+# vision/pcl_fitting.cpp and camera/surface.cpp only; OpenCV's by vision/boundary.cpp,
+# image/regions.cpp and the camera sources that say so.
+find_package(Threads REQUIRED)
+
+rvc_add_module(camera
+  SOURCES
+    cpp/src/camera/pnp_fiore.cpp
+    cpp/src/camera/refine_pose.cpp
+    cpp/src/camera/pnp_ransac.cpp
+    cpp/src/camera/render.cpp
+    cpp/src/camera/features.cpp
+    cpp/src/camera/calibration.cpp
+    cpp/src/camera/markers.cpp
+    cpp/src/camera/stereo.cpp
+    cpp/src/camera/surface.cpp
+  LINK Eigen3::Eigen Threads::Threads opencv_core opencv_imgproc opencv_features2d opencv_calib3d opencv_aruco
+       pcl_common pcl_surface pcl_kdtree)
+target_include_directories(rvc_camera PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+
 rvc_add_module(vision
   SOURCES
     cpp/src/vision/cloud.cpp
@@ -86,81 +111,63 @@ rvc_add_module(vision
     cpp/src/vision/pcl_fitting.cpp
     cpp/src/vision/boundary.cpp
     cpp/src/vision/io.cpp
-    cpp/src/vision/morphology.cpp
-    cpp/src/vision/regions.cpp
-    cpp/src/vision/pnp_fiore.cpp
-    cpp/src/vision/refine_pose.cpp
-    cpp/src/vision/pnp_ransac.cpp
-    cpp/src/vision/render.cpp
-    cpp/src/vision/features.cpp
-    cpp/src/vision/calibration.cpp
-    cpp/src/vision/markers.cpp
-    cpp/src/vision/stereo.cpp
-    cpp/src/vision/surface.cpp
-  LINK Eigen3::Eigen opencv_core opencv_imgproc opencv_features2d opencv_calib3d opencv_aruco pcl_common pcl_io pcl_sample_consensus pcl_segmentation pcl_surface pcl_kdtree)
+  LINK Eigen3::Eigen Threads::Threads opencv_core opencv_imgproc pcl_common pcl_io pcl_sample_consensus
+       pcl_segmentation)
 target_include_directories(rvc_vision PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
-find_package(Threads REQUIRED)
-target_link_libraries(rvc_vision PUBLIC Threads::Threads)
+
+rvc_add_module(image
+  SOURCES
+    cpp/src/image/morphology.cpp
+    cpp/src/image/regions.cpp
+  LINK opencv_core opencv_imgproc)
+target_include_directories(rvc_image PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 if(RVC_BUILD_PYTHON)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(pybind11 CONFIG REQUIRED)
-  pybind11_add_module(_rvc MODULE
-    cpp/bindings/module.cpp
-    cpp/bindings/traj.cpp
-    cpp/bindings/robot.cpp
-    cpp/bindings/vision.cpp
-    cpp/bindings/image.cpp
-    cpp/bindings/pose.cpp
-    cpp/bindings/camera.cpp
-    cpp/bindings/buffer_pool.cpp)
-  target_link_libraries(_rvc PRIVATE rvc::traj rvc::robot rvc::vision)
-  install(TARGETS _rvc LIBRARY DESTINATION rvc)
+  # One extension module per domain, rvc._<domain>, from cpp/bindings/<domain>/*.cpp: importing
+  # rvc.traj loads neither PCL nor OpenCV.
+  add_library(rvc_bindings_common STATIC cpp/bindings/common/buffer_pool.cpp)
+  target_link_libraries(rvc_bindings_common PUBLIC Eigen3::Eigen pybind11::headers Python::Module)
+  foreach(domain traj robot vision image camera)
+    file(GLOB _sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cpp/bindings/${domain}/*.cpp)
+    pybind11_add_module(_${domain} MODULE ${_sources})
+    target_link_libraries(_${domain} PRIVATE rvc::${domain} rvc_bindings_common)
+    install(TARGETS _${domain} LIBRARY DESTINATION rvc)
+  endforeach()
 endif()
 
 if(RVC_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  add_executable(rvc_traj_tests
-    tests/cpp/traj/test_piecewise_polynomial.cpp
-    tests/cpp/traj/test_polynomial.cpp
-    tests/cpp/traj/test_trapezoidal.cpp
-    tests/cpp/traj/test_linear_solvers.cpp
-    tests/cpp/traj/test_cubic_spline.cpp
-    tests/cpp/traj/test_path.cpp)
-  target_link_libraries(rvc_traj_tests PRIVATE rvc::traj GTest::gtest_main)
-  gtest_discover_tests(rvc_traj_tests DISCOVERY_MODE PRE_TEST)
-
-  add_executable(rvc_robot_tests tests/cpp/robot/test_ur5.cpp)
-  target_link_libraries(rvc_robot_tests PRIVATE rvc::robot GTest::gtest_main)
-  gtest_discover_tests(rvc_robot_tests DISCOVERY_MODE PRE_TEST)
-
-  add_executable(rvc_vision_tests tests/cpp/vision/test_vision.cpp tests/cpp/vision/test_image.cpp
-    tests/cpp/vision/test_pose.cpp tests/cpp/vision/test_render.cpp)
-  target_link_libraries(rvc_vision_tests PRIVATE rvc::vision GTest::gtest_main)
-  gtest_discover_tests(rvc_vision_tests DISCOVERY_MODE PRE_TEST)
+  # tests/cpp/<module>/test_<name>.cpp, one executable per module.
+  foreach(module traj robot vision image camera)
+    file(GLOB _tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cpp/${module}/test_*.cpp)
+    add_executable(rvc_${module}_tests ${_tests})
+    target_link_libraries(rvc_${module}_tests PRIVATE rvc::${module} GTest::gtest_main)
+    gtest_discover_tests(rvc_${module}_tests DISCOVERY_MODE PRE_TEST)
+  endforeach()
 
   # apps/<name>_demo.cpp, run by ctest, passing when its output matches `expect`.
-  function(rvc_add_demo name module expect)
+  function(rvc_add_demo name expect)
     add_executable(rvc_${name}_demo apps/${name}_demo.cpp)
-    target_link_libraries(rvc_${name}_demo PRIVATE ${module})
+    target_link_libraries(rvc_${name}_demo PRIVATE ${ARGN})
     add_test(NAME apps.${name}_demo COMMAND rvc_${name}_demo)
     set_tests_properties(apps.${name}_demo PROPERTIES PASS_REGULAR_EXPRESSION "${expect}")
   endfunction()
 
-  add_executable(rvc_vision_bench bench/vision_bench.cpp)
-  target_link_libraries(rvc_vision_bench PRIVATE rvc::vision pcl_surface pcl_segmentation)
-  target_include_directories(rvc_vision_bench PRIVATE ${PCL_INCLUDE_DIRS})
+  rvc_add_demo(traj "cartesian: 3 segments" rvc::traj)
+  rvc_add_demo(robot "solutions" rvc::robot)
+  rvc_add_demo(vision "4 corners" rvc::vision)
+  rvc_add_demo(image "3 disks, 1 bar" rvc::image)
+  rvc_add_demo(pose "poses recovered" rvc::camera)
+  rvc_add_demo(stereo "stereo depth ok" rvc::camera)
 
-  rvc_add_demo(vision rvc::vision "4 corners")
-  rvc_add_demo(image rvc::vision "3 disks, 1 bar")
-  rvc_add_demo(pose rvc::vision "poses recovered")
-  rvc_add_demo(stereo rvc::vision "stereo depth ok")
+  add_executable(rvc_vision_bench bench/vision_bench.cpp)
+  target_link_libraries(rvc_vision_bench PRIVATE rvc::vision rvc::camera pcl_surface pcl_segmentation)
+  target_include_directories(rvc_vision_bench PRIVATE ${PCL_INCLUDE_DIRS})
 
   add_executable(rvc_robot_bench bench/robot_bench.cpp)
   target_link_libraries(rvc_robot_bench PRIVATE rvc::robot)
-
-  rvc_add_demo(robot rvc::robot "solutions")
-  rvc_add_demo(traj rvc::traj "cartesian: 3 segments")
 endif()

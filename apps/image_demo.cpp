@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <vector>
 
-#include "rvc/vision/boundary.hpp"
-#include "rvc/vision/image.hpp"
+#include "rvc/image/morphology.hpp"
+#include "rvc/image/regions.hpp"
 
 int main() {
-  using namespace rvc::vision;
+  using namespace rvc::image;
   const int H = 240, W = 320;
   std::vector<std::uint8_t> image(H * W);
   const double disks[3][3] = {{60, 60, 22}, {160, 80, 30}, {250, 170, 18}};

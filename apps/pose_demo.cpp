@@ -8,12 +8,12 @@
 #include <random>
 #include <vector>
 
-#include "rvc/vision/features.hpp"
-#include "rvc/vision/markers.hpp"
-#include "rvc/vision/pose.hpp"
-#include "rvc/vision/render.hpp"
+#include "rvc/camera/features.hpp"
+#include "rvc/camera/markers.hpp"
+#include "rvc/camera/pose.hpp"
+#include "rvc/camera/render.hpp"
 
-namespace v = rvc::vision;
+namespace v = rvc::camera;
 
 double angle_deg(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B) {
   return Eigen::AngleAxisd(A.transpose() * B).angle() * 180.0 / M_PI;

@@ -8,11 +8,11 @@
 #include <random>
 #include <vector>
 
-#include "rvc/vision/render.hpp"
-#include "rvc/vision/stereo.hpp"
-#include "rvc/vision/surface.hpp"
+#include "rvc/camera/render.hpp"
+#include "rvc/camera/stereo.hpp"
+#include "rvc/camera/surface.hpp"
 
-namespace v = rvc::vision;
+namespace v = rvc::camera;
 
 v::Pose look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
   const Eigen::Vector3d z = (target - eye).normalized();

@@ -15,7 +15,8 @@ import skimage.data
 import skimage.filters
 import skimage.measure
 import skimage.morphology
-from rvc.vision import morph, regionprops
+from rvc import image as morph
+from rvc.image import regionprops
 from scipy import ndimage as ndi
 
 R_BACKGROUND, R_CLOSE, MIN_AREA = 40, 3, 50
@@ -30,7 +31,7 @@ def rvc_pipeline(image):
     flat = image - morph.open(image, R_BACKGROUND)
     mask = flat > morph.otsu_threshold(flat)
     mask = morph.area_open(morph.fill_holes(morph.close(mask, R_CLOSE)), MIN_AREA)
-    labels, _ = morph.label(mask)
+    labels = morph.label(mask).labels
     return labels, regionprops(labels)
 
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 from rvc import vision
+from rvc.geometry import look_at
 
 K = np.array([[800.0, 0.0, 320.0], [0.0, 800.0, 240.0], [0.0, 0.0, 1.0]])
 
@@ -14,7 +15,7 @@ K = np.array([[800.0, 0.0, 320.0], [0.0, 800.0, 240.0], [0.0, 0.0, 1.0]])
 def _scene(n, rng, noise_px=0.5, outliers=0.0):
     X = rng.uniform(-1, 1, (n, 3))
     a = rng.normal(size=3)
-    R = vision.look_at(6.0 * a / np.linalg.norm(a), [0, 0, 0], up=(0.3, 0.2, 1.0)).R
+    R = look_at(6.0 * a / np.linalg.norm(a), [0, 0, 0], up=(0.3, 0.2, 1.0))[:3, :3]
     t = np.array([0.0, 0.0, 6.0])
     c = X @ R.T + t
     x = c[:, :2] / c[:, 2:] * 800 + [320, 240] + rng.normal(size=(n, 2)) * noise_px

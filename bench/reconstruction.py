@@ -12,8 +12,8 @@ import time
 import numpy as np
 from PIL import Image
 from rvc import vision
-from rvc.vision import models
-from rvc.vision import reconstruction as rc
+from rvc.camera import reconstruction as rc
+from rvc.synthetic import models
 
 HALF = np.array([0.12, 0.09, 0.06])
 

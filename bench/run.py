@@ -135,7 +135,7 @@ def robot_bench(rtb) -> None:
     rng = np.random.default_rng(0)
     Q = rng.uniform(-np.pi, np.pi, (10_000, 6))
     T = ur5.fk(Q)
-    sols, counts = ur5.ik_batch(T)
+    counts = ur5.ik_batch(T).counts
     assert np.all(counts > 0)
     ours = best(lambda: ur5.ik_batch(T), repeat=10) / len(T)
     peers = {}

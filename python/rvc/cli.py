@@ -46,7 +46,7 @@ def main(argv: Optional[List[str]] = None) -> int:
         config = pick_and_place.TaskConfig(seed=args.seed)
         if args.no_animation:
             config.animation_period = 0.0
-        result = pick_and_place.run(config, progress=lambda msg: print(msg, flush=True))
+        result = pick_and_place.run(config, progress=lambda _done, _total, msg: print(msg, flush=True))
         paths = outputs.write(result, args.out)
         for c in result.cubes:
             state = "placed" if c.placed else "NOT placed"
@@ -64,7 +64,7 @@ def main(argv: Optional[List[str]] = None) -> int:
 def _reconstruct(args) -> int:
     import rvc
     from rvc import vision
-    from rvc.vision import reconstruction
+    from rvc.camera import reconstruction
 
     K = None
     try:
@@ -83,7 +83,8 @@ def _reconstruct(args) -> int:
               f"mean reprojection error {r.report['mean_reprojection_error_px']:.2f} px")
         if not args.no_dense:
             r = reconstruction.densify(r, mesh=not args.no_mesh)
-            print(f"{len(r.dense_points)} dense points" + (f", mesh of {len(r.mesh[1])} triangles" if r.mesh else ""))
+            mesh = f", mesh of {len(r.mesh.faces)} triangles" if r.mesh else ""
+            print(f"{len(r.dense_points)} dense points{mesh}")
     except (rvc.InvalidInputError, ValueError, OSError) as e:
         print(f"rvc reconstruct: {e}", file=sys.stderr)
         return 2

@@ -34,15 +34,6 @@ std::optional<Eigen::Vector3d> intersect(const Line& a, const Line& b, double ma
   return 0.5 * ((a.point + s * u) + (b.point + t * v));
 }
 
-int label(const std::uint8_t* mask, int height, int width, int connectivity, std::int32_t* labels) {
-  if (height <= 0 || width <= 0) throw InvalidInput(str("mask is empty (", height, " x ", width, ")"));
-  if (connectivity != 4 && connectivity != 8)
-    throw InvalidInput(str("connectivity=", connectivity, " must be 4 or 8"));
-  const cv::Mat m(height, width, CV_8U, const_cast<std::uint8_t*>(mask));
-  cv::Mat out(height, width, CV_32S, labels);
-  return cv::connectedComponents(m != 0, out, connectivity, CV_32S) - 1;
-}
-
 Boundary fit_boundary(const float* xyz, const std::uint8_t* valid, const std::uint8_t* mask, int height, int width,
                       const std::optional<Plane>& plane, const BoundaryOptions& o) {
   o.validate();

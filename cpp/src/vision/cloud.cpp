@@ -9,13 +9,6 @@
 
 namespace rvc::vision {
 
-void Intrinsics::validate() const {
-  if (!(std::isfinite(fx) && fx > 0)) throw InvalidInput(str("fx=", fx, " must be finite and > 0"));
-  if (!(std::isfinite(fy) && fy > 0)) throw InvalidInput(str("fy=", fy, " must be finite and > 0"));
-  if (!std::isfinite(cx)) throw InvalidInput(str("cx=", cx, " must be finite"));
-  if (!std::isfinite(cy)) throw InvalidInput(str("cy=", cy, " must be finite"));
-}
-
 void DepthRange::validate() const {
   if (std::isnan(zmin) || std::isnan(zmax)) throw InvalidInput(str("zmin=", zmin, ", zmax=", zmax, " must not be NaN"));
   if (!(zmin <= zmax)) throw InvalidInput(str("zmin=", zmin, " must be <= zmax=", zmax));

@@ -1,5 +1,5 @@
 #include "rvc/vision/fitting.hpp"
-#include "ransac_support.hpp"
+#include "../ransac_support.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -22,8 +22,8 @@ void RansacOptions::validate() const {
 
 namespace {
 
-using detail::adaptive_iterations;
-using detail::draw;
+using rvc::detail::adaptive_iterations;
+using rvc::detail::draw;
 
 void check_points(const double* p, std::size_t n, std::size_t minimum, const char* what) {
   if (n < minimum) throw InvalidInput(str(what, " needs at least ", minimum, " points, got ", n));

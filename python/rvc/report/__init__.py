@@ -14,7 +14,7 @@ import time
 from dataclasses import dataclass, field
 from typing import Callable, Dict, List, Optional, Sequence
 
-from rvc.report.progress import Progress
+from rvc.progress import Progress
 
 
 @dataclass

@@ -1,5 +1,5 @@
 """Report section 2.4: image analysis with morphological operators, on the real coins photo
-shipped with scikit-image and on parts rendered by rvc.vision.parts (ground truth known)."""
+shipped with scikit-image and on parts rendered by rvc.synthetic.parts (ground truth known)."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ from functools import lru_cache
 
 import numpy as np
 
+from rvc.image import analysis2d as a2
 from rvc.report import Figure, Section
-from rvc.vision import analysis2d as a2
-from rvc.vision import parts
+from rvc.synthetic import parts
 
 COINS_PARAMS = a2.CoinParams()
 RENDERED_COINS_PARAMS = a2.CoinParams(background_radius=65)  # the report's size: coins up to 112 px across
@@ -68,7 +68,7 @@ def _truth_errors(im, analysis):
 def morphology() -> Section:
     sec = Section(
         "Image analysis with morphological operators (report 2.4)",
-        "rvc.vision.morph and rvc.vision.regionprops: the background is estimated by an opening with an exact "
+        "rvc.image.morphology and rvc.image.regionprops: the background is estimated by an opening with an exact "
         "disk larger than the objects and subtracted (white top-hat), the result binarised by Otsu's method, "
         "closed, hole-filled, smoothed by a small opening and cleaned by area opening; labelled regions get "
         "MATLAB's region properties. Example 1 classifies coins against a USB stick by Circularity and small "

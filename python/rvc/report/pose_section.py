@@ -9,9 +9,10 @@ from functools import lru_cache
 import numpy as np
 
 from rvc import vision
+from rvc.camera.reference import ReferenceModel, plot_cameras, plot_localization
+from rvc.geometry import look_at
 from rvc.report import Figure, Section
-from rvc.vision import models
-from rvc.vision.reference import ReferenceModel, plot_cameras, plot_localization
+from rvc.synthetic import models
 
 W, H = 800, 600
 FOCAL_35MM = 40.0
@@ -80,7 +81,7 @@ def _calibration():
     views = []
     for _ in range(10):
         eye = centre + np.array([rng.uniform(-0.18, 0.18), rng.uniform(-0.18, 0.18), rng.uniform(0.33, 0.5)])
-        pose = vision.look_at(eye, centre + rng.uniform(-0.02, 0.02, 3), up=(0, -1, 0))
+        pose = vision.Pose.from_matrix(look_at(eye, centre + rng.uniform(-0.02, 0.02, 3), up=(0, -1, 0)))
         views.append(models.render(board, truth, pose, 640, 480, background=(128, 128, 128)).image)
     return truth, views, vision.calibrate_chessboard(views, (9, 6), 0.025, fix_distortion=True)
 
@@ -88,7 +89,7 @@ def _calibration():
 def section() -> Section:
     sec = Section(
         "Object-to-camera pose with Fiore's method (report 2.6)",
-        "rvc.vision.reference: a reference image with known intrinsics and pose gets a 3D model point for "
+        "rvc.camera.reference: a reference image with known intrinsics and pose gets a 3D model point for "
         "each SIFT keypoint (back-projected through the model's z-buffer); a new image is located by SIFT "
         "matching with Lowe's ratio test and rvc.vision.pnp_ransac (Fiore's linear exterior orientation on "
         "minimal samples, MSAC scoring, re-estimation on the inliers, Levenberg-Marquardt). The object is a "

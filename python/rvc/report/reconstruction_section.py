@@ -1,5 +1,5 @@
 """Report section 2.1: a 3D model from photos on the CPU (the original used Zephyr): views of
-a textured box on a floor rendered at known cameras, reconstructed by rvc.vision.reconstruction
+a textured box on a floor rendered at known cameras, reconstructed by rvc.camera.reconstruction
 (pycolmap for the sparse stage; rvc's rectification, OpenCV's SGBM, voxel fusion and PCL's
 Poisson for the dense stage), then compared with the truth; the canonical orientation of the
 object and the pose pipeline of section 2.6 run on the result, as in the report's workflow."""
@@ -15,10 +15,11 @@ from functools import lru_cache
 import numpy as np
 
 from rvc import vision
+from rvc.camera import reconstruction as rc
+from rvc.camera.reference import ReferenceModel, plot_localization
+from rvc.geometry import look_at
 from rvc.report import Figure, Section
-from rvc.vision import models
-from rvc.vision import reconstruction as rc
-from rvc.vision.reference import ReferenceModel, plot_localization
+from rvc.synthetic import models
 
 VIEWS = {"count": 40, "size": (800, 600), "distance [m]": 0.5, "elevations [deg]": (20, 45), "35 mm focal": 35.0}
 SPARSE = {"matcher": "exhaustive", "max_features": 2048, "intrinsics": "known (pinhole)"}
@@ -59,11 +60,11 @@ def _run():
 
 
 def _view_pose():
-    return vision.look_at([0.45, -0.55, 0.42], [0.0, 0.0, -0.02])
+    return vision.Pose.from_matrix(look_at([0.45, -0.55, 0.42], [0.0, 0.0, -0.02]))
 
 
 def _points_image(ax, P, colors, K, pose, W, H, title, size=0.3):
-    uv = vision.project(P, pose, K)
+    uv = vision.project(P, K, pose)
     z = P @ pose.R[2] + pose.t[2]
     order = np.argsort(-z)  # far first
     ok = order[np.isfinite(uv[order]).all(axis=1)]
@@ -79,7 +80,7 @@ def _points_image(ax, P, colors, K, pose, W, H, title, size=0.3):
 def section() -> Section:
     sec = Section(
         "3D model creation from photos (report 2.1)",
-        "rvc.vision.reconstruction on the CPU: pycolmap's SIFT, exhaustive matching and incremental mapping "
+        "rvc.camera.reconstruction on the CPU: pycolmap's SIFT, exhaustive matching and incremental mapping "
         "give the cameras and a sparse cloud, exported with every image's K, R, t and the point visibility in "
         "OpenCV's conventions; each view then gets depth maps from three neighbours (rectified by rvc onto a "
         "plane parallel to the baseline, matched by OpenCV's SGBM), kept where two agree within 1 %, fused on "
@@ -97,7 +98,7 @@ def section() -> Section:
     d = _surface_distance(dense)
     near = np.linalg.norm(dense[:, :2], axis=1) < 0.3
     size = float(np.linalg.norm(2 * HALF))
-    V, F, C = rec.mesh
+    V, F, C = rec.mesh.vertices, rec.mesh.faces, rec.mesh.colors
     Vw = sim.apply(V)
     view = _view_pose()
     times = {k: round(v, 1) for k, v in rec.report.get("times_s", {}).items()}
@@ -110,10 +111,11 @@ def section() -> Section:
                       f"sparse cloud: {len(rec.points)} points", size=2.0)
         _points_image(axes[1], dense, rec.dense_colors, K, view, W, H, f"dense cloud: {len(dense)} points")
         grey = np.full((len(Vw), 3), 200, np.uint8)
-        img, _ = vision.render_mesh(Vw, F, K, view, width=W, height=H, colors=grey, background=[0, 0, 0])
+        img = vision.render_mesh(Vw, F, K, view, width=W, height=H, colors=grey, background=[0, 0, 0]).image
         axes[2].imshow(img)
         axes[2].set_title(f"mesh: {len(F)} triangles", fontsize=9)
-        img, _ = vision.render_mesh(Vw, F, K, view, width=W, height=H, colors=C, ambient=1.0, background=[0, 0, 0])
+        img = vision.render_mesh(Vw, F, K, view, width=W, height=H, colors=C, ambient=1.0,
+                                 background=[0, 0, 0]).image
         axes[3].imshow(img)
         axes[3].set_title("textured mesh (vertex colours)", fontsize=9)
         for ax in axes[2:]:

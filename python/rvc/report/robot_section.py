@@ -32,7 +32,7 @@ def section() -> Section:
     T = np.zeros((X.size, 4, 4))
     T[:] = _pose([0, 0, 0])
     T[:, 0, 3], T[:, 2, 3] = X.ravel(), Z.ravel()
-    _, counts = ur5.ik_batch(T)
+    counts = ur5.ik_batch(T).counts
     counts = counts.reshape(X.shape)
 
     def ws():

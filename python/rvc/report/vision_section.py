@@ -1,5 +1,5 @@
 """Report sections 2.2, 2.3 and 2.5: RGB-D to cloud and mesh, canonical orientation, and the
-3D analysis pipeline, on tabletop frames rendered by rvc.vision.scenes (ground truth known)."""
+3D analysis pipeline, on tabletop frames rendered by rvc.synthetic.scenes (ground truth known)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,8 @@ import numpy as np
 
 from rvc import vision
 from rvc.report import Figure, Section
-from rvc.vision import pipeline, scenes
+from rvc.synthetic import scenes
+from rvc.vision import pipeline
 
 ZMIN, ZMAX = 0.2, 2.0
 MAX_SCATTER = 6000
@@ -68,7 +69,7 @@ def clouds_and_meshes() -> Section:
         "rvc.vision.cloud_from_depth back-projects a range image, x = (u - cx) z / fx, y = (v - cy) z / fy, "
         "keeping zmin <= z <= zmax; rvc.vision.mesh_from_organized triangulates each 2 x 2 pixel cell of "
         "valid pixels (two triangles, or one when a corner is missing) and skips depth discontinuities. "
-        "The frame is rendered by rvc.vision.scenes: a pinhole camera over boxes on a table, with depth "
+        "The frame is rendered by rvc.synthetic.scenes: a pinhole camera over boxes on a table, with depth "
         "noise growing as z^2 and missing pixels (random and at occlusion edges).",
     )
     scene, frame = _frame("boxes", 0)

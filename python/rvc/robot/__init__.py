@@ -1,7 +1,7 @@
 """Robot kinematics: the UR5 model (FK, Jacobian, analytic and numeric IK) and joint
 trajectories that execute Cartesian ones."""
 
-from rvc._rvc.robot import UR5
+from rvc._robot import UR5, IkBatch, IkNumericResult
 from rvc.robot.joint_trajectory import JointTrajectoryResult, joint_trajectory
 
-__all__ = ["UR5", "JointTrajectoryResult", "joint_trajectory"]
+__all__ = ["UR5", "IkBatch", "IkNumericResult", "JointTrajectoryResult", "joint_trajectory"]

@@ -19,6 +19,7 @@ import numpy as np
 import rvc
 from rvc import robot as _robot
 from rvc import traj, vision
+from rvc.progress import ProgressLike, track
 from rvc.tasks import cell as _cell
 
 R_DOWN = np.diag([1.0, -1.0, -1.0])  # TCP z down, x along the world's x
@@ -220,7 +221,8 @@ def scan_path(config: TaskConfig) -> "traj.Path":
 def detect(image: np.ndarray, T_world_cam: np.ndarray, K, t: float) -> List[Detection]:
     """Markers in a wrist frame, each located by Fiore + refinement from its corners and
     carried into the world by the camera pose from the robot's forward kinematics."""
-    ids, corners = vision.detect_markers(image, dictionary=_cell.DICTIONARY)
+    found = vision.detect_markers(image, dictionary=_cell.DICTIONARY)
+    ids, corners = found.ids, found.corners
     out = []
     for i, c in zip(ids.tolist(), corners):
         side = _cell.MARKER_SIDE_CUBE if i in _cell.CUBE_IDS else _cell.MARKER_SIDE_DEST
@@ -303,12 +305,16 @@ class TaskResult:
                 "simulated_time_s": self.simulated_time_s, "wall_time_s": self.wall_time_s}
 
 
-def run(config: Optional[TaskConfig] = None, *, progress: Optional[Callable[[str], None]] = None,
+def run(config: Optional[TaskConfig] = None, *, progress: ProgressLike = None,
         layout: Optional[_cell.CellLayout] = None) -> TaskResult:
-    """The whole task: scan, fuse, pick and place every cube it can, report."""
+    """The whole task: scan, fuse, pick and place every cube it can, report.
+
+    ``progress``: True for a line per stage on stderr, a callable ``(done, total, label)``,
+    or None for silence (see :mod:`rvc.progress`)."""
     config = config or TaskConfig()
     wall0 = time.perf_counter()
-    say = progress or (lambda _msg: None)
+    bar = track(progress, 0, "rvc pick-and-place")
+    say = bar.update
     layout = layout or _cell.random_layout(config.seed)
     sim = Simulation(layout, config)
     ur5 = _robot.UR5(tool=_cell.tcp_tool())

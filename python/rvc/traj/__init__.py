@@ -9,7 +9,7 @@ Every planner returns a :class:`Trajectory` (a piecewise polynomial, 1..N dof):
 4.8333
 """
 
-from rvc._rvc.traj import (
+from rvc._traj import (
     CartesianSample,
     CartesianTrajectory,
     Path,
@@ -28,7 +28,19 @@ from rvc._rvc.traj import (
     sphere_path,
     trapezoidal,
 )
+from rvc._signature import checked
 from rvc.traj.plot import plot_trajectory
+
+# The planners, with Python's message for a misspelt keyword.
+polynomial = checked(polynomial)
+trapezoidal = checked(trapezoidal)
+multipoint_trapezoidal = checked(multipoint_trapezoidal)
+cubic_spline = checked(cubic_spline)
+smoothing_spline = checked(smoothing_spline)
+arc = checked(arc)
+compose = checked(compose)
+sphere_path = checked(sphere_path)
+cartesian = checked(cartesian)
 
 __all__ = [
     "CartesianSample",

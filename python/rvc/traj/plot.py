@@ -9,7 +9,7 @@ import numpy as np
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.figure import Figure
 
-    from rvc._rvc.traj import Trajectory
+    from rvc._traj import Trajectory
 
 _ROWS = (("q", "position"), ("qd", "velocity"), ("qdd", "acceleration"), ("qddd", "jerk"))
 

@@ -11,7 +11,7 @@ from typing import List, Optional
 
 import numpy as np
 
-from rvc._rvc import InvalidInputError
+from rvc.errors import InvalidInputError
 from rvc.vision import (
     Boundary,
     Frame,
@@ -104,7 +104,8 @@ def analyze(rgb: Optional[np.ndarray], depth: np.ndarray, K: IntrinsicsLike,
         mask = cloud.valid & (height > p.min_height)
     if rgb is not None and p.min_saturation > 0:
         mask &= saturation(rgb) >= p.min_saturation
-    labels, count = label(mask, 8)
+    found = label(mask, 8)
+    labels, count = found.labels, found.count
     result = SceneAnalysis(cloud, table, height, mask, labels)
     areas = np.bincount(labels.ravel(), minlength=count + 1)
     for k in range(1, count + 1):
@@ -142,7 +143,8 @@ def top_faces(cloud: OrganizedCloud, mask: np.ndarray, table: Plane, params: Opt
             break
         if axis_angle_deg(plane.normal, table.normal) > max_tilt_deg:
             continue
-        parts, n = label(inl, 8)
+        found = label(inl, 8)
+        parts, n = found.labels, found.count
         sizes = np.bincount(parts.ravel(), minlength=n + 1)
         faces.extend(parts == j for j in range(1, n + 1) if sizes[j] >= p.min_area)
     return faces

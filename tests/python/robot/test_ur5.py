@@ -51,7 +51,8 @@ def test_ik_round_trip_on_10000_configurations():
     rng = np.random.default_rng(1)
     r = robot.UR5()
     Q = rng.uniform(-np.pi, np.pi, (10_000, 6))
-    sols, counts = r.ik_batch(r.fk(Q))
+    found = r.ik_batch(r.fk(Q))
+    sols, counts = found.solutions, found.counts
     assert np.all(counts >= 1) and np.all(counts <= 8)
     T = r.fk(Q)
     found = 0
@@ -86,7 +87,8 @@ def test_numeric_ik_solve_rate():
     n = 200
     for i in range(n):
         T = r.fk(rng.uniform(-np.pi, np.pi, 6))
-        q, success = r.ik_numeric(T, rng.uniform(-np.pi, np.pi, 6), seed=i)
+        found = r.ik_numeric(T, rng.uniform(-np.pi, np.pi, 6), seed=i)
+        q, success = found.q, found.success
         if success:
             ok += 1
             F = r.fk(q)
@@ -136,7 +138,8 @@ def test_unreachable_and_bad_input():
     T[:3, 3] = [0.0, 0.0, 0.5]
     with pytest.raises(rvc.UnreachablePoseError, match="inside the cylinder"):
         r.ik(T)
-    _, counts = r.ik_batch(np.stack([T, r.fk(np.zeros(6))]))
+    found = r.ik_batch(np.stack([T, r.fk(np.zeros(6))]))
+    _, counts = found.solutions, found.counts
     assert counts[0] == 0 and counts[1] > 0
     with pytest.raises(rvc.InvalidInputError, match=r"shape \(6,\) or \(N, 6\)"):
         r.fk(np.zeros(5))

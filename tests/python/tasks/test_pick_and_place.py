@@ -61,7 +61,7 @@ def test_wrist_camera_sees_markers_where_they_are():
         c, s_ = np.cos(truth[2]), np.sin(truth[2])
         world = vision.marker_corners(side) @ np.array([[c, s_, 0], [-s_, c, 0], [0, 0, 1]]) + [truth[0], truth[1], z]
         inv = np.linalg.inv(T_cam)
-        uv = vision.project(world, (inv[:3, :3], inv[:3, 3]), cell.wrist_intrinsics())
+        uv = vision.project(world, cell.wrist_intrinsics(), (inv[:3, :3], inv[:3, 3]))
         # OpenCV's subpixel refinement on MuJoCo's filtered textures: most corners within a
         # pixel; on a small marker near a cube's edge one was seen 3 px off.
         err = np.abs(uv - d.corners).max(axis=1)

@@ -25,69 +25,6 @@ def skewed_shape(rng, n=5000):
     return p + [0.4, 0.2, 0.06] * rng.exponential(size=(n, 3)) * [0.3, 0.2, 0.1]
 
 
-def test_eigenvalues_agree_with_numpy_eigh():
-    rng = np.random.default_rng(0)
-    p = skewed_shape(rng) + [10.0, -4.0, 2.5]
-    f = vision.canonical_frame(p)
-    cov = np.cov(p.T, bias=True)
-    w, V = np.linalg.eigh(cov)
-    np.testing.assert_allclose(f.eigenvalues, w[::-1], rtol=1e-12)
-    np.testing.assert_allclose(f.covariance, cov, rtol=1e-11, atol=1e-15)
-    np.testing.assert_allclose(f.centroid, p.mean(axis=0), rtol=1e-14)
-    for k in range(3):  # same axes up to sign
-        assert abs(abs(f.axes[:, k] @ V[:, 2 - k]) - 1) < 1e-10
-    np.testing.assert_allclose(f.axes.T @ f.axes, np.eye(3), atol=1e-14)
-    assert np.linalg.det(f.axes) == pytest.approx(1.0, abs=1e-14)
-
-
-def test_covariance_keeps_its_digits_far_from_the_origin():
-    # One-pass float covariance (PCL's) loses the small eigenvalue here; double about a shift does not.
-    rng = np.random.default_rng(1)
-    p = skewed_shape(rng, 20000) * [1, 1, 0.05] + [1000.0, 2000.0, -500.0]
-    f = vision.canonical_frame(p)
-    w = np.linalg.eigvalsh(np.cov(p.T, bias=True))
-    np.testing.assert_allclose(f.eigenvalues, w[::-1], rtol=1e-9)
-
-
-def test_canonical_pose_is_invariant_under_rigid_motions():
-    rng = np.random.default_rng(2)
-    p = skewed_shape(rng)
-    ref, f0 = vision.canonicalize(p)
-    assert (f0.skewness > 0).all()
-    for _ in range(100):
-        R, t = random_rotation(rng), rng.uniform(-5, 5, 3)
-        q, f = vision.canonicalize(p @ R.T + t)
-        np.testing.assert_allclose(q, ref, atol=1e-9)
-        np.testing.assert_allclose(f.axes, R @ f0.axes, atol=1e-9)
-        np.testing.assert_allclose(f.centroid, R @ f0.centroid + t, atol=1e-9)
-
-
-def test_a_symmetric_shape_gets_a_deterministic_sign():
-    # A box grid: zero skewness, the farthest point decides; the transform still maps the shape.
-    g = np.stack(np.meshgrid(np.linspace(-2, 2, 9), np.linspace(-1, 1, 7), np.linspace(-0.5, 0.5, 5)), -1)
-    p = g.reshape(-1, 3)
-    p = np.vstack([p, [[2.5, 1.2, 0.0]]])  # one farther point breaks the tie
-    q, f = vision.canonicalize(p)
-    assert q[-1, 0] > 0 and q[-1, 1] > 0
-    T = f.transform
-    np.testing.assert_allclose(q @ T[:3, :3].T + T[:3, 3], p, atol=1e-12)
-
-
-@pytest.mark.parametrize(
-    "points, match",
-    [
-        (np.zeros((2, 3)), "at least 3"),
-        (np.array([[0, 0, 0], [1, 1, 1], [2, 2, 2.0], [3, 3, 3]]), "less than a plane"),
-        (np.array([[0, 0, 0], [1, 0, 0], [0, 1, np.nan]]), "point 2 is not finite"),
-        (np.zeros((4, 2)), "shape"),
-        (np.array([[1e200, 0, 0], [0, 1, 0], [0, 0, 1]]), "too large"),
-    ],
-)
-def test_pca_bad_input(points, match):
-    with pytest.raises(rvc.InvalidInputError, match=match):
-        vision.canonical_frame(points)
-
-
 def noisy_plane(rng, n=20000, outliers=0.3, noise=0.001):
     ni = int(n * (1 - outliers))
     R = random_rotation(rng)
@@ -99,6 +36,36 @@ def noisy_plane(rng, n=20000, outliers=0.3, noise=0.001):
 
 def angle_deg(a, b):
     return np.degrees(np.arccos(min(1.0, abs(float(np.dot(a, b)) / np.linalg.norm(a) / np.linalg.norm(b)))))
+
+
+finite = st.floats(-1e3, 1e3)
+
+
+def rectangle_cloud(H=120, W=160, noise=0.0):
+    """A camera facing a tilted rectangle on a far background: returns cloud, mask, corners."""
+    K = vision.Intrinsics(200.0, 200.0, (W - 1) / 2, (H - 1) / 2)
+    n = np.array([0.0, -0.3, -1.0]) / np.linalg.norm([0.0, -0.3, -1.0])
+    d0 = 1.0
+    v, u = np.mgrid[0:H, 0:W]
+    rays = np.stack([(u - K.cx) / K.fx, (v - K.cy) / K.fy, np.ones_like(u, float)], -1)
+    z = d0 / -(rays @ n)  # n . (z ray) + d0 = 0
+    P = rays * z[..., None]
+    # In-plane axes: a rectangle 0.2 x 0.12 rotated by 25 degrees in the plane.
+    e1 = np.cross(n, [0, 1.0, 0])
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(n, e1)
+    c0 = np.array([0.0, 0.0, d0 / -n[2]])  # where the optical axis meets the plane
+    th = np.radians(25)
+    a1, a2 = np.cos(th) * e1 + np.sin(th) * e2, -np.sin(th) * e1 + np.cos(th) * e2
+    rel = P - c0
+    s1, s2 = rel @ a1, rel @ a2
+    inside = (np.abs(s1) <= 0.10) & (np.abs(s2) <= 0.06)
+    depth = np.where(inside, z, 3.0).astype(np.float32)
+    rng = np.random.default_rng(0)
+    depth += (rng.normal(0, noise, depth.shape)).astype(np.float32)
+    corners = np.array([c0 + sa * 0.10 * a1 + sb * 0.06 * a2 for sa, sb in [(1, 1), (-1, 1), (-1, -1), (1, -1)]])
+    cloud = vision.cloud_from_depth(depth, K, zmax=2.0)
+    return cloud, inside, corners
 
 
 @pytest.mark.parametrize("seed", range(5))
@@ -193,9 +160,6 @@ def test_plane_bad_points():
         vision.fit_line(np.zeros((1, 3)), threshold=0.01)
 
 
-finite = st.floats(-1e3, 1e3)
-
-
 @given(hnp.arrays(np.float64, st.tuples(st.integers(0, 30), st.just(3)),
                   elements=st.one_of(finite, st.sampled_from([np.nan, np.inf]))), st.integers(0, 2**63))
 def test_fuzz_fitting_raises_cleanly_or_returns_valid_models(points, seed):
@@ -213,69 +177,3 @@ def test_fuzz_fitting_raises_cleanly_or_returns_valid_models(points, seed):
             assert abs(np.linalg.norm(r.direction) - 1) < 1e-9
         else:
             np.testing.assert_allclose(r.axes.T @ r.axes, np.eye(3), atol=1e-9)
-
-
-def rectangle_cloud(H=120, W=160, noise=0.0):
-    """A camera facing a tilted rectangle on a far background: returns cloud, mask, corners."""
-    K = vision.Intrinsics(200.0, 200.0, (W - 1) / 2, (H - 1) / 2)
-    n = np.array([0.0, -0.3, -1.0]) / np.linalg.norm([0.0, -0.3, -1.0])
-    d0 = 1.0
-    v, u = np.mgrid[0:H, 0:W]
-    rays = np.stack([(u - K.cx) / K.fx, (v - K.cy) / K.fy, np.ones_like(u, float)], -1)
-    z = d0 / -(rays @ n)  # n . (z ray) + d0 = 0
-    P = rays * z[..., None]
-    # In-plane axes: a rectangle 0.2 x 0.12 rotated by 25 degrees in the plane.
-    e1 = np.cross(n, [0, 1.0, 0])
-    e1 /= np.linalg.norm(e1)
-    e2 = np.cross(n, e1)
-    c0 = np.array([0.0, 0.0, d0 / -n[2]])  # where the optical axis meets the plane
-    th = np.radians(25)
-    a1, a2 = np.cos(th) * e1 + np.sin(th) * e2, -np.sin(th) * e1 + np.cos(th) * e2
-    rel = P - c0
-    s1, s2 = rel @ a1, rel @ a2
-    inside = (np.abs(s1) <= 0.10) & (np.abs(s2) <= 0.06)
-    depth = np.where(inside, z, 3.0).astype(np.float32)
-    rng = np.random.default_rng(0)
-    depth += (rng.normal(0, noise, depth.shape)).astype(np.float32)
-    corners = np.array([c0 + sa * 0.10 * a1 + sb * 0.06 * a2 for sa, sb in [(1, 1), (-1, 1), (-1, -1), (1, -1)]])
-    cloud = vision.cloud_from_depth(depth, K, zmax=2.0)
-    return cloud, inside, corners
-
-
-def test_boundary_lines_and_corners_of_a_rectangle():
-    cloud, mask, corners = rectangle_cloud(noise=0.0005)
-    assert not (mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any())
-    plane = vision.fit_plane(cloud.select(mask), threshold=0.003)
-    b = vision.fit_boundary(cloud, mask, plane=plane)
-    assert len(b.lines) == 4 and len(b.corners) == 4
-    err = np.linalg.norm(b.corners[:, None] - corners[None], axis=2).min(axis=1)
-    assert err.max() < 0.004  # pixels here are about 5 mm
-    assert (np.abs(plane.distance(b.corners)) < 1e-9).all()
-    # Each side is parallel to one rectangle edge (to the staircase of 20 to 40 contour pixels).
-    edges = np.roll(corners, -1, axis=0) - corners
-    for ln in b.lines:
-        assert min(angle_deg(ln.direction, e) for e in edges) < 1.5
-    assert b.contour.shape[1] == 2 and mask[b.contour[:, 1], b.contour[:, 0]].all()
-
-
-def test_boundary_of_an_empty_mask_is_empty_and_bad_masks_raise():
-    cloud, mask, _ = rectangle_cloud()
-    b = vision.fit_boundary(cloud, np.zeros_like(mask))
-    assert len(b.contour) == 0 and len(b.lines) == 0 and b.corners.shape == (0, 3)
-    with pytest.raises(rvc.InvalidInputError, match="shape"):
-        vision.fit_boundary(cloud, mask[:-1])
-    with pytest.raises(rvc.InvalidInputError, match="trim"):
-        vision.fit_boundary(cloud, mask, trim=0.7)
-
-
-def test_label_counts_components():
-    m = np.zeros((10, 10), bool)
-    m[1:3, 1:3] = True
-    m[3, 3] = True  # touches diagonally
-    m[6:9, 6:9] = True
-    lab, n = vision.label(m, 8)
-    assert n == 2 and lab[3, 3] == lab[1, 1]
-    lab4, n4 = vision.label(m, 4)
-    assert n4 == 3
-    with pytest.raises(rvc.InvalidInputError, match="connectivity"):
-        vision.label(m, 6)

@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import rvc
-from rvc.vision import pipeline, scenes
+from rvc.synthetic import scenes
+from rvc.vision import pipeline
 
 
 def match(scene, frame, result):

@@ -40,7 +40,4 @@ Boundary fit_boundary(const float* xyz, const std::uint8_t* valid, const std::ui
 /// they are parallel to within max_parallel_deg.
 std::optional<Eigen::Vector3d> intersect(const Line& a, const Line& b, double max_parallel_deg);
 
-/// Connected components of a mask (4 or 8 connectivity): labels 1..count, 0 background.
-int label(const std::uint8_t* mask, int height, int width, int connectivity, std::int32_t* labels);
-
 }  // namespace rvc::vision

@@ -1,18 +1,14 @@
-// Pinhole intrinsics and back-projection of a depth image into an organised point cloud.
+// Back-projection of a depth image into an organised point cloud.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
+#include "rvc/camera/intrinsics.hpp"
+
 namespace rvc::vision {
 
-/// Pinhole intrinsics in pixels: u = fx x / z + cx, v = fy y / z + cy (u: column, v: row,
-/// pixel centres at integer coordinates, OpenCV's convention).
-struct Intrinsics {
-  double fx = 0, fy = 0, cx = 0, cy = 0;
-  /// Throws InvalidInput unless fx, fy are finite and positive and cx, cy finite.
-  void validate() const;
-};
+using camera::Intrinsics;
 
 /// Depth range and scale of a back-projection: z = depth * depth_scale (metres), kept when
 /// zmin <= z <= zmax and z > 0.

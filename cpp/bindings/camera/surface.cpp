@@ -1,0 +1,55 @@
+// Bindings of rvc/camera/surface.hpp: Poisson surfaces of oriented points.
+#include "rvc/camera/surface.hpp"
+
+#include <pybind11/stl.h>
+
+#include "camera.hpp"
+
+namespace rvc::bindings {
+
+void bind_surface(py::module_& m) {
+  m.def(
+      "poisson_mesh",
+      [](const ArrayLike& points_obj, const ArrayLike& normals_obj, const std::optional<ArrayLike>& colors_obj, int depth, double trim_distance) {
+        const DoubleArray P = as_rows(points_obj, "points", 3), N = as_rows(normals_obj, "normals", 3);
+        if (P.shape(0) != N.shape(0))
+          throw InvalidInput(str("points has ", P.shape(0), " rows but normals has ", N.shape(0)));
+        Bytes C;
+        const bool has_colors = colors_obj && !colors_obj->h.is_none();
+        if (has_colors) {
+          const py::array ca = as_numeric(*colors_obj, "colors");
+          if (ca.ndim() != 2 || ca.shape(1) != 3 || ca.shape(0) != P.shape(0) || ca.dtype().kind() != 'u' ||
+              ca.dtype().itemsize() != 1)
+            throw InvalidInput(str("colors must be (", P.shape(0), ", 3) uint8, got shape ", shape_of(ca)));
+          C = Bytes::ensure(ca);
+        }
+        camera::PoissonOptions o;
+        o.depth = depth;
+        o.trim_distance = trim_distance;
+        camera::ColoredMesh mesh;
+        {
+          py::gil_scoped_release release;
+          mesh = camera::poisson_mesh(P.data(), N.data(), has_colors ? C.data() : nullptr,
+                                 static_cast<std::size_t>(P.shape(0)), o);
+        }
+        const auto nv = static_cast<py::ssize_t>(mesh.vertices.size() / 3);
+        const auto nf = static_cast<py::ssize_t>(mesh.faces.size() / 3);
+        py::array_t<double> V({nv, py::ssize_t{3}});
+        py::array_t<std::int64_t> F({nf, py::ssize_t{3}});
+        std::copy(mesh.vertices.begin(), mesh.vertices.end(), V.mutable_data());
+        std::copy(mesh.faces.begin(), mesh.faces.end(), F.mutable_data());
+        std::optional<py::array_t<std::uint8_t>> colors;
+        if (!mesh.colors.empty()) {
+          py::array_t<std::uint8_t> Cm({nv, py::ssize_t{3}});
+          std::copy(mesh.colors.begin(), mesh.colors.end(), Cm.mutable_data());
+          colors = Cm;
+        }
+        return std::make_tuple(V, F, colors);
+      },
+      py::arg("points"), py::arg("normals"), py::arg("colors") = py::none(), py::kw_only(), py::arg("depth") = 8,
+      py::arg("trim_distance") = 0.0,
+      "Poisson surface (PCL) of oriented points: (vertices (n, 3), faces (m, 3), colours (n, 3) uint8 or None); "
+      "triangles with a vertex farther than trim_distance from every point are dropped (0: none).");
+}
+
+}  // namespace rvc::bindings

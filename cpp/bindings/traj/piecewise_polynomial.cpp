@@ -1,0 +1,224 @@
+// Bindings of rvc/traj/piecewise_polynomial.hpp: Trajectory, its samples and evaluation.
+#include "rvc/traj/piecewise_polynomial.hpp"
+
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/typing.h>
+
+#include <variant>
+
+#include "../common/buffer_pool.hpp"
+#include "traj.hpp"
+
+namespace rvc::bindings {
+
+using traj::PiecewisePolynomial;
+using Arrays = py::typing::Tuple<py::array_t<double>, py::ellipsis>;
+
+py::array_t<double> new_array(const std::vector<py::ssize_t>& shape) { return pooled_array<double>(shape); }
+
+Eigen::VectorXd as_positions(const ArrayLike& x, const char* name) {
+  if (is_number(x.h)) return Eigen::VectorXd::Constant(1, as_double(x.h, name));
+  const DoubleArray a = as_array(x, name);
+  if (a.ndim() > 1) throw InvalidInput(str(name, " must be a number or a 1-D array, got ", a.ndim(), "-D"));
+  if (a.size() == 0) throw InvalidInput(str(name, " is empty"));
+  return Eigen::Map<const Eigen::VectorXd>(a.data(), a.size());
+}
+
+DoubleArray sample_times(const std::optional<ArrayLike>& t, int n, double t0, double t1) {
+  if (t && !t->h.is_none()) return as_array(*t, "t");
+  if (n < 2) throw InvalidInput(str("n=", n, " must be at least 2"));
+  DoubleArray out(n);
+  double* p = out.mutable_data();
+  const double step = (t1 - t0) / (n - 1);
+  for (int i = 0; i < n - 1; ++i) p[i] = t0 + step * i;
+  p[n - 1] = t1;
+  return out;
+}
+
+std::vector<py::ssize_t> with_tail(const DoubleArray& t, std::initializer_list<py::ssize_t> tail) {
+  std::vector<py::ssize_t> s(t.shape(), t.shape() + t.ndim());
+  s.insert(s.end(), tail);
+  return s;
+}
+
+namespace {
+
+struct Sample {
+  py::array_t<double> t, q, qd, qdd, qddd;
+};
+
+// Output shape for times of shape `tshape`: tshape for 1 dof, tshape + (dof,) otherwise.
+std::vector<py::ssize_t> out_shape(const DoubleArray& t, int dof) {
+  std::vector<py::ssize_t> s(t.shape(), t.shape() + t.ndim());
+  if (dof > 1) s.push_back(dof);
+  return s;
+}
+
+void evaluate(const PiecewisePolynomial& pp, const DoubleArray& t, int max_derivative, double* const* outs) {
+  const std::size_t n = static_cast<std::size_t>(t.size());
+  if (n >= kReleaseGil) {
+    py::gil_scoped_release release;
+    pp.evaluate(t.data(), n, max_derivative, outs);
+  } else {
+    pp.evaluate(t.data(), n, max_derivative, outs);
+  }
+}
+
+std::variant<double, py::array_t<double>> call(const PiecewisePolynomial& pp, const ArrayLike& t_obj,
+                                               int derivative) {
+  if (derivative < 0 || derivative > PiecewisePolynomial::kMaxDerivative)
+    throw InvalidInput(str("derivative=", derivative, " must be in [0, ", PiecewisePolynomial::kMaxDerivative, "]"));
+  double* outs[PiecewisePolynomial::kMaxDerivative + 1] = {};
+  if (is_number(t_obj.h)) {
+    const Eigen::VectorXd v = pp(as_double(t_obj.h, "t"), derivative);
+    if (pp.dof() == 1) return v[0];
+    return py::array_t<double>(v.size(), v.data());
+  }
+  const DoubleArray t = as_array(t_obj, "t");
+  py::array_t<double> out = new_array(out_shape(t, pp.dof()));
+  outs[derivative] = out.mutable_data();
+  evaluate(pp, t, derivative, outs);
+  return out;
+}
+
+Sample sample(const PiecewisePolynomial& pp, const std::optional<ArrayLike>& t_obj, int n) {
+  const DoubleArray t = sample_times(t_obj, n, pp.t0(), pp.t1());
+  const auto shape = out_shape(t, pp.dof());
+  py::array_t<double> q = new_array(shape), qd = new_array(shape), qdd = new_array(shape), qddd = new_array(shape);
+  double* outs[PiecewisePolynomial::kMaxDerivative + 1] = {q.mutable_data(), qd.mutable_data(), qdd.mutable_data(),
+                                                          qddd.mutable_data()};
+  evaluate(pp, t, 3, outs);
+  return Sample{t, q, qd, qdd, qddd};
+}
+
+// Derivatives 0..up_to in one pass, into new arrays or into the caller's `out` arrays
+// (float64, C-contiguous, writeable, of the output shape), which are then returned.
+Arrays evaluate_up_to(const PiecewisePolynomial& pp, const ArrayLike& t_obj, int up_to,
+                      const std::optional<ArrayList>& out_obj) {
+  if (up_to < 0 || up_to > PiecewisePolynomial::kMaxDerivative)
+    throw InvalidInput(str("up_to=", up_to, " must be in [0, ", PiecewisePolynomial::kMaxDerivative, "]"));
+  const DoubleArray t = as_array(t_obj, "t");
+  const auto shape = out_shape(t, pp.dof());
+  py::tuple result(up_to + 1);
+  double* outs[PiecewisePolynomial::kMaxDerivative + 1] = {};
+  if (!out_obj || out_obj->h.is_none()) {
+    for (int k = 0; k <= up_to; ++k) {
+      py::array_t<double> a = new_array(shape);
+      outs[k] = a.mutable_data();
+      result[k] = a;
+    }
+  } else {
+    const py::handle h = out_obj->h;
+    if (!PySequence_Check(h.ptr()) || PySequence_Size(h.ptr()) != up_to + 1) {
+      PyErr_Clear();
+      throw InvalidInput(str("out must be a sequence of ", up_to + 1, " arrays (derivatives 0..", up_to, ")"));
+    }
+    const py::sequence seq = py::reinterpret_borrow<py::sequence>(h);
+    for (int k = 0; k <= up_to; ++k) {
+      py::object item = seq[k];
+      auto a = py::array_t<double>::ensure(item);
+      const bool ok = a && a.ptr() == item.ptr() && (a.flags() & py::array::c_style) && a.writeable() &&
+                      std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()) == shape;
+      if (!a) PyErr_Clear();
+      if (!ok)
+        throw InvalidInput(str("out[", k, "] must be a writeable C-contiguous float64 array of the output shape"));
+      outs[k] = a.mutable_data();
+      result[k] = a;
+    }
+  }
+  evaluate(pp, t, up_to, outs);
+  return py::reinterpret_borrow<Arrays>(result);
+}
+
+PiecewisePolynomial from_arrays(const ArrayLike& breaks_obj, const ArrayLike& coeffs_obj) {
+  const DoubleArray b = as_array(breaks_obj, "breaks");
+  const DoubleArray c = as_array(coeffs_obj, "coefficients");
+  if (b.ndim() != 1) throw InvalidInput(str("breaks must be 1-D, got ", b.ndim(), "-D"));
+  if (c.ndim() != 2 && c.ndim() != 3)
+    throw InvalidInput(
+        str("coefficients must have shape (pieces, degree+1) or (pieces, dof, degree+1), got ", c.ndim(), "-D"));
+  const int dof = c.ndim() == 3 ? static_cast<int>(c.shape(1)) : 1;
+  const py::ssize_t width = c.shape(c.ndim() - 1);
+  if (c.shape(0) != b.shape(0) - 1)
+    throw InvalidInput(str("coefficients has ", c.shape(0), " pieces but breaks defines ", b.shape(0) - 1));
+  if (width < 1 || width > PiecewisePolynomial::kMaxDegree + 1)
+    throw InvalidInput(
+        str("coefficients has ", width, " powers; 1 to ", PiecewisePolynomial::kMaxDegree + 1, " are supported"));
+  return PiecewisePolynomial(std::vector<double>(b.data(), b.data() + b.size()), dof, static_cast<int>(width) - 1,
+                             std::vector<double>(c.data(), c.data() + c.size()));
+}
+
+}  // namespace
+
+void bind_piecewise_polynomial(py::module_& m) {
+  py::class_<Sample>(m, "Sample", "Samples of a trajectory: times and q, qd, qdd, qddd.")
+      .def_readonly("t", &Sample::t, "Times, shape (N,).")
+      .def_readonly("q", &Sample::q, "Position, shape (N,) for 1 dof, (N, dof) otherwise.")
+      .def_readonly("qd", &Sample::qd, "Velocity.")
+      .def_readonly("qdd", &Sample::qdd, "Acceleration.")
+      .def_readonly("qddd", &Sample::qddd, "Jerk.")
+      .def("__repr__", [](const Sample& s) {
+        const py::ssize_t n = s.t.size();
+        const py::ssize_t dof = s.q.ndim() > s.t.ndim() ? s.q.shape(s.q.ndim() - 1) : 1;
+        return str("Sample(n=", n, ", dof=", dof, n ? str(", t=[", s.t.data()[0], ", ", s.t.data()[n - 1], "]") : "",
+                   ")");
+      });
+
+  py::class_<PiecewisePolynomial>(m, "Trajectory", R"doc(
+A piecewise polynomial joint-space trajectory (1..N dof, degree <= 7).
+
+Piece k covers [breaks[k], breaks[k+1]] with q(t) = sum_j coefficients[k, axis, j] (t - breaks[k])^j.
+Outside [t0, t1] the trajectory holds its end position with zero derivatives.
+)doc")
+      .def(py::init(&from_arrays), py::arg("breaks"), py::arg("coefficients"),
+           "From breaks (n+1,) and coefficients (n, dof, degree+1) or (n, degree+1), ascending powers.")
+      .def_property_readonly("dof", &PiecewisePolynomial::dof)
+      .def_property_readonly("degree", &PiecewisePolynomial::degree)
+      .def_property_readonly("pieces", &PiecewisePolynomial::pieces)
+      .def_property_readonly("t0", &PiecewisePolynomial::t0)
+      .def_property_readonly("t1", &PiecewisePolynomial::t1)
+      .def_property_readonly("duration", &PiecewisePolynomial::duration)
+      .def_property_readonly(
+          "breaks",
+          [](const PiecewisePolynomial& p) {
+            return readonly(py::array_t<double>(p.breaks().size(), p.breaks().data()));
+          },
+          "Break times t_0 < ... < t_n, shape (n+1,).")
+      .def_property_readonly(
+          "coefficients",
+          [](const PiecewisePolynomial& p) {
+            std::vector<py::ssize_t> shape{p.pieces(), p.dof(), p.degree() + 1};
+            return readonly(py::array_t<double>(shape, p.coefficients().data()));
+          },
+          "Coefficients, shape (pieces, dof, degree+1), ascending powers of (t - breaks[k]).")
+      .def("__call__", &call, py::arg("t"), py::arg("derivative") = 0,
+           "Derivative `derivative` (0 position .. 4 snap) at t (a number or an array of any shape).")
+      .def("evaluate", &evaluate_up_to, py::arg("t"), py::kw_only(), py::arg("up_to") = 2,
+           py::arg("out") = py::none(),
+           "Derivatives 0..up_to at times t in one pass, as a tuple (q, qd, ...); with out=, written\n"
+           "into those arrays (float64, C-contiguous, of the output shape) and returned.")
+      .def("sample", &sample, py::arg("t") = py::none(), py::kw_only(), py::arg("n") = 501,
+           "q, qd, qdd, qddd at times t (default: n times evenly spaced on [t0, t1]).")
+      .def("shifted", &PiecewisePolynomial::shifted, py::arg("dt"), "The trajectory delayed by dt.")
+      .def_static("concatenate", &PiecewisePolynomial::concatenate, py::arg("parts"),
+                  "Joins trajectories end to end, shifting each to start where the previous ends.")
+      .def_static("stack", &PiecewisePolynomial::stack, py::arg("axes"),
+                  "Stacks trajectories on the same interval into one with the sum of their dofs.")
+      .def(
+          "plot",
+          [](py::object self, py::args args, py::kwargs kwargs) {
+            return call_plot("rvc.traj.plot", "plot_trajectory", self, args, kwargs);
+          },
+          "Plots q, qd, qdd, qddd in four stacked axes (matplotlib) and returns the figure;\n"
+          "arguments as rvc.traj.plot.plot_trajectory (n, fig=, label=, labels=, title=, breaks=).")
+      .def("__repr__", [](const PiecewisePolynomial& p) {
+        return str("Trajectory(dof=", p.dof(), ", degree=", p.degree(), ", pieces=", p.pieces(), ", t0=", p.t0(),
+                   ", t1=", p.t1(), ")");
+      });
+
+  m.def("concatenate", &PiecewisePolynomial::concatenate, py::arg("parts"),
+        "Joins trajectories end to end, shifting each to start where the previous ends.");
+}
+
+}  // namespace rvc::bindings

@@ -1,0 +1,34 @@
+// Helpers shared by the bindings of rvc::traj.
+#pragma once
+
+#include <pybind11/numpy.h>
+
+#include <vector>
+
+#include "../common/convert.hpp"
+#include "rvc/traj/piecewise_polynomial.hpp"
+
+namespace rvc::bindings {
+
+// Below this many samples the GIL is kept: releasing it costs more than the work.
+constexpr std::size_t kReleaseGil = 4096;
+
+/// A float64 output array from the buffer pool.
+py::array_t<double> new_array(const std::vector<py::ssize_t>& shape);
+
+/// The positions q0 (number or 1-D array) that decide the dof.
+Eigen::VectorXd as_positions(const ArrayLike& x, const char* name);
+
+/// The times given, or n times evenly spaced on [t0, t1] (the last exactly t1).
+DoubleArray sample_times(const std::optional<ArrayLike>& t, int n, double t0, double t1);
+
+/// `shape` followed by `tail`.
+std::vector<py::ssize_t> with_tail(const DoubleArray& t, std::initializer_list<py::ssize_t> tail);
+
+void bind_piecewise_polynomial(py::module_& m);
+void bind_polynomial(py::module_& m);
+void bind_trapezoidal(py::module_& m);
+void bind_cubic_spline(py::module_& m);
+void bind_path(py::module_& m);
+
+}  // namespace rvc::bindings

@@ -1,0 +1,43 @@
+"""Clear errors for misspelt keywords of bound functions.
+
+pybind11 answers a call it cannot match with the whole signature ("incompatible function
+arguments ... Invoked with ..."). :func:`checked` wraps a bound function so that an unknown
+keyword raises the usual Python message instead, with the nearest valid name:
+``trapezoidal() got an unexpected keyword argument 'vmx' (did you mean 'vmax'?)``.
+"""
+
+from __future__ import annotations
+
+import difflib
+import functools
+import re
+from typing import Callable, TypeVar
+
+F = TypeVar("F", bound=Callable)
+
+
+def _parameters(f: Callable) -> list:
+    first = (f.__doc__ or "").split("\n", 1)[0]
+    inside = first[first.find("(") + 1 : first.rfind(")")]
+    return re.findall(r"(?:^|,\s*)\**(\w+)(?=:|\s*=|,|$)", inside)
+
+
+def checked(f: F) -> F:
+    """``f`` with a Python-style TypeError for unknown keyword arguments."""
+    names = _parameters(f)
+
+    @functools.wraps(f)
+    def call(*args, **kwargs):
+        try:
+            return f(*args, **kwargs)
+        except TypeError as e:
+            if "incompatible function arguments" not in str(e):
+                raise
+            for key in kwargs:
+                if key not in names:
+                    near = difflib.get_close_matches(key, names, n=1)
+                    hint = f" (did you mean {near[0]!r}?)" if near else f"; it takes {', '.join(names)}"
+                    raise TypeError(f"{f.__name__}() got an unexpected keyword argument {key!r}{hint}") from None
+            raise
+
+    return call  # type: ignore[return-value]

@@ -1,0 +1,569 @@
+"""3D models from photos on the CPU: cameras and a sparse cloud by structure from motion
+(pycolmap: SIFT, matching, incremental mapping), exported with every image's intrinsics
+and pose and the point visibility in OpenCV's conventions.
+
+Exported files (see :func:`load_reconstruction`):
+
+- ``cameras.json``: per registered image its name, width, height, K (3 x 3), distortion
+  (OpenCV's k1, k2, p1, p2, k3; empty for a pinhole camera) and the world-to-camera R, t
+  (x_cam = R x_world + t; camera x right, y down, z forward); pixel centres at integer
+  coordinates (COLMAP counts from the top-left corner of the top-left pixel, so its
+  principal point is 0.5 larger).
+- ``sparse.ply``: the points with their colours.
+- ``visibility.csv``: ``point_id,image,u,v``, one row per observation of a point in an
+  image, (u, v) in the same pixel convention.
+- ``report.json``: which images were registered, the stages' times and the statistics.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import shutil
+import time
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Sequence, Union
+
+import numpy as np
+
+from rvc._camera import Intrinsics, Pose
+from rvc.errors import InvalidInputError
+from rvc.progress import ProgressLike, track
+from rvc.vision.mesh import Mesh
+
+__all__ = ["CameraView", "Reconstruction", "DenseOptions", "reconstruct", "densify", "load_reconstruction",
+           "IMAGE_SUFFIXES"]
+
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".tif", ".tiff", ".bmp")
+
+
+@dataclass
+class CameraView:
+    """One registered image: size, K (3, 3), OpenCV distortion, world-to-camera R, t."""
+
+    name: str
+    width: int
+    height: int
+    K: np.ndarray
+    distortion: np.ndarray
+    R: np.ndarray
+    t: np.ndarray
+
+    @property
+    def pose(self) -> Pose:
+        return Pose(self.R, self.t)
+
+    def __repr__(self) -> str:
+        c = self.center
+        return (f"CameraView({self.name!r}, {self.width} x {self.height}, fx={self.K[0, 0]:.6g}, "
+                f"center=[{c[0]:.4g}, {c[1]:.4g}, {c[2]:.4g}])")
+
+    @property
+    def center(self) -> np.ndarray:
+        return -self.R.T @ self.t
+
+    @property
+    def intrinsics(self) -> Intrinsics:
+        return Intrinsics(self.K[0, 0], self.K[1, 1], self.K[0, 2], self.K[1, 2])
+
+
+@dataclass
+class Reconstruction:
+    """Registered cameras, the sparse cloud and its visibility; dense results when made."""
+
+    cameras: Dict[str, CameraView]
+    points: np.ndarray           # (N, 3)
+    colors: np.ndarray           # (N, 3) uint8
+    point_ids: np.ndarray        # (N,) ids used by the visibility
+    visibility: Dict[str, np.ndarray]  # point_id (M,), image (M,) names, u (M,), v (M,)
+    images: List[str]            # every input image
+    out_dir: str = ""
+    report: dict = field(default_factory=dict)
+    dense_points: Optional[np.ndarray] = None   # (P, 3)
+    dense_colors: Optional[np.ndarray] = None   # (P, 3) uint8
+    dense_normals: Optional[np.ndarray] = None  # (P, 3), towards the cameras
+    mesh: Optional[Mesh] = None                 # vertices (n, 3), faces (m, 3), colours (n, 3) uint8
+
+    def __repr__(self) -> str:
+        dense = "" if self.dense_points is None else f", dense_points={len(self.dense_points)}"
+        mesh = "" if self.mesh is None else f", mesh_faces={len(self.mesh.faces)}"
+        return (f"Reconstruction(registered={len(self.cameras)}/{len(self.images)}, points={len(self.points)}"
+                f"{dense}{mesh}, out_dir={self.out_dir!r})")
+
+    @property
+    def registered(self) -> List[str]:
+        return sorted(self.cameras)
+
+    def observations(self, image: str):
+        """(point ids (k,), pixels (k, 2), points (k, 3)) of the points seen in `image`."""
+        sel = self.visibility["image"] == image
+        ids = self.visibility["point_id"][sel]
+        rows = np.searchsorted(self.point_ids, ids)  # point_ids are increasing (as exported)
+        uv = np.stack([self.visibility["u"][sel], self.visibility["v"][sel]], axis=1)
+        return ids, uv, self.points[rows] if len(rows) else np.zeros((0, 3))
+
+
+def _list_images(images: Union[str, os.PathLike, Sequence[Union[str, os.PathLike]]]) -> List[str]:
+    if isinstance(images, (str, os.PathLike)):
+        folder = os.fspath(images)
+        if not os.path.isdir(folder):
+            raise InvalidInputError(f"images: {folder!r} is not a folder")
+        paths = sorted(os.path.join(folder, f) for f in os.listdir(folder) if f.lower().endswith(IMAGE_SUFFIXES))
+    else:
+        paths = [os.fspath(p) for p in images]
+    if len(paths) < 3:
+        raise InvalidInputError(f"reconstruction needs at least 3 images, got {len(paths)}")
+    names = [os.path.basename(p) for p in paths]
+    if len(set(names)) != len(names):
+        raise InvalidInputError("two images share a file name; give them distinct names")
+    return paths
+
+
+def _check_readable(paths: Sequence[str]) -> tuple:
+    from PIL import Image
+
+    sizes = []
+    for p in paths:
+        try:
+            with Image.open(p) as im:
+                im.load()
+                sizes.append(im.size)
+        except Exception as e:  # PIL raises many types for broken files
+            raise InvalidInputError(f"cannot read image {p!r}: {e}") from None
+    return sizes
+
+
+def _opencv_distortion(cam) -> np.ndarray:
+    model = cam.model_name
+    p = np.asarray(cam.params, dtype=float)
+    if model in ("PINHOLE", "SIMPLE_PINHOLE"):
+        return np.zeros(0)
+    if model == "SIMPLE_RADIAL":
+        return np.array([p[3], 0.0, 0.0, 0.0, 0.0])
+    if model == "RADIAL":
+        return np.array([p[3], p[4], 0.0, 0.0, 0.0])
+    if model == "OPENCV":
+        return np.array([p[4], p[5], p[6], p[7], 0.0])
+    raise InvalidInputError(f"camera model {model} has no OpenCV equivalent here")
+
+
+def _export(rec, out_dir: str, images: List[str], report: dict) -> Reconstruction:
+
+    cameras: Dict[str, CameraView] = {}
+    for img in rec.images.values():
+        if not img.has_pose:
+            continue
+        cam = rec.cameras[img.camera_id]
+        K = np.array(cam.calibration_matrix(), dtype=float)
+        K[0, 2] -= 0.5  # COLMAP: pixel centres at half-integers
+        K[1, 2] -= 0.5
+        T = img.cam_from_world()
+        cameras[img.name] = CameraView(img.name, int(cam.width), int(cam.height), K, _opencv_distortion(cam),
+                                       np.array(T.rotation.matrix()), np.array(T.translation))
+    ids = np.array(sorted(rec.points3D), dtype=np.int64)
+    pts = np.array([rec.points3D[i].xyz for i in ids], dtype=float).reshape(-1, 3)
+    cols = np.array([rec.points3D[i].color for i in ids], dtype=np.uint8).reshape(-1, 3)
+    vis_id, vis_img, vis_u, vis_v = [], [], [], []
+    for i in ids:
+        for e in rec.points3D[int(i)].track.elements:
+            im = rec.images[e.image_id]
+            xy = im.points2D[e.point2D_idx].xy
+            vis_id.append(int(i))
+            vis_img.append(im.name)
+            vis_u.append(float(xy[0]) - 0.5)
+            vis_v.append(float(xy[1]) - 0.5)
+    visibility = {"point_id": np.array(vis_id, dtype=np.int64), "image": np.array(vis_img, dtype=object),
+                  "u": np.array(vis_u), "v": np.array(vis_v)}
+    out = Reconstruction(cameras, pts, cols, ids, visibility, [os.path.basename(p) for p in images], out_dir,
+                         report)
+    _write(out)
+    return out
+
+
+def _write(r: Reconstruction) -> None:
+    from rvc import vision
+
+    os.makedirs(r.out_dir, exist_ok=True)
+    doc = {"convention": "x_cam = R x_world + t; x right, y down, z forward; pixel centres at integers",
+           "images": [{"name": c.name, "width": c.width, "height": c.height, "K": c.K.tolist(),
+                       "distortion": c.distortion.tolist(), "R": c.R.tolist(), "t": c.t.tolist()}
+                      for c in (r.cameras[n] for n in r.registered)]}
+    with open(os.path.join(r.out_dir, "cameras.json"), "w", encoding="utf-8") as fh:
+        json.dump(doc, fh, indent=1)
+    if len(r.points):
+        vision.write_cloud(os.path.join(r.out_dir, "sparse.ply"), r.points, r.colors, binary=False)
+    with open(os.path.join(r.out_dir, "visibility.csv"), "w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(["point_id", "image", "u", "v"])
+        for p, im, u, v in zip(r.visibility["point_id"], r.visibility["image"], r.visibility["u"],
+                               r.visibility["v"]):
+            w.writerow([int(p), im, f"{u:.4f}", f"{v:.4f}"])
+    # The point ids of sparse.ply, in its order (PLY carries no ids).
+    np.savetxt(os.path.join(r.out_dir, "sparse_ids.txt"), r.point_ids, fmt="%d")
+    with open(os.path.join(r.out_dir, "report.json"), "w", encoding="utf-8") as fh:
+        json.dump(r.report, fh, indent=1)
+
+
+def load_reconstruction(path: Union[str, os.PathLike]) -> Reconstruction:
+    """A reconstruction from the files :func:`reconstruct` wrote into `path`."""
+    from rvc import vision
+
+    folder = os.fspath(path)
+    try:
+        with open(os.path.join(folder, "cameras.json"), encoding="utf-8") as fh:
+            doc = json.load(fh)
+    except OSError as e:
+        raise InvalidInputError(f"no reconstruction in {folder!r}: {e}") from None
+    cameras = {d["name"]: CameraView(d["name"], int(d["width"]), int(d["height"]), np.array(d["K"], float),
+                                     np.array(d["distortion"], float), np.array(d["R"], float),
+                                     np.array(d["t"], float)) for d in doc["images"]}
+    ply = os.path.join(folder, "sparse.ply")
+    if os.path.exists(ply):
+        pts, cols = vision.read_cloud(ply)
+        pts = pts.astype(float)
+        ids = np.loadtxt(os.path.join(folder, "sparse_ids.txt"), dtype=np.int64, ndmin=1)
+    else:
+        pts, cols, ids = np.zeros((0, 3)), np.zeros((0, 3), np.uint8), np.zeros(0, np.int64)
+    vis = {"point_id": [], "image": [], "u": [], "v": []}
+    with open(os.path.join(folder, "visibility.csv"), newline="", encoding="utf-8") as fh:
+        for row in csv.DictReader(fh):
+            vis["point_id"].append(int(row["point_id"]))
+            vis["image"].append(row["image"])
+            vis["u"].append(float(row["u"]))
+            vis["v"].append(float(row["v"]))
+    visibility = {"point_id": np.array(vis["point_id"], dtype=np.int64), "image": np.array(vis["image"], object),
+                  "u": np.array(vis["u"]), "v": np.array(vis["v"])}
+    report = {}
+    if os.path.exists(os.path.join(folder, "report.json")):
+        with open(os.path.join(folder, "report.json"), encoding="utf-8") as fh:
+            report = json.load(fh)
+    return Reconstruction(cameras, pts, cols if cols is not None else np.zeros((len(pts), 3), np.uint8), ids,
+                          visibility, report.get("images", sorted(cameras)), folder, report)
+
+
+def reconstruct(images, out_dir: Union[str, os.PathLike], *, intrinsics=None, matcher: str = "exhaustive",
+                dense: bool = True, mesh: bool = True, texture: bool = True,
+                dense_options: Optional[DenseOptions] = None, max_features: int = 8192, seed: int = 0,
+                progress: ProgressLike = True, stream=None) -> Reconstruction:
+    """Cameras and a sparse cloud from photos: pycolmap on the CPU (SIFT, exhaustive or
+    sequential matching, incremental mapping; one camera for every image). With
+    `intrinsics` (an Intrinsics or 3 x 3 K in OpenCV's pixel convention) the camera is a
+    fixed pinhole; without, COLMAP estimates a simple radial camera.
+
+    With `dense`, :func:`densify` follows (`mesh`, `texture` passed on).
+
+    Raises InvalidInputError for fewer than 3 images, unreadable files, or when fewer than
+    3 images register (the partial results stay in out_dir, report.json lists them)."""
+    import pycolmap
+
+    from rvc.camera.intrinsics import as_intrinsics
+
+    if matcher not in ("exhaustive", "sequential"):
+        raise InvalidInputError(f"matcher='{matcher}' must be 'exhaustive' or 'sequential'")
+    paths = _list_images(images)
+    sizes = _check_readable(paths)
+    if len(set(sizes)) != 1:
+        raise InvalidInputError(f"the images must share one size (one camera); got {sorted(set(sizes))}")
+    out = os.fspath(out_dir)
+    work = os.path.join(out, "colmap")
+    image_dir = os.path.join(work, "images")
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(image_dir)
+    for p in paths:
+        dst = os.path.join(image_dir, os.path.basename(p))
+        try:
+            os.link(p, dst)
+        except OSError:
+            shutil.copyfile(p, dst)
+    db = os.path.join(work, "database.db")
+    reader = pycolmap.ImageReaderOptions()
+    if intrinsics is not None:
+        K = as_intrinsics(intrinsics)
+        reader.camera_model = "PINHOLE"
+        reader.camera_params = f"{K.fx!r},{K.fy!r},{K.cx + 0.5!r},{K.cy + 0.5!r}"
+    extraction = pycolmap.FeatureExtractionOptions()
+    extraction.sift.max_num_features = int(max_features)
+    report = {"images": [os.path.basename(p) for p in paths], "times_s": {}}
+    stages = ["features", "matching", "mapping", "export"]
+    cpu = pycolmap.Device.cpu
+    with track(progress, len(stages), "rvc reconstruct", stream) as bar:
+        t = time.perf_counter()
+        bar.update(f"SIFT features of {len(paths)} images")
+        pycolmap.extract_features(db, image_dir, camera_mode=pycolmap.CameraMode.SINGLE, reader_options=reader,
+                                  extraction_options=extraction, device=cpu)
+        report["times_s"]["features"] = time.perf_counter() - t
+        t = time.perf_counter()
+        bar.update(f"{matcher} matching")
+        if matcher == "exhaustive":
+            pycolmap.match_exhaustive(db, device=cpu)
+        else:
+            pycolmap.match_sequential(db, device=cpu)
+        report["times_s"]["matching"] = time.perf_counter() - t
+        t = time.perf_counter()
+        bar.update("incremental mapping")
+        options = pycolmap.IncrementalPipelineOptions()
+        options.random_seed = int(seed)
+        if intrinsics is not None:
+            options.ba_refine_focal_length = False
+            options.ba_refine_principal_point = False
+            options.ba_refine_extra_params = False
+        sparse_dir = os.path.join(work, "sparse")
+        os.makedirs(sparse_dir)
+        models = pycolmap.incremental_mapping(db, image_dir, sparse_dir, options=options)
+        report["times_s"]["mapping"] = time.perf_counter() - t
+        bar.update("export")
+        best = max(models.values(), key=lambda m: m.num_reg_images(), default=None)
+        registered = sorted(img.name for img in best.images.values() if img.has_pose) if best else []
+        report["registered"] = registered
+        report["unregistered"] = sorted(set(report["images"]) - set(registered))
+        report["models"] = len(models)
+        if best is None or len(registered) < 3:
+            os.makedirs(out, exist_ok=True)
+            with open(os.path.join(out, "report.json"), "w", encoding="utf-8") as fh:
+                json.dump(report, fh, indent=1)
+            raise InvalidInputError(
+                f"only {len(registered)} of {len(paths)} images registered ({', '.join(registered) or 'none'}): the "
+                f"images share too few features; the partial results and report.json are in {out!r}")
+        report["points"] = int(best.num_points3D())
+        report["mean_reprojection_error_px"] = float(best.compute_mean_reprojection_error())
+        result = _export(best, out, paths, report)
+    if dense:
+        result = densify(result, dense_options, mesh=mesh, texture=texture, progress=progress, stream=stream)
+    return result
+
+
+@dataclass
+class DenseOptions:
+    neighbours: int = 3              # stereo partners per view; depths kept where two pairs agree
+    min_angle_deg: float = 6.0       # partners' viewing directions differ by at least this
+    max_angle_deg: float = 35.0      # and at most this
+    tolerance: float = 0.01          # relative depth agreement between the pairs
+    block_size: int = 5              # SGBM window
+    uniqueness: int = 5              # SGBM uniqueness ratio (percent); the pair check removes the wrong ones
+    voxel: float = 0.0               # fusion voxel (world units); 0: two pixels at the median depth
+    poisson_depth: int = 8
+    trim_voxels: float = 3.0         # mesh triangles farther than this many voxels from the cloud are cut
+
+
+def _partners(rec: Reconstruction, name: str, o: DenseOptions) -> List[str]:
+    cam = rec.cameras[name]
+    z = cam.R[2]
+    cands = []
+    for other, c in rec.cameras.items():
+        if other == name:
+            continue
+        angle = np.degrees(np.arccos(np.clip(z @ c.R[2], -1, 1)))
+        if o.min_angle_deg <= angle <= o.max_angle_deg:
+            cands.append((np.linalg.norm(c.center - cam.center), other))
+    return [n for _, n in sorted(cands)[: o.neighbours]]
+
+
+def _undistorted(image: np.ndarray, cam: CameraView) -> np.ndarray:
+    """The image as a pinhole camera with the same K would see it."""
+    if not len(cam.distortion) or not np.any(cam.distortion):
+        return image
+    from skimage.transform import warp
+
+    k1, k2, p1, p2, k3 = cam.distortion
+    h, w = image.shape[:2]
+    v, u = np.mgrid[0:h, 0:w].astype(float)
+    x = (u - cam.K[0, 2]) / cam.K[0, 0]
+    y = (v - cam.K[1, 2]) / cam.K[1, 1]
+    r2 = x * x + y * y
+    radial = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2 ** 3
+    xd = x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x)
+    yd = y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y
+    coords = np.stack([yd * cam.K[1, 1] + cam.K[1, 2], xd * cam.K[0, 0] + cam.K[0, 2]])
+    channels = image[..., None] if image.ndim == 2 else image
+    out = np.stack([warp(channels[..., c], coords, order=1, preserve_range=True) for c in range(channels.shape[2])],
+                   axis=-1)
+    out = out[..., 0] if image.ndim == 2 else out
+    return np.clip(np.round(out), 0, 255).astype(np.uint8)
+
+
+def undistort_points(uv: np.ndarray, cam: CameraView) -> np.ndarray:
+    """Pixels (N, 2) of a distorted camera as its pinhole counterpart sees them (the inverse
+    of OpenCV's distortion model by fixed-point iteration)."""
+    uv = np.asarray(uv, dtype=float)
+    if not len(cam.distortion) or not np.any(cam.distortion):
+        return uv.copy()
+    k1, k2, p1, p2, k3 = cam.distortion
+    xd = (uv[:, 0] - cam.K[0, 2]) / cam.K[0, 0]
+    yd = (uv[:, 1] - cam.K[1, 2]) / cam.K[1, 1]
+    x, y = xd.copy(), yd.copy()
+    for _ in range(20):
+        r2 = x * x + y * y
+        radial = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2 ** 3
+        dx = 2 * p1 * x * y + p2 * (r2 + 2 * x * x)
+        dy = p1 * (r2 + 2 * y * y) + 2 * p2 * x * y
+        x, y = (xd - dx) / radial, (yd - dy) / radial
+    return np.stack([x * cam.K[0, 0] + cam.K[0, 2], y * cam.K[1, 1] + cam.K[1, 2]], axis=1)
+
+
+def _normals(xyz: np.ndarray) -> np.ndarray:
+    """Per-pixel normals of an organised cloud (H, W, 3) by central differences, towards
+    the camera; NaN where a neighbour is missing."""
+    du = np.full_like(xyz, np.nan)
+    dv = np.full_like(xyz, np.nan)
+    du[:, 1:-1] = xyz[:, 2:] - xyz[:, :-2]
+    dv[1:-1] = xyz[2:] - xyz[:-2]
+    n = np.cross(du, dv)
+    n /= np.linalg.norm(n, axis=-1, keepdims=True)
+    flip = np.sum(n * xyz, axis=-1) > 0
+    n[flip] = -n[flip]
+    return n
+
+
+def best_view_colors(rec: Reconstruction, vertices: np.ndarray, faces: np.ndarray,
+                     images: Dict[str, np.ndarray]) -> np.ndarray:
+    """Vertex colours from the camera that sees each vertex most squarely: the mesh's own
+    z-buffer in every view decides visibility, the angle between the vertex normal and the
+    ray to the camera picks the view, the colour is read bilinearly there."""
+    from rvc import vision
+
+    V = np.asarray(vertices, dtype=float)
+    F = np.asarray(faces)
+    # Vertex normals: the sum of the adjacent faces' (area-weighted) normals.
+    fn = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+    vn = np.zeros_like(V)
+    for k in range(3):
+        np.add.at(vn, F[:, k], fn)
+    vn /= np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-12)
+    best = np.full(len(V), -1.0)
+    colors = np.zeros((len(V), 3))
+    dummy = np.zeros((len(V), 3), np.uint8)
+    for name, cam in rec.cameras.items():
+        img = images[name]
+        h, w = img.shape[:2]
+        depth = vision.render_mesh(V, F, cam.K, cam.pose, width=w, height=h, colors=dummy, supersample=1).depth
+        uv = vision.project(V, cam.K, cam.pose)
+        z = V @ cam.R[2] + cam.t[2]
+        ok = np.isfinite(uv).all(axis=1) & (uv[:, 0] >= 0) & (uv[:, 0] <= w - 1) & (uv[:, 1] >= 0) & \
+            (uv[:, 1] <= h - 1)
+        uv = np.where(np.isfinite(uv), uv, -1.0)
+        iu = np.clip(np.rint(uv[:, 0]).astype(int), 0, w - 1)
+        iv = np.clip(np.rint(uv[:, 1]).astype(int), 0, h - 1)
+        ok &= z <= depth[iv, iu] * 1.01
+        ray = cam.center - V
+        score = np.abs(np.sum(vn * ray, axis=1)) / np.maximum(np.linalg.norm(ray, axis=1), 1e-12)
+        take = ok & (score > best)
+        if not take.any():
+            continue
+        x, y = uv[take, 0], uv[take, 1]
+        x0, y0 = np.floor(x).astype(int), np.floor(y).astype(int)
+        x1, y1 = np.minimum(x0 + 1, w - 1), np.minimum(y0 + 1, h - 1)
+        fx, fy = (x - x0)[:, None], (y - y0)[:, None]
+        c = (img[y0, x0] * (1 - fx) * (1 - fy) + img[y0, x1] * fx * (1 - fy) + img[y1, x0] * (1 - fx) * fy
+             + img[y1, x1] * fx * fy)
+        colors[take] = c
+        best[take] = score[take]
+    return np.clip(np.round(colors), 0, 255).astype(np.uint8)
+
+
+def densify(rec: Reconstruction, options: Optional[DenseOptions] = None, *, mesh: bool = True,
+            texture: bool = True, progress: ProgressLike = True, stream=None) -> Reconstruction:
+    """Dense cloud (and mesh) of a reconstruction: for every registered view, depth maps
+    from its stereo partners (rvc's rectification, OpenCV's SGBM) kept where they agree,
+    back-projected with normals and colours, fused on a voxel grid; then a Poisson mesh
+    (PCL) trimmed to the cloud, its vertex colours from the best-viewing camera (`texture`)
+    or from the nearest cloud point. Writes dense.ply and mesh.ply next to the sparse
+    results."""
+    from PIL import Image
+
+    from rvc import vision
+    from rvc.camera import consistent_depth, pair_depth, poisson_mesh
+
+    o = options or DenseOptions()
+    image_dir = os.path.join(rec.out_dir, "colmap", "images")
+    names = rec.registered
+    grey, rgb = {}, {}
+    for n in names:
+        with Image.open(os.path.join(image_dir, n)) as im:
+            a = _undistorted(np.asarray(im.convert("RGB")), rec.cameras[n])
+        rgb[n] = a
+        grey[n] = np.round(a @ [0.299, 0.587, 0.114]).astype(np.uint8)
+    pts, cols, nors = [], [], []
+    times = {}
+    t0 = time.perf_counter()
+    depth_scale = []
+    with track(progress, len(names) + (1 if mesh else 0), "rvc dense", stream) \
+            as bar:
+        for n in names:
+            bar.update(f"depth of {n}")
+            cam = rec.cameras[n]
+            _, _, X = rec.observations(n)
+            if len(X) < 10:
+                continue
+            z = X @ cam.R[2] + cam.t[2]
+            zmin, zmax = float(np.percentile(z, 1)) * 0.8, float(np.percentile(z, 99)) * 1.25
+            maps = []
+            for m in _partners(rec, n, o):
+                c2 = rec.cameras[m]
+                try:
+                    maps.append(pair_depth(grey[n], cam.K, cam.pose, grey[m], c2.K, c2.pose, zmin=zmin, zmax=zmax,
+                                           block_size=o.block_size, uniqueness=o.uniqueness,
+                                           max_disparities=768))
+                except InvalidInputError:
+                    continue
+            if len(maps) < 2:
+                continue
+            # A depth stands where two of the partners' maps agree on it.
+            d = np.full(maps[0].shape, np.nan, np.float32)
+            for i in range(len(maps)):
+                for j in range(i + 1, len(maps)):
+                    c = consistent_depth(maps[i], maps[j], tolerance=o.tolerance)
+                    d = np.where(np.isnan(d), c, d)
+            cloud = vision.cloud_from_depth(d, cam.intrinsics)
+            xyz = cloud.xyz.astype(float)
+            normals = _normals(xyz)
+            ok = cloud.valid & np.isfinite(normals).all(axis=-1)
+            if not ok.any():
+                continue
+            P = xyz[ok]
+            pts.append((P - cam.t) @ cam.R)  # R^T (x - t)
+            nors.append(normals[ok] @ cam.R)
+            cols.append(rgb[n][ok])
+            depth_scale.append(np.median(P[:, 2]) / cam.K[0, 0])
+        times["depth"] = time.perf_counter() - t0
+        if not pts:
+            raise InvalidInputError("no view had two stereo partners that agreed on a depth")
+        P = np.concatenate(pts)
+        N = np.concatenate(nors)
+        C = np.concatenate(cols).astype(float)
+        voxel = o.voxel or 2.0 * float(np.median(depth_scale))
+        cell = np.floor(P / voxel).astype(np.int64)
+        cell -= cell.min(axis=0)
+        span = cell.max(axis=0) + 1
+        key = (cell[:, 0] * span[1] + cell[:, 1]) * span[2] + cell[:, 2]  # one integer per voxel
+        _, inv, counts = np.unique(key, return_inverse=True, return_counts=True)
+        inv = inv.ravel()
+        k = len(counts)
+
+        def mean(values):
+            out = np.zeros((k, values.shape[1]))
+            np.add.at(out, inv, values)
+            return out / counts[:, None]
+
+        rec.dense_points = mean(P)
+        nn = mean(N)
+        rec.dense_normals = nn / np.maximum(np.linalg.norm(nn, axis=1, keepdims=True), 1e-12)
+        rec.dense_colors = np.clip(np.round(mean(C)), 0, 255).astype(np.uint8)
+        vision.write_cloud(os.path.join(rec.out_dir, "dense.ply"), rec.dense_points, rec.dense_colors)
+        rec.report["dense"] = {"points": int(k), "voxel": voxel, "views": len(pts)}
+        if mesh:
+            bar.update("Poisson mesh")
+            t1 = time.perf_counter()
+            surface = poisson_mesh(rec.dense_points, rec.dense_normals, rec.dense_colors, depth=o.poisson_depth,
+                                   trim_distance=o.trim_voxels * voxel)
+            V, F = surface.vertices, surface.faces
+            if texture and len(F):
+                surface.colors = best_view_colors(rec, V, F, rgb)
+            rec.mesh = surface
+            vision.write_mesh(os.path.join(rec.out_dir, "mesh.ply"), surface)
+            times["mesh"] = time.perf_counter() - t1
+            rec.report["mesh"] = {"vertices": int(len(V)), "faces": int(len(F))}
+    rec.report.setdefault("times_s", {}).update({f"dense_{k}": v for k, v in times.items()})
+    with open(os.path.join(rec.out_dir, "report.json"), "w", encoding="utf-8") as fh:
+        json.dump(rec.report, fh, indent=1)
+    return rec

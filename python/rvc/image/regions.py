@@ -1,0 +1,116 @@
+"""Connected regions of masks and label images: hole filling, area opening, labelling and
+region properties with MATLAB's ``regionprops`` definitions.
+
+Coordinates are 0-based: x is the column, y the row, pixel centres at integers, so every
+position is MATLAB's minus one. Table columns (one row per label 1..max(labels); a label
+with no pixel has Area 0 and NaN elsewhere, as in MATLAB):
+
+=================  ===========================================================================
+Label              the region's label value
+Area               pixel count
+Centroid           (n, 2) mean (x, y)
+BoundingBox        (n, 4) (x0, y0, width, height), x0 and y0 on the pixel edge (min - 0.5)
+MajorAxisLength    ellipse with the region's normalised second central moments, each
+MinorAxisLength    including the 1/12 of a unit pixel: 4 sqrt(lambda_i + 1/12) (exact for
+                   rectangles: 2 w / sqrt(3))
+Eccentricity       sqrt(1 - (minor / major)^2)
+Orientation        degrees in (-90, 90] from the x axis to the major axis, counter-clockwise
+                   with y pointing up (as the image is viewed)
+Perimeter          length of the traced 8-connected outer boundary through pixel centres,
+                   0.980 per axis step, 1.406 per diagonal step, -0.091 per change between
+                   the two (MATLAB's weights); holes are not counted
+Circularity        4 pi Area / Perimeter^2 * (1 - 0.5 / r)^2 with r = Perimeter / (2 pi) + 0.5
+                   (MATLAB's correction; a digitised disk gives about 0.98, a square 0.78)
+EquivDiameter      sqrt(4 Area / pi)
+ConvexArea         pixel centres inside or on the convex hull of the region's pixel diamonds
+                   (points at the midpoints of each boundary pixel's edges)
+Solidity           Area / ConvexArea
+FilledArea         Area after filling the region's holes (other labels inside count)
+Extent             Area / bounding-box area
+MeanIntensity, MinIntensity, MaxIntensity, WeightedCentroid   with an ``intensity`` image
+=================  ===========================================================================
+
+Mapping to scikit-image's ``regionprops`` (``to_skimage`` applies it):
+
+- ``area``, ``area_convex``, ``area_filled``, ``solidity``, ``extent``,
+  ``equivalent_diameter_area`` are the same quantities;
+- ``centroid`` is (row, col) = Centroid reversed;
+- ``bbox`` is (min_row, min_col, max_row + 1, max_col + 1) = (y0 + 0.5, x0 + 0.5,
+  y0 + 0.5 + height, x0 + 0.5 + width);
+- ``axis_major_length`` / ``axis_minor_length`` omit the 1/12 term:
+  sqrt(MajorAxisLength^2 - 4/3);
+- ``eccentricity`` is computed from those axes, so it differs slightly for small regions;
+- ``orientation`` is in radians from the row axis: Orientation = degrees(orientation) + 90,
+  wrapped into (-90, 90];
+- ``perimeter`` (scikit-image) is a different estimator (4-connected boundary pixels with
+  weights), with no MATLAB counterpart; Circularity has none either.
+"""
+
+from __future__ import annotations
+
+from typing import Dict, Optional
+
+import numpy as np
+
+from rvc import _image as _v
+from rvc._image import Labels
+from rvc.errors import InvalidInputError
+
+__all__ = ["fill_holes", "area_open", "label", "Labels", "regionprops", "to_skimage"]
+
+
+def regionprops(labels: np.ndarray, intensity: Optional[np.ndarray] = None) -> Dict[str, np.ndarray]:
+    """The property table of ``labels`` ((H, W) integers >= 0 or bool; 0 is background)
+    as a dict of numpy arrays, one row per label 1..max(labels). With ``intensity``
+    ((H, W) numeric) the intensity columns are added."""
+    return _v.regionprops(labels, intensity)
+
+
+def to_skimage(props: Dict[str, np.ndarray]) -> Dict[str, np.ndarray]:
+    """The table in scikit-image's names and conventions (see the module docstring)."""
+    x0, y0, w, h = (props["BoundingBox"][:, i] for i in range(4))
+    major = np.sqrt(np.maximum(props["MajorAxisLength"] ** 2 - 4.0 / 3.0, 0.0))
+    minor = np.sqrt(np.maximum(props["MinorAxisLength"] ** 2 - 4.0 / 3.0, 0.0))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ecc = np.sqrt(np.maximum(1.0 - (minor / major) ** 2, 0.0))
+    orient = np.deg2rad(props["Orientation"] - 90.0)
+    orient = np.where(orient < -np.pi / 2 - 1e-12, orient + np.pi, orient)
+    return {
+        "label": props["Label"],
+        "area": props["Area"],
+        "centroid": props["Centroid"][:, ::-1],
+        "bbox": np.stack([y0 + 0.5, x0 + 0.5, y0 + 0.5 + h, x0 + 0.5 + w], axis=1),
+        "axis_major_length": major,
+        "axis_minor_length": minor,
+        "eccentricity": ecc,
+        "orientation": orient,
+        "area_convex": props["ConvexArea"],
+        "area_filled": props["FilledArea"],
+        "solidity": props["Solidity"],
+        "extent": props["Extent"],
+        "equivalent_diameter_area": props["EquivDiameter"],
+    }
+
+
+def fill_holes(mask: np.ndarray) -> np.ndarray:
+    """``mask`` (nonzero = set) with its holes set: the background pixels that are not
+    4-connected to the image border (MATLAB ``imfill(bw, 'holes')``)."""
+    return _v.fill_holes(mask)
+
+
+def area_open(mask: np.ndarray, min_area: int, connectivity: int = 8) -> np.ndarray:
+    """``mask`` without its connected components of fewer than ``min_area`` pixels
+    (MATLAB ``bwareaopen``); components of exactly ``min_area`` pixels are kept."""
+    return _v.area_open(mask, int(min_area), int(connectivity))
+
+
+def label(mask: np.ndarray, connectivity: int = 8) -> Labels:
+    """Connected components of ``mask``: ``.labels`` (H, W) int32 with 1..count in row-major
+    order of their first pixel, 0 background, and ``.count``. MATLAB's ``bwlabel`` numbers in
+    column-major order instead; the sets are the same."""
+    if connectivity not in (4, 8):
+        raise InvalidInputError(f"label: connectivity must be 4 or 8, got {connectivity}")
+    mask = np.asarray(mask)
+    if mask.size == 0:
+        raise InvalidInputError(f"label: the mask is empty, shape {mask.shape}")
+    return _v.label(mask, connectivity)

@@ -1,0 +1,92 @@
+"""The package: lazy domains, light imports, one error hierarchy, short reprs, progress."""
+
+import io
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import rvc
+
+
+def _run(code: str) -> str:
+    return subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True).stdout
+
+
+def test_import_traj_maps_no_vision_library():
+    out = _run("import rvc.traj, rvc.robot\n"
+               "maps = open('/proc/self/maps').read()\n"
+               "print(sorted({l.split('/')[-1] for l in maps.splitlines() if 'libpcl' in l or 'libvtk' in l "
+               "or 'libopencv' in l}))")
+    assert out.strip() == "[]"
+
+
+def test_domains_load_on_first_use():
+    out = _run("import sys, rvc\n"
+               "print('rvc.vision' in sys.modules, rvc.vision.fit_plane.__module__, 'rvc.vision' in sys.modules)")
+    assert out.split() == ["False", "rvc.vision.fitting", "True"]
+    with pytest.raises(AttributeError, match="no attribute"):
+        rvc.nonexistent  # noqa: B018
+    assert rvc.__version__.count(".") == 2
+    assert {"traj", "robot", "vision", "tasks"} <= set(dir(rvc))
+
+
+def test_errors_are_one_hierarchy_across_extension_modules():
+    from rvc import robot, traj, vision
+
+    for call in (lambda: traj.trapezoidal(0, 1, amax=-1, vmax=1), lambda: vision.fit_plane(np.zeros((2, 2)), threshold=1),
+                 lambda: vision.erode(np.zeros((0, 3)), 1), lambda: vision.pnp_fiore(np.zeros((1, 3)), np.zeros((1, 2)),
+                                                                                   np.eye(3)),
+                 lambda: robot.UR5().fk(np.zeros(5))):
+        with pytest.raises(rvc.Error) as e:
+            call()
+        assert isinstance(e.value, ValueError)
+    with pytest.raises(rvc.UnreachablePoseError):
+        T = np.eye(4)
+        T[:3, 3] = [5, 0, 0]
+        robot.UR5().ik(T)
+
+
+def test_misspelt_keyword_names_the_nearest_one():
+    from rvc import traj
+
+    with pytest.raises(TypeError, match=r"unexpected keyword argument 'vmx' \(did you mean 'vmax'\?\)"):
+        traj.trapezoidal(0, 1, amax=1, vmx=2)
+    with pytest.raises(TypeError, match="it takes q0, q1"):
+        traj.trapezoidal(0, 1, zzz=2)
+
+
+def test_reprs_are_short():
+    from rvc import robot, traj, vision
+
+    tr = traj.trapezoidal(0, 1, amax=1, vmax=1)
+    path = traj.line([0, 0, 0], [1, 0, 0])
+    ct = traj.cartesian(path, traj.trapezoidal(0, path.length, amax=1, vmax=1))
+    depth = np.full((40, 50), 1.0)
+    cloud = vision.cloud_from_depth(depth, vision.Intrinsics(50, 50, 25, 20))
+    objects = [tr, tr.sample(), path, ct, ct.sample(), robot.UR5(), robot.UR5().ik_batch(np.eye(4)[None]),
+               robot.UR5().ik_numeric(robot.UR5().fk(np.zeros(6) + 0.3), np.zeros(6) + 0.2), cloud,
+               vision.mesh_from_organized(cloud), vision.label(depth > 0), vision.Intrinsics(1, 1, 0, 0)]
+    for o in objects:
+        r = repr(o)
+        assert " at 0x" not in r and len(r) < 160 and "\n" not in r, r
+    assert repr(robot.UR5()) == "UR5(dof=6)"
+    assert "valid=2000" in repr(cloud)
+
+
+def test_progress_takes_a_flag_or_a_callable():
+    from rvc.progress import track
+
+    seen = []
+    with track(lambda done, total, label: seen.append((done, total, label)), 2, "t") as bar:
+        bar.update("a")
+        bar.update("b")
+    assert seen == [(0, 2, "a"), (1, 2, "b"), (2, 2, "done")]
+    out = io.StringIO()
+    with track(True, 1, "title", out) as bar:
+        bar.update("x")
+    assert "title" in out.getvalue() and "1/1" in out.getvalue()
+    out = io.StringIO()
+    with track(False, 1, "title", out) as bar:
+        bar.update("x")
+    assert out.getvalue() == ""
