@@ -9,7 +9,7 @@ BUILD_ASAN := build/asan
 OUT ?= out
 export CMAKE_BUILD_PARALLEL_LEVEL := $(JOBS)
 
-.PHONY: all deps venv build test test-cpp test-asan test-python check-stubs stubs lint demo bench clean
+.PHONY: all deps venv build test test-fast test-cpp test-asan test-python test-python-fast check-stubs stubs lint format tidy demo bench clean
 
 all: build
 
@@ -60,12 +60,32 @@ check-stubs: build
 test-python: build
 	$(PY) -m pytest -q
 
-# Python lint (ruff) and spelling (codespell) of sources and docs.
+# Everything but the tests marked slow (the simulated cell end to end, reconstruction from photos).
+test-python-fast: build
+	$(PY) -m pytest -q -m "not slow"
+
+CXX_SOURCES = $(shell git ls-files '*.cpp' '*.hpp')
+
+# Lint: ruff (rules and format), clang-format, spelling (codespell).
 lint: venv
 	$(VENV)/bin/ruff check python tests bench tools
+	$(VENV)/bin/ruff format --check python tests bench tools
+	$(VENV)/bin/clang-format --dry-run -Werror $(CXX_SOURCES)
 	$(VENV)/bin/codespell python cpp tests bench tools apps README.md
 
+# Rewrite the sources in the project's style.
+format: venv
+	$(VENV)/bin/ruff check --fix python tests bench tools
+	$(VENV)/bin/ruff format python tests bench tools
+	$(VENV)/bin/clang-format -i $(CXX_SOURCES)
+
+# clang-tidy with the checks of .clang-tidy on every C++ source of the build (slow: minutes).
+tidy: build
+	$(VENV)/bin/clang-tidy -p $(BUILD_PY) --quiet $(filter %.cpp,$(CXX_SOURCES))
+
 test: lint test-cpp test-asan check-stubs test-python
+
+test-fast: lint test-cpp check-stubs test-python-fast
 
 demo: build
 	$(VENV)/bin/rvc demo --out $(OUT)

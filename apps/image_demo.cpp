@@ -18,7 +18,7 @@ int main() {
       for (const auto& d : disks)
         if (std::hypot(x - d[0], y - d[1]) <= d[2]) v += 90;
       if (x >= 40 && x < 150 && y >= 160 && y < 195) v += 70;  // the bar
-      if (std::hypot(x - 160, y - 80) <= 6) v -= 80;          // a dark spot inside a disk
+      if (std::hypot(x - 160, y - 80) <= 6) v -= 80;           // a dark spot inside a disk
       image[y * W + x] = static_cast<std::uint8_t>(std::min(255.0, v + ((x * 7 + y * 13) % 9) - 4));
     }
   std::vector<std::uint8_t> flat(H * W), mask(H * W), closed(H * W), filled(H * W), kept(H * W);
@@ -36,10 +36,11 @@ int main() {
   for (int k = 0; k < p.count; ++k) {
     const bool disk = p.circularity[k] > 0.85;
     (disk ? round : elongated)++;
-    std::printf("region %d: %-4s area %6.0f  centroid (%5.1f, %5.1f)  axes %5.1f x %5.1f  orientation %6.1f deg  "
-                "circularity %.2f  solidity %.2f\n",
-                k + 1, disk ? "disk" : "bar", p.area[k], p.centroid[k][0], p.centroid[k][1], p.major_axis[k],
-                p.minor_axis[k], p.orientation[k], p.circularity[k], p.solidity[k]);
+    std::printf(
+        "region %d: %-4s area %6.0f  centroid (%5.1f, %5.1f)  axes %5.1f x %5.1f  orientation %6.1f deg  "
+        "circularity %.2f  solidity %.2f\n",
+        k + 1, disk ? "disk" : "bar", p.area[k], p.centroid[k][0], p.centroid[k][1], p.major_axis[k], p.minor_axis[k],
+        p.orientation[k], p.circularity[k], p.solidity[k]);
   }
   std::printf("%d disks, %d bar\n", round, elongated);
   return round == 3 && elongated == 1 ? 0 : 1;

@@ -31,8 +31,8 @@ int main() {
     for (int x = 0; x < T; ++x) {
       double c[3] = {40, 40, 40};
       for (std::size_t k = 0; k < blobs.size(); k += 6) {
-        const double w = std::exp(-(std::pow(x - blobs[k], 2) + std::pow(y - blobs[k + 1], 2)) /
-                                  (2 * blobs[k + 2] * blobs[k + 2]));
+        const double w =
+            std::exp(-(std::pow(x - blobs[k], 2) + std::pow(y - blobs[k + 1], 2)) / (2 * blobs[k + 2] * blobs[k + 2]));
         for (int ch = 0; ch < 3; ++ch) c[ch] += 215 * w * blobs[k + 3 + ch];
       }
       for (int ch = 0; ch < 3; ++ch) tex[3 * (y * T + x) + ch] = static_cast<std::uint8_t>(std::fmin(255.0, c[ch]));
@@ -58,10 +58,12 @@ int main() {
   std::vector<std::uint8_t> rgb(640 * 480 * 3), grey(640 * 480);
   v::render_mesh(mesh, K, truth, ro, rgb.data(), nullptr);
   for (int i = 0; i < 640 * 480; ++i)
-    grey[i] = static_cast<std::uint8_t>(std::lround(0.299 * rgb[3 * i] + 0.587 * rgb[3 * i + 1] + 0.114 * rgb[3 * i + 2]));
+    grey[i] =
+        static_cast<std::uint8_t>(std::lround(0.299 * rgb[3 * i] + 0.587 * rgb[3 * i + 1] + 0.114 * rgb[3 * i + 2]));
   std::vector<std::uint8_t> tex_grey(T * T);
   for (int i = 0; i < T * T; ++i)
-    tex_grey[i] = static_cast<std::uint8_t>(std::lround(0.299 * tex[3 * i] + 0.587 * tex[3 * i + 1] + 0.114 * tex[3 * i + 2]));
+    tex_grey[i] =
+        static_cast<std::uint8_t>(std::lround(0.299 * tex[3 * i] + 0.587 * tex[3 * i + 1] + 0.114 * tex[3 * i + 2]));
   const v::Features fi = v::detect_sift(grey.data(), 480, 640);
   const v::Features ft = v::detect_sift(tex_grey.data(), T, T);
   const v::Matches m = v::match_descriptors(fi.descriptors.data(), fi.size(), ft.descriptors.data(), ft.size(), 128);
@@ -69,16 +71,17 @@ int main() {
   for (std::size_t k = 0; k < m.query.size(); ++k) {
     const auto i = static_cast<std::size_t>(m.query[k]), j = static_cast<std::size_t>(m.train[k]);
     // Texel centre (u + 0.5) / T across the square: the 3D point of the texture keypoint.
-    X.insert(X.end(), {-s + 2 * s * (ft.keypoints[2 * j] + 0.5) / T, -s + 2 * s * (ft.keypoints[2 * j + 1] + 0.5) / T, 0});
+    X.insert(X.end(),
+             {-s + 2 * s * (ft.keypoints[2 * j] + 0.5) / T, -s + 2 * s * (ft.keypoints[2 * j + 1] + 0.5) / T, 0});
     x.insert(x.end(), {fi.keypoints[2 * i], fi.keypoints[2 * i + 1]});
   }
   v::PnpRansacOptions o;
   o.threshold_px = 2.0;
   const v::PnpRansacResult r = v::pnp_ransac(X.data(), x.data(), m.query.size(), K, o);
-  std::printf("rendered plane: %zu SIFT matches, %zu inliers, RMS %.2f px, rotation error %.3f deg, "
-              "position error %.2f mm\n",
-              m.query.size(), r.inliers.size(), r.rms_px, angle_deg(r.pose.R, truth.R),
-              1000 * (r.pose.t - truth.t).norm());
+  std::printf(
+      "rendered plane: %zu SIFT matches, %zu inliers, RMS %.2f px, rotation error %.3f deg, "
+      "position error %.2f mm\n",
+      m.query.size(), r.inliers.size(), r.rms_px, angle_deg(r.pose.R, truth.R), 1000 * (r.pose.t - truth.t).norm());
 
   // A cube of 300 points, 1 px noise, every third correspondence replaced by a random pixel.
   std::normal_distribution<double> N(0.0, 1.0);
@@ -122,7 +125,8 @@ int main() {
   cam.t = Eigen::Vector3d(0.01, -0.02, 0.4);
   v::render_mesh(quad, K, cam, ro, rgb.data(), nullptr);
   for (int i = 0; i < 640 * 480; ++i)
-    grey[i] = static_cast<std::uint8_t>(std::lround(0.299 * rgb[3 * i] + 0.587 * rgb[3 * i + 1] + 0.114 * rgb[3 * i + 2]));
+    grey[i] =
+        static_cast<std::uint8_t>(std::lround(0.299 * rgb[3 * i] + 0.587 * rgb[3 * i + 1] + 0.114 * rgb[3 * i + 2]));
   const v::MarkerDetections md = v::detect_markers(grey.data(), 480, 640, "4X4_50");
   double marker_err = 1e9;
   if (md.ids.size() == 1 && md.ids[0] == 7) {

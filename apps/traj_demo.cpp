@@ -10,13 +10,11 @@
 using namespace rvc::traj;
 
 static void print(const char* name, const PiecewisePolynomial& tr) {
-  std::printf("%s: %d piece(s), degree %d, duration %.4f s\n", name, tr.pieces(), tr.degree(),
-              tr.duration());
+  std::printf("%s: %d piece(s), degree %d, duration %.4f s\n", name, tr.pieces(), tr.degree(), tr.duration());
   std::printf("%8s %12s %12s %12s %12s\n", "t", "q", "qd", "qdd", "qddd");
   for (int i = 0; i <= 8; ++i) {
     const double t = tr.t0() + tr.duration() * i / 8.0;
-    std::printf("%8.4f %12.6f %12.6f %12.6f %12.6f\n", t, tr(t, 0)[0], tr(t, 1)[0], tr(t, 2)[0],
-                tr(t, 3)[0]);
+    std::printf("%8.4f %12.6f %12.6f %12.6f %12.6f\n", t, tr(t, 0)[0], tr(t, 1)[0], tr(t, 2)[0], tr(t, 3)[0]);
   }
 }
 
@@ -49,8 +47,9 @@ int main() {
   TrapezoidalRequest timing;
   timing.amax = Eigen::VectorXd::Constant(1, 1.0);
   timing.vmax = Eigen::VectorXd::Constant(1, 0.5);
-  const CartesianTrajectory ct(path, trapezoidal(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, path.length()), timing),
-                               Orientation::Frenet);
+  const CartesianTrajectory ct(
+      path, trapezoidal(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, path.length()), timing),
+      Orientation::Frenet);
   std::printf("cartesian: %zu segments, length %.4f m, duration %.4f s\n", path.segments().size(), path.length(),
               ct.timing().duration());
   std::printf("%8s %30s %30s\n", "t", "p", "v");

@@ -23,8 +23,20 @@ R_BACKGROUND, R_CLOSE, MIN_AREA = 40, 3, 50
 # scikit-image 0.26 replaced min_size (drop < n) by max_size (drop <= n).
 _NEW_API = "max_size" in inspect.signature(skimage.morphology.remove_small_objects).parameters
 _SMALL = {"max_size": MIN_AREA - 1} if _NEW_API else {"min_size": MIN_AREA}
-SKIMAGE_PROPS = ["area", "centroid", "bbox", "axis_major_length", "axis_minor_length", "eccentricity",
-                 "orientation", "perimeter", "area_convex", "solidity", "area_filled", "equivalent_diameter_area"]
+SKIMAGE_PROPS = [
+    "area",
+    "centroid",
+    "bbox",
+    "axis_major_length",
+    "axis_minor_length",
+    "eccentricity",
+    "orientation",
+    "perimeter",
+    "area_convex",
+    "solidity",
+    "area_filled",
+    "equivalent_diameter_area",
+]
 
 
 def rvc_pipeline(image):
@@ -82,7 +94,13 @@ def image_bench(best, row) -> None:
     assert sk_labels.max() == labels.max(), (sk_labels.max(), labels.max())
     peers["skimage"] = best(lambda: skimage_pipeline(image, fb, fc), repeat=5)
     row(f"coins pipeline ({labels.max()} regions, 303 x 384)", best(lambda: rvc_pipeline(image), repeat=30), peers)
-    row("  of which open, radius-40 disk", best(lambda: morph.open(image, R_BACKGROUND), repeat=30),
-        {"OpenCV": best(lambda: cv2.morphologyEx(image, cv2.MORPH_OPEN, kb), repeat=10)} if cv2 is not None else {})
-    row("  of which regionprops", best(lambda: regionprops(labels), repeat=30),
-        {"skimage": best(lambda: _skimage_props(labels), repeat=10)})
+    row(
+        "  of which open, radius-40 disk",
+        best(lambda: morph.open(image, R_BACKGROUND), repeat=30),
+        {"OpenCV": best(lambda: cv2.morphologyEx(image, cv2.MORPH_OPEN, kb), repeat=10)} if cv2 is not None else {},
+    )
+    row(
+        "  of which regionprops",
+        best(lambda: regionprops(labels), repeat=30),
+        {"skimage": best(lambda: _skimage_props(labels), repeat=10)},
+    )

@@ -35,25 +35,35 @@ def pose_bench(best, row) -> None:
         peers = {}
         if cv2 is not None:
             for name, flag in (("SQPnP", cv2.SOLVEPNP_SQPNP), ("EPnP", cv2.SOLVEPNP_EPNP)):
-                peers[f"cv2 {name}"] = best(lambda flag=flag, X=X, x=x: cv2.solvePnP(X, x, K, None, flags=flag),
-                                            repeat=200)
+                peers[f"cv2 {name}"] = best(
+                    lambda flag=flag, X=X, x=x: cv2.solvePnP(X, x, K, None, flags=flag), repeat=200
+                )
         row(f"Fiore pose, {n} points", best(lambda X=X, x=x: vision.pnp_fiore(X, x, K), repeat=200), peers)
     X, x, R = _scene(100, rng)
     start = vision.pnp_fiore(X, x, K)
     peers = {}
     if cv2 is not None:
         peers["cv2 ITERATIVE"] = best(lambda: cv2.solvePnP(X, x, K, None, flags=cv2.SOLVEPNP_ITERATIVE), repeat=100)
-    row("Fiore + Levenberg-Marquardt, 100 points",
-        best(lambda: vision.refine_pose(X, x, K, vision.pnp_fiore(X, x, K)), repeat=100), peers)
+    row(
+        "Fiore + Levenberg-Marquardt, 100 points",
+        best(lambda: vision.refine_pose(X, x, K, vision.pnp_fiore(X, x, K)), repeat=100),
+        peers,
+    )
     assert vision.rotation_error_deg(vision.refine_pose(X, x, K, start).R, R) < 0.5
     X, x, R = _scene(500, rng, noise_px=1.0, outliers=0.3)
     r = vision.pnp_ransac(X, x, K, threshold_px=3.0)
     peers = {}
     if cv2 is not None:
         peers["cv2 solvePnPRansac"] = best(
-            lambda: cv2.solvePnPRansac(X, x, K, None, reprojectionError=3.0, confidence=0.999), repeat=10)
+            lambda: cv2.solvePnPRansac(X, x, K, None, reprojectionError=3.0, confidence=0.999), repeat=10
+        )
         _, rv, _, _ = cv2.solvePnPRansac(X, x, K, None, reprojectionError=3.0, confidence=0.999)
-        print(f"  (rotation error: rvc {vision.rotation_error_deg(r.R, R):.3f} deg, "
-              f"OpenCV {vision.rotation_error_deg(cv2.Rodrigues(rv)[0], R):.3f} deg)")
-    row("RANSAC + refinement, 500 points, 30 % outliers",
-        best(lambda: vision.pnp_ransac(X, x, K, threshold_px=3.0), repeat=10), peers)
+        print(
+            f"  (rotation error: rvc {vision.rotation_error_deg(r.R, R):.3f} deg, "
+            f"OpenCV {vision.rotation_error_deg(cv2.Rodrigues(rv)[0], R):.3f} deg)"
+        )
+    row(
+        "RANSAC + refinement, 500 points, 30 % outliers",
+        best(lambda: vision.pnp_ransac(X, x, K, threshold_px=3.0), repeat=10),
+        peers,
+    )

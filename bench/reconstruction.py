@@ -29,26 +29,37 @@ def reconstruction_bench(best, row) -> None:
     for k, p in enumerate(poses):
         name = f"view_{k:02d}.png"
         Image.fromarray(models.render(scene, K, p, W, H, background=(60, 60, 60)).image).save(
-            os.path.join(work, "photos", name))
+            os.path.join(work, "photos", name)
+        )
         truth[name] = p
     t0 = time.perf_counter()
-    rec = rc.reconstruct(os.path.join(work, "photos"), os.path.join(work, "model"), intrinsics=K, max_features=2048,
-                         progress=False)
+    rec = rc.reconstruct(
+        os.path.join(work, "photos"), os.path.join(work, "model"), intrinsics=K, max_features=2048, progress=False
+    )
     total = time.perf_counter() - t0
     names = rec.registered
-    sim = vision.align_similarity(np.array([rec.cameras[k].center for k in names]),
-                                  np.array([truth[k].center for k in names]))
-    c_err = np.linalg.norm(sim.apply(np.array([rec.cameras[k].center for k in names]))
-                           - np.array([truth[k].center for k in names]), axis=1).mean() / dist
+    sim = vision.align_similarity(
+        np.array([rec.cameras[k].center for k in names]), np.array([truth[k].center for k in names])
+    )
+    c_err = (
+        np.linalg.norm(
+            sim.apply(np.array([rec.cameras[k].center for k in names])) - np.array([truth[k].center for k in names]),
+            axis=1,
+        ).mean()
+        / dist
+    )
     r_err = np.mean([vision.rotation_error_deg(truth[k].R @ sim.R, rec.cameras[k].R) for k in names])
     P = sim.apply(rec.dense_points)
     q = np.abs(P) - HALF
-    d = np.minimum(np.abs(np.linalg.norm(np.maximum(q, 0), axis=1) + np.minimum(q.max(axis=1), 0)),
-                   np.abs(P[:, 2] + HALF[2]))
+    d = np.minimum(
+        np.abs(np.linalg.norm(np.maximum(q, 0), axis=1) + np.minimum(q.max(axis=1), 0)), np.abs(P[:, 2] + HALF[2])
+    )
     size = float(np.linalg.norm(2 * HALF))
     near = np.linalg.norm(P[:, :2], axis=1) < 0.3
     times = {k: round(v, 1) for k, v in rec.report["times_s"].items()}
     row(f"reconstruction, {n} views {W} x {H}, end to end", total, {})
-    print(f"  registered {len(names)}/{n}; camera centres {100 * c_err:.3f} % of the distance, rotations "
-          f"{r_err:.3f} deg; dense median distance {100 * np.median(d[near]) / size:.3f} % of the size; "
-          f"stages {times}")
+    print(
+        f"  registered {len(names)}/{n}; camera centres {100 * c_err:.3f} % of the distance, rotations "
+        f"{r_err:.3f} deg; dense median distance {100 * np.median(d[near]) / size:.3f} % of the size; "
+        f"stages {times}"
+    )

@@ -38,17 +38,20 @@ int main() {
   volatile double sink = 0;
   const double fk = per_call([&](int i) { sink = sink + robot.fk(Q[i]).translation().x(); }, N);
   KDL::Chain chain;
-  for (const DH& p : UR5::kDH) chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(p.a, p.alpha, p.d, 0)));
+  for (const DH& p : UR5::kDH)
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(p.a, p.alpha, p.d, 0)));
   KDL::ChainFkSolverPos_recursive kfk(chain);
   KDL::JntArray jq(6), jout(6), jmin(6), jmax(6);
   KDL::Frame F;
-  const double kdl = per_call([&](int i) {
-    for (int j = 0; j < 6; ++j) jq(j) = Q[i][j];
-    kfk.JntToCart(jq, F);
-    sink = sink + F.p.x();
-  }, N);
-  std::printf("%-44s rvc %8.3f us   KDL ChainFkSolverPos_recursive: %8.3f us = %5.2fx\n", "UR5 forward kinematics, per call",
-              fk * 1e6, kdl * 1e6, kdl / fk);
+  const double kdl = per_call(
+      [&](int i) {
+        for (int j = 0; j < 6; ++j) jq(j) = Q[i][j];
+        kfk.JntToCart(jq, F);
+        sink = sink + F.p.x();
+      },
+      N);
+  std::printf("%-44s rvc %8.3f us   KDL ChainFkSolverPos_recursive: %8.3f us = %5.2fx\n",
+              "UR5 forward kinematics, per call", fk * 1e6, kdl * 1e6, kdl / fk);
   Vector6d sols[8];
   const double ik = per_call([&](int i) { sink = sink + robot.ik(T[i], 0.0, sols); }, N);
   std::printf("%-44s rvc %8.3f us   (all solutions, each checked by FK)\n", "UR5 analytic IK, per call", ik * 1e6);

@@ -59,13 +59,21 @@ def splines(rtb) -> None:
     ref = CubicSpline(t, q, bc_type="clamped")
     x = np.linspace(t[0], t[-1], 1_000_000)
     np.testing.assert_allclose(sp(x[:1000]), ref(x[:1000]), atol=1e-8)
-    row("clamped cubic spline, build, 1e5 waypoints", best(lambda: traj.cubic_spline(t, q), repeat=20), {
-        "scipy CubicSpline": best(lambda: CubicSpline(t, q, bc_type="clamped"), repeat=20),
-    })
+    row(
+        "clamped cubic spline, build, 1e5 waypoints",
+        best(lambda: traj.cubic_spline(t, q), repeat=20),
+        {
+            "scipy CubicSpline": best(lambda: CubicSpline(t, q, bc_type="clamped"), repeat=20),
+        },
+    )
     # 5. q, qd, qdd of that spline at 1,000,000 sorted times.
-    row("spline q,qd,qdd at 1e6 sorted times", best(lambda: sp.evaluate(x, up_to=2)), {
-        "scipy CubicSpline": best(lambda: (ref(x), ref(x, 1), ref(x, 2)), repeat=5),
-    })
+    row(
+        "spline q,qd,qdd at 1e6 sorted times",
+        best(lambda: sp.evaluate(x, up_to=2)),
+        {
+            "scipy CubicSpline": best(lambda: (ref(x), ref(x, 1), ref(x, 2)), repeat=5),
+        },
+    )
     # 6. Smoothing splines. scipy's make_smoothing_spline has natural ends (rvc imposes v0, vn),
     # lam = (1 - mu) / mu makes the two functionals the same up to the end conditions.
     mu = 0.5
@@ -111,8 +119,9 @@ def cartesian_bench() -> None:
     pts = [[0, 0, 0], [0.5, 0, 0], [0.5, 0.4, 0.1], [0.1, 0.5, 0.2], [0.2, 0.9, 0.2], [0.7, 0.9, 0.4]]
     poly = traj.compose([traj.line(a, b) for a, b in zip(pts[:-1], pts[1:])], blend_radius=0.05)
     end = poly.evaluate(np.array([poly.length]), up_to=1)
-    tail = traj.arc(center=end[0][0] + [0.0, 0.0, 0.2], start=end[0][0],
-                    normal=np.cross([0.0, 0.0, 0.2], end[1][0]), angle=1.0)
+    tail = traj.arc(
+        center=end[0][0] + [0.0, 0.0, 0.2], start=end[0][0], normal=np.cross([0.0, 0.0, 0.2], end[1][0]), angle=1.0
+    )
     path = traj.compose([poly, tail])
     assert len(path) == 10
     timing = traj.trapezoidal(0.0, path.length, amax=1.0, vmax=0.5)
@@ -121,9 +130,13 @@ def cartesian_bench() -> None:
     ours, theirs = ct.sample(t), numpy_cartesian(path, timing, t)
     for x, y in zip((ours.p, ours.v, ours.a, ours.j), theirs[:4]):
         np.testing.assert_allclose(x, y, atol=1e-9)
-    row("cartesian 10 segments p,v,a,j,R at 1e5 times", best(lambda: ct.sample(t), repeat=20), {
-        "numpy line/arc evaluation": best(lambda: numpy_cartesian(path, timing, t), repeat=10),
-    })
+    row(
+        "cartesian 10 segments p,v,a,j,R at 1e5 times",
+        best(lambda: ct.sample(t), repeat=20),
+        {
+            "numpy line/arc evaluation": best(lambda: numpy_cartesian(path, timing, t), repeat=10),
+        },
+    )
 
 
 def robot_bench(rtb) -> None:
@@ -143,8 +156,9 @@ def robot_bench(rtb) -> None:
         import ur_analytic_ik
 
         np.testing.assert_allclose(ur_analytic_ik.ur5.forward_kinematics(*Q[0]), T[0], atol=1e-12)
-        peers["ur-analytic-ik"] = best(lambda: [ur_analytic_ik.ur5.inverse_kinematics(x) for x in T[:2000]],
-                                       repeat=5) / 2000
+        peers["ur-analytic-ik"] = (
+            best(lambda: [ur_analytic_ik.ur5.inverse_kinematics(x) for x in T[:2000]], repeat=5) / 2000
+        )
     except ImportError:
         print("(ur-analytic-ik not installed: skipped)")
     dh = rtb.models.DH.UR5()  # the DH model: no robot data to download
@@ -170,15 +184,23 @@ def main() -> int:
         np.testing.assert_allclose(ours_k, theirs_k, rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(rtb.quintic(0.0, 1.0, t).q, quintic(t), atol=1e-12)
     ours = best(lambda: quintic.evaluate(t, up_to=2))
-    row("quintic q,qd,qdd at 1e6 times, new arrays", ours, {
-        "numpy Horner": best(lambda: numpy_horner(c, t)),
-        "rtb.quintic": best(lambda: rtb.quintic(0.0, 1.0, t), repeat=5),
-    })
+    row(
+        "quintic q,qd,qdd at 1e6 times, new arrays",
+        ours,
+        {
+            "numpy Horner": best(lambda: numpy_horner(c, t)),
+            "rtb.quintic": best(lambda: rtb.quintic(0.0, 1.0, t), repeat=5),
+        },
+    )
     bufs = (np.empty(n), np.empty(n), np.empty(n))
     ours = best(lambda: quintic.evaluate(t, up_to=2, out=bufs))
-    row("quintic q,qd,qdd at 1e6 times, out= arrays", ours, {
-        "numpy Horner in place": best(lambda: numpy_horner(c, t, out=bufs)),
-    })
+    row(
+        "quintic q,qd,qdd at 1e6 times, out= arrays",
+        ours,
+        {
+            "numpy Horner in place": best(lambda: numpy_horner(c, t, out=bufs)),
+        },
+    )
 
     # 2. A trapezoid at 100,000 times (rtb: trapezoidal with the same duration and cruise velocity).
     m = 100_000
@@ -186,20 +208,32 @@ def main() -> int:
     tt = np.linspace(0.0, 2.0, m)
     np.testing.assert_allclose(rtb.trapezoidal(0.0, 1.0, tt, V=0.75).q, trap(tt), atol=1e-9)
     ours = best(lambda: trap.evaluate(tt, up_to=2), repeat=50)
-    row("trapezoid q,qd,qdd at 1e5 times", ours, {
-        "rtb.trapezoidal": best(lambda: rtb.trapezoidal(0.0, 1.0, tt, V=0.75), repeat=5),
-    })
+    row(
+        "trapezoid q,qd,qdd at 1e5 times",
+        ours,
+        {
+            "rtb.trapezoidal": best(lambda: rtb.trapezoidal(0.0, 1.0, tt, V=0.75), repeat=5),
+        },
+    )
 
     # 3. Constructing a trapezoid from Python.
     k = 20_000
     ours = best(lambda: traj.trapezoidal(0.0, 1.0, amax=2.0, vmax=1.0), repeat=7, number=k)
-    row("construct trapezoid (amax, vmax), per call", ours, {
-        "rtb trapezoidal_func": best(lambda: trapezoidal_func(0.0, 1.0, 2.0), repeat=7, number=k),
-    })
+    row(
+        "construct trapezoid (amax, vmax), per call",
+        ours,
+        {
+            "rtb trapezoidal_func": best(lambda: trapezoidal_func(0.0, 1.0, 2.0), repeat=7, number=k),
+        },
+    )
     ours = best(lambda: traj.trapezoidal(0.0, 1.0, duration=2.0, vmax=0.75), repeat=7, number=k)
-    row("construct trapezoid (duration, vmax), per call", ours, {
-        "rtb trapezoidal_func": best(lambda: trapezoidal_func(0.0, 1.0, 2.0, V=0.75), repeat=7, number=k),
-    })
+    row(
+        "construct trapezoid (duration, vmax), per call",
+        ours,
+        {
+            "rtb trapezoidal_func": best(lambda: trapezoidal_func(0.0, 1.0, 2.0, V=0.75), repeat=7, number=k),
+        },
+    )
     splines(rtb)
     cartesian_bench()
     robot_bench(rtb)

@@ -41,13 +41,19 @@ def vision_bench(best, row) -> None:
         intr = o3d.camera.PinholeCameraIntrinsic(W, H, fx, fy, cx, cy)
         pc = o3d.geometry.PointCloud.create_from_depth_image(img, intr, depth_scale=1.0, depth_trunc=2.0)
         assert abs(len(pc.points) - int((depth > 0).sum())) < 0.01 * depth.size
-        peers["Open3D"] = best(lambda: o3d.geometry.PointCloud.create_from_depth_image(
-            img, intr, depth_scale=1.0, depth_trunc=2.0), repeat=30)
-    row("640 x 480 depth -> organised cloud", best(lambda: vision.cloud_from_depth(depth, K, zmin=0.3, zmax=2.0),
-                                                     repeat=50), peers)
+        peers["Open3D"] = best(
+            lambda: o3d.geometry.PointCloud.create_from_depth_image(img, intr, depth_scale=1.0, depth_trunc=2.0),
+            repeat=30,
+        )
+    row(
+        "640 x 480 depth -> organised cloud",
+        best(lambda: vision.cloud_from_depth(depth, K, zmin=0.3, zmax=2.0), repeat=50),
+        peers,
+    )
 
-    row("organised mesh of a 640 x 480 cloud", best(lambda: vision.mesh_from_organized(c), repeat=30),
-        {})  # PCL OrganizedFastMesh: see rvc_vision_bench
+    row(
+        "organised mesh of a 640 x 480 cloud", best(lambda: vision.mesh_from_organized(c), repeat=30), {}
+    )  # PCL OrganizedFastMesh: see rvc_vision_bench
 
     P = rng.normal(size=(1_000_000, 3)) * [0.3, 0.2, 0.05] + [1.0, -2.0, 3.0]
     f = vision.canonical_frame(P)
@@ -76,6 +82,9 @@ def vision_bench(best, row) -> None:
         model, _ = pcd.segment_plane(0.003, 3, 1000)
         errs += f", Open3D {_angle(model[:3], truth):.5f} deg"
         peers["Open3D segment_plane"] = best(lambda: pcd.segment_plane(0.003, 3, 1000), repeat=5)
-    row("plane RANSAC, 300,000 points, 30 % outliers", best(lambda: vision.fit_plane(X, threshold=0.003), repeat=10),
-        peers)
+    row(
+        "plane RANSAC, 300,000 points, 30 % outliers",
+        best(lambda: vision.fit_plane(X, threshold=0.003), repeat=10),
+        peers,
+    )
     print(f"    {errs}")

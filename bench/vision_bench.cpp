@@ -46,7 +46,8 @@ int main() {
   std::uniform_real_distribution<double> u01(0, 1);
   std::vector<float> depth(H * W);
   for (int v = 0; v < H; ++v)
-    for (int u = 0; u < W; ++u) depth[v * W + u] = u01(rng) < 0.02 ? 0.f : static_cast<float>(1.0 + 0.3 * u / W + 0.05 * std::sin(v / 30.0));
+    for (int u = 0; u < W; ++u)
+      depth[v * W + u] = u01(rng) < 0.02 ? 0.f : static_cast<float>(1.0 + 0.3 * u / W + 0.05 * std::sin(v / 30.0));
   std::vector<float> xyz(3 * H * W);
   std::vector<std::uint8_t> valid(H * W);
   back_project(depth.data(), H, W, W, K, {0.3, 2.0, 1.0}, xyz.data(), valid.data());
@@ -55,7 +56,9 @@ int main() {
   std::vector<std::int64_t> pix(H * W);
   std::vector<std::int32_t> faces(6 * (H - 1) * (W - 1));
   MeshCounts mc;
-  const double ours = best([&] { mc = mesh_from_organized(xyz.data(), valid.data(), H, W, {}, verts.data(), pix.data(), faces.data()); }, 30);
+  const double ours = best(
+      [&] { mc = mesh_from_organized(xyz.data(), valid.data(), H, W, {}, verts.data(), pix.data(), faces.data()); },
+      30);
 
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>(W, H));
   for (int i = 0; i < H * W; ++i) (*cloud)[i] = pcl::PointXYZ(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
@@ -64,7 +67,12 @@ int main() {
   ofm.setTriangulationType(pcl::OrganizedFastMesh<pcl::PointXYZ>::TRIANGLE_ADAPTIVE_CUT);
   ofm.setInputCloud(cloud);
   std::vector<pcl::Vertices> polys;
-  const double theirs = best([&] { polys.clear(); ofm.reconstruct(polys); }, 10);
+  const double theirs = best(
+      [&] {
+        polys.clear();
+        ofm.reconstruct(polys);
+      },
+      10);
   row("organised mesh 640 x 480", ours, "PCL OrganizedFastMesh", theirs);
   std::printf("    faces: rvc %zu, PCL %zu\n", mc.faces, polys.size());
 
@@ -94,7 +102,9 @@ int main() {
   const double theirs_plane = best([&] { seg.segment(idx, coef); }, 5);
   row("plane RANSAC 300,000 points, 30 % outliers", ours_plane, "PCL SACSegmentation+optimize", theirs_plane);
   const double e_ours = std::acos(std::min(1.0, std::fabs(pl.normal.z()))) * 180 / M_PI;
-  const double nz = std::fabs(coef.values[2]) / std::sqrt(coef.values[0] * coef.values[0] + coef.values[1] * coef.values[1] + coef.values[2] * coef.values[2]);
+  const double nz =
+      std::fabs(coef.values[2]) /
+      std::sqrt(coef.values[0] * coef.values[0] + coef.values[1] * coef.values[1] + coef.values[2] * coef.values[2]);
   std::printf("    normal error: rvc %.5f deg, PCL %.5f deg\n", e_ours, std::acos(std::min(1.0, nz)) * 180 / M_PI);
   return 0;
 }

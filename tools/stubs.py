@@ -47,8 +47,9 @@ def main() -> int:
                 shutil.copyfile(fresh / n, PACKAGE / n)
             print(f"stubs written: {', '.join(names)}; typing.Any per file: {count_any(PACKAGE)}")
             return 0
-        drift = [n for n in names
-                 if not (PACKAGE / n).exists() or not filecmp.cmp(fresh / n, PACKAGE / n, shallow=False)]
+        drift = [
+            n for n in names if not (PACKAGE / n).exists() or not filecmp.cmp(fresh / n, PACKAGE / n, shallow=False)
+        ]
         if drift:
             for n in drift:
                 a = PACKAGE / n

@@ -7,10 +7,9 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from typing import List, Optional
 
 
-def main(argv: Optional[List[str]] = None) -> int:
+def main(argv: list[str] | None = None) -> int:
     import rvc
 
     parser = argparse.ArgumentParser(prog="rvc", description="Robotics, Vision and Control")
@@ -21,8 +20,9 @@ def main(argv: Optional[List[str]] = None) -> int:
     demo.add_argument("--only", nargs="*", metavar="SECTION", help="only sections whose title contains these words")
     pp = sub.add_parser("pick-and-place", help="scan the table and move four cubes in a headless MuJoCo cell")
     pp.add_argument("--seed", type=int, default=0, help="layout of the cubes and destinations (default: 0)")
-    pp.add_argument("--out", default="out/pick_and_place", metavar="DIR",
-                    help="output directory (default: out/pick_and_place)")
+    pp.add_argument(
+        "--out", default="out/pick_and_place", metavar="DIR", help="output directory (default: out/pick_and_place)"
+    )
     pp.add_argument("--no-animation", action="store_true", help="skip the animation (faster)")
     rec = sub.add_parser("reconstruct", help="cameras, sparse and dense clouds and a mesh from photos (CPU)")
     rec.add_argument("images", metavar="IMAGES_DIR", help="folder of photos (png, jpg, tif, bmp)")
@@ -50,11 +50,16 @@ def main(argv: Optional[List[str]] = None) -> int:
         paths = outputs.write(result, args.out)
         for c in result.cubes:
             state = "placed" if c.placed else "NOT placed"
-            detail = (f"{1000 * c.position_error_m:.1f} mm, {c.yaw_error_deg:.2f} deg"
-                      if c.position_error_m is not None else c.reason)
+            detail = (
+                f"{1000 * c.position_error_m:.1f} mm, {c.yaw_error_deg:.2f} deg"
+                if c.position_error_m is not None
+                else c.reason
+            )
             print(f"cube {c.id}: {state} ({c.orientation} grasp; {detail})")
-        print(f"{result.cubes_placed}/{len(result.cubes)} cubes placed; simulated {result.simulated_time_s:.1f} s "
-              f"in {result.wall_time_s:.1f} s; outputs in {os.path.abspath(args.out)} ({len(paths)} files)")
+        print(
+            f"{result.cubes_placed}/{len(result.cubes)} cubes placed; simulated {result.simulated_time_s:.1f} s "
+            f"in {result.wall_time_s:.1f} s; outputs in {os.path.abspath(args.out)} ({len(paths)} files)"
+        )
         return 0 if result.cubes_placed == len(result.cubes) else 1
     elif args.command == "reconstruct":
         return _reconstruct(args)
@@ -77,10 +82,13 @@ def _reconstruct(args) -> int:
             first = sorted(f for f in os.listdir(args.images) if f.lower().endswith(reconstruction.IMAGE_SUFFIXES))
             with Image.open(os.path.join(args.images, first[0])) as im:
                 K = vision.intrinsics_from_35mm(args.focal_35mm, *im.size)
-        r = reconstruction.reconstruct(args.images, args.out, intrinsics=K, matcher=args.matcher,
-                                       max_features=args.max_features, dense=False)
-        print(f"{len(r.registered)}/{len(r.images)} images registered, {len(r.points)} sparse points, "
-              f"mean reprojection error {r.report['mean_reprojection_error_px']:.2f} px")
+        r = reconstruction.reconstruct(
+            args.images, args.out, intrinsics=K, matcher=args.matcher, max_features=args.max_features, dense=False
+        )
+        print(
+            f"{len(r.registered)}/{len(r.images)} images registered, {len(r.points)} sparse points, "
+            f"mean reprojection error {r.report['mean_reprojection_error_px']:.2f} px"
+        )
         if not args.no_dense:
             r = reconstruction.densify(r, mesh=not args.no_mesh)
             mesh = f", mesh of {len(r.mesh.faces)} triangles" if r.mesh else ""

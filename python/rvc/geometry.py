@@ -16,15 +16,26 @@ Conventions, used everywhere in rvc:
 
 from __future__ import annotations
 
-from typing import Optional, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
 from rvc.errors import InvalidInputError
 
 __all__ = [
-    "rot_x", "rot_y", "rot_z", "rotation_from_axis_angle", "axis_angle", "quat_from_matrix", "matrix_from_quat",
-    "random_rotation", "transform", "inverse_transform", "look_at", "rotation_angle", "rotation_error_deg",
+    "rot_x",
+    "rot_y",
+    "rot_z",
+    "rotation_from_axis_angle",
+    "axis_angle",
+    "quat_from_matrix",
+    "matrix_from_quat",
+    "random_rotation",
+    "transform",
+    "inverse_transform",
+    "look_at",
+    "rotation_angle",
+    "rotation_error_deg",
     "skew",
 ]
 
@@ -69,7 +80,7 @@ def skew(v: Sequence[float]) -> np.ndarray:
     return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
 
 
-def rotation_from_axis_angle(axis: Sequence[float], angle: Optional[float] = None) -> np.ndarray:
+def rotation_from_axis_angle(axis: Sequence[float], angle: float | None = None) -> np.ndarray:
     """Rodrigues' formula: the rotation by ``angle`` about ``axis`` (normalised), or, with
     ``angle`` omitted, about the rotation vector ``axis`` by its norm."""
     a = _vector(axis, "axis")
@@ -91,8 +102,9 @@ def _rotation(R, name: str = "R") -> np.ndarray:
         raise InvalidInputError(f"{name} must be finite")
     orth = float(np.linalg.norm(M.T @ M - np.eye(3)))
     if orth > 1e-6 or np.linalg.det(M) < 0:
-        raise InvalidInputError(f"{name} is not a rotation: |R^T R - I|={orth:.3g} (limit 1e-6), "
-                                f"det R={np.linalg.det(M):.6g}")
+        raise InvalidInputError(
+            f"{name} is not a rotation: |R^T R - I|={orth:.3g} (limit 1e-6), det R={np.linalg.det(M):.6g}"
+        )
     return M
 
 
@@ -125,9 +137,13 @@ def matrix_from_quat(q: Sequence[float]) -> np.ndarray:
     if n == 0.0:
         raise InvalidInputError("q is the zero quaternion")
     w, x, y, z = v / n
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
 
 
 def axis_angle(R: np.ndarray) -> np.ndarray:
@@ -156,7 +172,7 @@ def random_rotation(rng: np.random.Generator) -> np.ndarray:
     return matrix_from_quat(rng.normal(size=4))
 
 
-def transform(R: Optional[np.ndarray] = None, t: Optional[Sequence[float]] = None) -> np.ndarray:
+def transform(R: np.ndarray | None = None, t: Sequence[float] | None = None) -> np.ndarray:
     """The 4 x 4 transform [[R, t], [0, 1]] (identity rotation or zero translation if omitted)."""
     T = np.eye(4)
     if R is not None:

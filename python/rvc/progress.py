@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import sys
 import time
-from typing import Callable, Optional, TextIO, Union
+from typing import Callable, TextIO, Union
 
 __all__ = ["Progress", "ProgressLike", "track"]
 
@@ -26,8 +26,16 @@ class Progress:
     Use as a context manager; :meth:`update` announces the next step.
     """
 
-    def __init__(self, total: int, title: str, stream: Optional[TextIO] = None, width: int = 30, *,
-                 callback: Optional[Callable[[int, int, str], None]] = None, enabled: bool = True):
+    def __init__(
+        self,
+        total: int,
+        title: str,
+        stream: TextIO | None = None,
+        width: int = 30,
+        *,
+        callback: Callable[[int, int, str], None] | None = None,
+        enabled: bool = True,
+    ):
         self.total, self.title, self.width = max(int(total), 0), title, width
         self.stream = sys.stderr if stream is None else stream
         self.callback, self.enabled = callback, enabled
@@ -73,7 +81,7 @@ class Progress:
             self.stream.write("\n")
 
 
-def track(progress: ProgressLike, total: int, title: str, stream: Optional[TextIO] = None) -> Progress:
+def track(progress: ProgressLike, total: int, title: str, stream: TextIO | None = None) -> Progress:
     """The :class:`Progress` that ``progress`` (True, False/None or a callable) asks for."""
     if callable(progress):
         return Progress(total, title, stream, callback=progress)

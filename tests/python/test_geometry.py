@@ -74,15 +74,18 @@ def test_look_at_is_world_to_camera_with_opencv_axes():
     assert np.linalg.det(p.R) == pytest.approx(1.0)
 
 
-@pytest.mark.parametrize("call, match", [
-    (lambda: g.look_at([0, 0, 1], [0, 0, 0]), "parallel"),
-    (lambda: g.look_at([0, 0, 1], [0, 0, 1]), "coincide"),
-    (lambda: g.rot_z(np.nan), "finite"),
-    (lambda: g.quat_from_matrix(2 * np.eye(3)), "not a rotation"),
-    (lambda: g.matrix_from_quat([0, 0, 0, 0]), "zero"),
-    (lambda: g.rotation_from_axis_angle([0, 0, 0], 1.0), "zero"),
-    (lambda: g.transform(np.eye(2)), "shape"),
-])
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda: g.look_at([0, 0, 1], [0, 0, 0]), "parallel"),
+        (lambda: g.look_at([0, 0, 1], [0, 0, 1]), "coincide"),
+        (lambda: g.rot_z(np.nan), "finite"),
+        (lambda: g.quat_from_matrix(2 * np.eye(3)), "not a rotation"),
+        (lambda: g.matrix_from_quat([0, 0, 0, 0]), "zero"),
+        (lambda: g.rotation_from_axis_angle([0, 0, 0], 1.0), "zero"),
+        (lambda: g.transform(np.eye(2)), "shape"),
+    ],
+)
 def test_bad_input_raises(call, match):
     with pytest.raises(rvc.InvalidInputError, match=match):
         call()

@@ -14,16 +14,20 @@ def _run(code: str) -> str:
 
 
 def test_import_traj_maps_no_vision_library():
-    out = _run("import rvc.traj, rvc.robot\n"
-               "maps = open('/proc/self/maps').read()\n"
-               "print(sorted({l.split('/')[-1] for l in maps.splitlines() if 'libpcl' in l or 'libvtk' in l "
-               "or 'libopencv' in l}))")
+    out = _run(
+        "import rvc.traj, rvc.robot\n"
+        "maps = open('/proc/self/maps').read()\n"
+        "print(sorted({l.split('/')[-1] for l in maps.splitlines() if 'libpcl' in l or 'libvtk' in l "
+        "or 'libopencv' in l}))"
+    )
     assert out.strip() == "[]"
 
 
 def test_domains_load_on_first_use():
-    out = _run("import sys, rvc\n"
-               "print('rvc.vision' in sys.modules, rvc.vision.fit_plane.__module__, 'rvc.vision' in sys.modules)")
+    out = _run(
+        "import sys, rvc\n"
+        "print('rvc.vision' in sys.modules, rvc.vision.fit_plane.__module__, 'rvc.vision' in sys.modules)"
+    )
     assert out.split() == ["False", "rvc.vision.fitting", "True"]
     with pytest.raises(AttributeError, match="no attribute"):
         rvc.nonexistent  # noqa: B018
@@ -34,10 +38,14 @@ def test_domains_load_on_first_use():
 def test_errors_are_one_hierarchy_across_extension_modules():
     from rvc import robot, traj, vision
 
-    for call in (lambda: traj.trapezoidal(0, 1, amax=-1, vmax=1), lambda: vision.fit_plane(np.zeros((2, 2)), threshold=1),
-                 lambda: vision.erode(np.zeros((0, 3)), 1), lambda: vision.pnp_fiore(np.zeros((1, 3)), np.zeros((1, 2)),
-                                                                                   np.eye(3)),
-                 lambda: robot.UR5().fk(np.zeros(5))):
+    calls = (
+        lambda: traj.trapezoidal(0, 1, amax=-1, vmax=1),
+        lambda: vision.fit_plane(np.zeros((2, 2)), threshold=1),
+        lambda: vision.erode(np.zeros((0, 3)), 1),
+        lambda: vision.pnp_fiore(np.zeros((1, 3)), np.zeros((1, 2)), np.eye(3)),
+        lambda: robot.UR5().fk(np.zeros(5)),
+    )
+    for call in calls:
         with pytest.raises(rvc.Error) as e:
             call()
         assert isinstance(e.value, ValueError)
@@ -64,9 +72,20 @@ def test_reprs_are_short():
     ct = traj.cartesian(path, traj.trapezoidal(0, path.length, amax=1, vmax=1))
     depth = np.full((40, 50), 1.0)
     cloud = vision.cloud_from_depth(depth, vision.Intrinsics(50, 50, 25, 20))
-    objects = [tr, tr.sample(), path, ct, ct.sample(), robot.UR5(), robot.UR5().ik_batch(np.eye(4)[None]),
-               robot.UR5().ik_numeric(robot.UR5().fk(np.zeros(6) + 0.3), np.zeros(6) + 0.2), cloud,
-               vision.mesh_from_organized(cloud), vision.label(depth > 0), vision.Intrinsics(1, 1, 0, 0)]
+    objects = [
+        tr,
+        tr.sample(),
+        path,
+        ct,
+        ct.sample(),
+        robot.UR5(),
+        robot.UR5().ik_batch(np.eye(4)[None]),
+        robot.UR5().ik_numeric(robot.UR5().fk(np.zeros(6) + 0.3), np.zeros(6) + 0.2),
+        cloud,
+        vision.mesh_from_organized(cloud),
+        vision.label(depth > 0),
+        vision.Intrinsics(1, 1, 0, 0),
+    ]
     for o in objects:
         r = repr(o)
         assert " at 0x" not in r and len(r) < 160 and "\n" not in r, r

@@ -17,7 +17,7 @@ void bind_calibration(py::module_& m) {
         {
           py::gil_scoped_release release;
           found = camera::find_chessboard({g.data(), static_cast<int>(g.shape(0)), static_cast<int>(g.shape(1))},
-                                     pattern.first, pattern.second, corners);
+                                          pattern.first, pattern.second, corners);
         }
         if (!found) return std::nullopt;
         py::array_t<double> out({static_cast<py::ssize_t>(corners.size() / 2), py::ssize_t{2}});
@@ -46,8 +46,8 @@ void bind_calibration(py::module_& m) {
         for (std::size_t i = 0; i < images_obj.size(); ++i) {
           const std::string name = str("images[", i, "]");
           keep.push_back(grey_of(images_obj[i].h, name.c_str()));
-          images.push_back({keep.back().data(), static_cast<int>(keep.back().shape(0)),
-                            static_cast<int>(keep.back().shape(1))});
+          images.push_back(
+              {keep.back().data(), static_cast<int>(keep.back().shape(0)), static_cast<int>(keep.back().shape(1))});
         }
         py::gil_scoped_release release;
         return camera::calibrate_chessboard(images, pattern.first, pattern.second, square, fix_distortion);

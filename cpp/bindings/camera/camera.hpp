@@ -2,9 +2,9 @@
 // forms, correspondences, grey images.
 #pragma once
 
-#include <Eigen/Geometry>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <string>
@@ -72,7 +72,6 @@ inline Bytes grey_of(py::handle h, const char* name) {
   if (a.shape(0) == 0 || a.shape(1) == 0) throw InvalidInput(str(name, " is empty: shape ", shape_of(a)));
   return Bytes::ensure(a);
 }
-
 
 void bind_intrinsics(py::module_& m);
 void bind_pose(py::module_& m);

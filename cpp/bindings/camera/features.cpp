@@ -73,15 +73,15 @@ void bind_features(py::module_& m) {
       [](const ArrayLike& q_obj, const ArrayLike& t_obj, double ratio, bool cross_check) {
         const py::array qa = as_numeric(q_obj, "query"), ta = as_numeric(t_obj, "train");
         if (qa.ndim() != 2 || ta.ndim() != 2 || qa.shape(1) != ta.shape(1) || qa.shape(1) < 1)
-          throw InvalidInput(str("descriptors must be (N, D) arrays of one D, got ", shape_of(qa), " and ",
-                                 shape_of(ta)));
+          throw InvalidInput(
+              str("descriptors must be (N, D) arrays of one D, got ", shape_of(qa), " and ", shape_of(ta)));
         const Floats q = Floats::ensure(qa), t = Floats::ensure(ta);
         camera::Matches mt;
         {
           py::gil_scoped_release release;
           mt = camera::match_descriptors(q.data(), static_cast<std::size_t>(q.shape(0)), t.data(),
-                                    static_cast<std::size_t>(t.shape(0)), static_cast<int>(q.shape(1)), ratio,
-                                    cross_check);
+                                         static_cast<std::size_t>(t.shape(0)), static_cast<int>(q.shape(1)), ratio,
+                                         cross_check);
         }
         const auto n = static_cast<py::ssize_t>(mt.query.size());
         py::array_t<std::int64_t> pairs({n, py::ssize_t{2}});

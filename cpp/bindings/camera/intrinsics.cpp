@@ -13,15 +13,16 @@ camera::Intrinsics intrinsics_of(py::handle h) {
   const DoubleArray M = DoubleArray::ensure(a);
   const double* k = M.data();
   if (k[1] != 0.0 || k[3] != 0.0 || k[6] != 0.0 || k[7] != 0.0 || k[8] != 1.0)
-    throw InvalidInput(str("K must be [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] (no skew), got [[", k[0], ", ", k[1],
-                           ", ", k[2], "], [", k[3], ", ", k[4], ", ", k[5], "], [", k[6], ", ", k[7], ", ", k[8], "]]"));
+    throw InvalidInput(str("K must be [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] (no skew), got [[", k[0], ", ", k[1], ", ",
+                           k[2], "], [", k[3], ", ", k[4], ", ", k[5], "], [", k[6], ", ", k[7], ", ", k[8], "]]"));
   camera::Intrinsics K{k[0], k[4], k[2], k[5]};
   K.validate();
   return K;
 }
 
 void bind_intrinsics(py::module_& m) {
-  py::class_<camera::Intrinsics>(m, "Intrinsics", "Pinhole intrinsics in pixels (OpenCV convention: pixel centres at integers).")
+  py::class_<camera::Intrinsics>(m, "Intrinsics",
+                                 "Pinhole intrinsics in pixels (OpenCV convention: pixel centres at integers).")
       .def(py::init([](double fx, double fy, double cx, double cy) {
              camera::Intrinsics K{fx, fy, cx, cy};
              K.validate();
@@ -32,11 +33,14 @@ void bind_intrinsics(py::module_& m) {
       .def_readonly("fy", &camera::Intrinsics::fy)
       .def_readonly("cx", &camera::Intrinsics::cx)
       .def_readonly("cy", &camera::Intrinsics::cy)
-      .def_property_readonly("K", [](const camera::Intrinsics& K) {
-        Eigen::Matrix3d M;
-        M << K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1;
-        return M;
-      }, "The 3 x 3 camera matrix.")
+      .def_property_readonly(
+          "K",
+          [](const camera::Intrinsics& K) {
+            Eigen::Matrix3d M;
+            M << K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1;
+            return M;
+          },
+          "The 3 x 3 camera matrix.")
       .def("__repr__", [](const camera::Intrinsics& K) {
         return str("Intrinsics(fx=", K.fx, ", fy=", K.fy, ", cx=", K.cx, ", cy=", K.cy, ")");
       });

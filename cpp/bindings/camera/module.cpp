@@ -4,8 +4,9 @@
 #include "camera.hpp"
 
 PYBIND11_MODULE(_camera, m) {
-  m.doc() = "rvc C++ core: camera intrinsics and poses (Fiore, LM, RANSAC), rendering, SIFT, chessboard calibration, "
-            "ArUco markers, stereo depth, Poisson surfaces.";
+  m.doc() =
+      "rvc C++ core: camera intrinsics and poses (Fiore, LM, RANSAC), rendering, SIFT, chessboard calibration, "
+      "ArUco markers, stereo depth, Poisson surfaces.";
   rvc::bindings::register_errors();
   rvc::bindings::bind_intrinsics(m);
   rvc::bindings::bind_pose(m);

@@ -1,4 +1,5 @@
-// Bindings of rvc/camera/pose.hpp: camera pose from 2D-3D correspondences (Fiore, Levenberg-Marquardt, RANSAC), projection, similarity.
+// Bindings of rvc/camera/pose.hpp: camera pose from 2D-3D correspondences (Fiore, Levenberg-Marquardt, RANSAC),
+// projection, similarity.
 #include "rvc/camera/pose.hpp"
 
 #include <pybind11/stl.h>
@@ -48,17 +49,18 @@ camera::Pose pose_of(py::handle h) {
   return p;
 }
 
-
 void bind_pose(py::module_& m) {
   py::class_<camera::Pose>(m, "Pose",
-                      "World-to-camera pose: x_cam = R x_world + t (OpenCV axes: x right, y down, z forward).")
+                           "World-to-camera pose: x_cam = R x_world + t (OpenCV axes: x right, y down, z forward).")
       .def(py::init([](const ArrayLike& R, const ArrayLike& t) { return pose_of(py::make_tuple(R.h, t.h)); }),
            py::arg("R"), py::arg("t"))
       .def_static(
           "from_matrix", [](const ArrayLike& T) { return pose_of(T.h); }, py::arg("T"),
           "From a 4 x 4 world-to-camera matrix (rvc.geometry.look_at gives one), a Pose or (R, t).")
-      .def_property_readonly("R", [](const camera::Pose& p) { return Eigen::Matrix3d(p.R); }, "(3, 3) rotation.")
-      .def_property_readonly("t", [](const camera::Pose& p) { return Eigen::Vector3d(p.t); }, "(3,) translation.")
+      .def_property_readonly(
+          "R", [](const camera::Pose& p) { return Eigen::Matrix3d(p.R); }, "(3, 3) rotation.")
+      .def_property_readonly(
+          "t", [](const camera::Pose& p) { return Eigen::Vector3d(p.t); }, "(3,) translation.")
       .def_property_readonly(
           "center", [](const camera::Pose& p) { return Eigen::Vector3d(-p.R.transpose() * p.t); },
           "(3,) camera centre in the world, -R^T t.")
@@ -197,7 +199,8 @@ non-finite points.)");
 
   m.def(
       "refine_pose",
-      [](const ArrayLike& p3, const ArrayLike& p2, const IntrinsicsLike& K_obj, const PoseLike& pose_obj, int max_iterations, double tolerance) {
+      [](const ArrayLike& p3, const ArrayLike& p2, const IntrinsicsLike& K_obj, const PoseLike& pose_obj,
+         int max_iterations, double tolerance) {
         const camera::Intrinsics K = intrinsics_of(K_obj);
         const camera::Pose pose = pose_of(pose_obj);
         const auto [X, x] = correspondences(p3, p2);
@@ -232,8 +235,9 @@ non-finite points.)");
 
   m.def(
       "pnp_ransac",
-      [](const ArrayLike& p3, const ArrayLike& p2, const IntrinsicsLike& K_obj, const Choice<kSolvers>& solver_choice, double threshold_px,
-         std::uint64_t seed, int max_iterations, double probability, int sample_size, bool refine) {
+      [](const ArrayLike& p3, const ArrayLike& p2, const IntrinsicsLike& K_obj, const Choice<kSolvers>& solver_choice,
+         double threshold_px, std::uint64_t seed, int max_iterations, double probability, int sample_size,
+         bool refine) {
         const std::string& solver = solver_choice.value;
         if (solver != "fiore") throw InvalidInput(str("solver='", solver, "' is not known; available: 'fiore'"));
         const camera::Intrinsics K = intrinsics_of(K_obj);

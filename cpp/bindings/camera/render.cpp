@@ -18,20 +18,21 @@ void bind_render(py::module_& m) {
   py::class_<Rendering>(m, "Rendering", "A rendered view: colour image and depth.")
       .def_readonly("image", &Rendering::image, "(H, W, 3) uint8.")
       .def_readonly("depth", &Rendering::depth, "(H, W) float32 camera z, inf where nothing was drawn.")
-      .def("__repr__", [](const Rendering& r) {
-        return str("Rendering(shape=(", r.depth.shape(0), ", ", r.depth.shape(1), "))");
-      });
+      .def("__repr__",
+           [](const Rendering& r) { return str("Rendering(shape=(", r.depth.shape(0), ", ", r.depth.shape(1), "))"); });
 
   m.def(
       "render_mesh",
-      [](const ArrayLike& vertices_obj, const ArrayLike& faces_obj, const IntrinsicsLike& K_obj, const PoseLike& pose_obj, int width, int height,
-         const std::optional<ArrayLike>& uv_obj, const std::optional<ArrayLike>& texture_obj, const std::optional<ArrayLike>& colors_obj, int supersample, double ambient,
-         const std::vector<int>& background) {
+      [](const ArrayLike& vertices_obj, const ArrayLike& faces_obj, const IntrinsicsLike& K_obj,
+         const PoseLike& pose_obj, int width, int height, const std::optional<ArrayLike>& uv_obj,
+         const std::optional<ArrayLike>& texture_obj, const std::optional<ArrayLike>& colors_obj, int supersample,
+         double ambient, const std::vector<int>& background) {
         const camera::Intrinsics K = intrinsics_of(K_obj);
         const camera::Pose pose = pose_of(pose_obj);
         const DoubleArray V = as_rows(vertices_obj, "vertices", 3);
         const py::array fa = as_numeric(faces_obj, "faces");
-        if (fa.ndim() != 2 || fa.shape(1) != 3) throw InvalidInput(str("faces must have shape (M, 3), got ", shape_of(fa)));
+        if (fa.ndim() != 2 || fa.shape(1) != 3)
+          throw InvalidInput(str("faces must have shape (M, 3), got ", shape_of(fa)));
         if (fa.dtype().kind() == 'f') throw InvalidInput("faces must be integer vertex indices");
         const Indices F = Indices::ensure(fa);
         camera::MeshView mesh;

@@ -10,13 +10,14 @@ namespace rvc::bindings {
 void bind_stereo(py::module_& m) {
   m.def(
       "pair_depth",
-      [](const ArrayLike& image_a, const IntrinsicsLike& K_a, const PoseLike& pose_a, const ArrayLike& image_b, const IntrinsicsLike& K_b,
-         const PoseLike& pose_b, double zmin, double zmax, int block_size, int uniqueness, int max_disparities) {
+      [](const ArrayLike& image_a, const IntrinsicsLike& K_a, const PoseLike& pose_a, const ArrayLike& image_b,
+         const IntrinsicsLike& K_b, const PoseLike& pose_b, double zmin, double zmax, int block_size, int uniqueness,
+         int max_disparities) {
         const Bytes ga = grey_of(image_a.h, "image_a"), gb = grey_of(image_b.h, "image_b");
-        camera::StereoView a{ga.data(), static_cast<int>(ga.shape(1)), static_cast<int>(ga.shape(0)), intrinsics_of(K_a),
-                        pose_of(pose_a)};
-        camera::StereoView b{gb.data(), static_cast<int>(gb.shape(1)), static_cast<int>(gb.shape(0)), intrinsics_of(K_b),
-                        pose_of(pose_b)};
+        camera::StereoView a{ga.data(), static_cast<int>(ga.shape(1)), static_cast<int>(ga.shape(0)),
+                             intrinsics_of(K_a), pose_of(pose_a)};
+        camera::StereoView b{gb.data(), static_cast<int>(gb.shape(1)), static_cast<int>(gb.shape(0)),
+                             intrinsics_of(K_b), pose_of(pose_b)};
         camera::StereoOptions o;
         o.zmin = zmin;
         o.zmax = zmax;

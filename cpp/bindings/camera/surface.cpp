@@ -10,7 +10,8 @@ namespace rvc::bindings {
 void bind_surface(py::module_& m) {
   m.def(
       "poisson_mesh",
-      [](const ArrayLike& points_obj, const ArrayLike& normals_obj, const std::optional<ArrayLike>& colors_obj, int depth, double trim_distance) {
+      [](const ArrayLike& points_obj, const ArrayLike& normals_obj, const std::optional<ArrayLike>& colors_obj,
+         int depth, double trim_distance) {
         const DoubleArray P = as_rows(points_obj, "points", 3), N = as_rows(normals_obj, "normals", 3);
         if (P.shape(0) != N.shape(0))
           throw InvalidInput(str("points has ", P.shape(0), " rows but normals has ", N.shape(0)));
@@ -30,7 +31,7 @@ void bind_surface(py::module_& m) {
         {
           py::gil_scoped_release release;
           mesh = camera::poisson_mesh(P.data(), N.data(), has_colors ? C.data() : nullptr,
-                                 static_cast<std::size_t>(P.shape(0)), o);
+                                      static_cast<std::size_t>(P.shape(0)), o);
         }
         const auto nv = static_cast<py::ssize_t>(mesh.vertices.size() / 3);
         const auto nf = static_cast<py::ssize_t>(mesh.faces.size() / 3);

@@ -11,7 +11,7 @@ namespace rvc::bindings {
 // A fresh block costs the kernel's page zeroing on first touch (about 4 ms for 24 MB), often
 // more than the work that fills it; blocks returned by arrays that died are reused instead.
 // Blocks below 1 MiB come from numpy's allocator.
-void* pool_take(std::size_t bytes);     // nullptr below the pooling size
+void* pool_take(std::size_t bytes);  // nullptr below the pooling size
 void pool_give(void* data);
 
 // A C-contiguous numpy array of `shape` whose data lives in a pooled block (uninitialised).

@@ -7,9 +7,9 @@
 // the signature). Outputs are numpy arrays of a fixed dtype.
 #pragma once
 
-#include <Eigen/Core>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <Eigen/Core>
 
 #include <optional>
 #include <string>
@@ -160,8 +160,7 @@ A readonly(A a) {
 }
 
 /// Calls rvc.<module>.plot.<function>(self, *args, **kwargs): plots live in Python.
-inline Figure call_plot(const char* module, const char* function, py::object self, py::args args,
-                        py::kwargs kwargs) {
+inline Figure call_plot(const char* module, const char* function, py::object self, py::args args, py::kwargs kwargs) {
   return Figure{py::module_::import(module).attr(function)(self, *args, **kwargs)};
 }
 
@@ -191,8 +190,8 @@ struct type_caster<rvc::bindings::Number> {
 
 template <const auto& Names>
 struct type_caster<rvc::bindings::Choice<Names>> {
-  PYBIND11_TYPE_CASTER(rvc::bindings::Choice<Names>, const_name("typing.Literal[") + const_name(Names) +
-                                                         const_name("]"));
+  PYBIND11_TYPE_CASTER(rvc::bindings::Choice<Names>,
+                       const_name("typing.Literal[") + const_name(Names) + const_name("]"));
   bool load(handle src, bool) {
     if (!src) return false;
     value.value = pybind11::str(src).cast<std::string>();  // the body names a wrong value

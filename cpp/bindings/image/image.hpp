@@ -35,7 +35,8 @@ py::array_t<T, py::array::c_style | py::array::forcecast> contiguous(const py::a
     const T* d = c.data();
     for (py::ssize_t i = 0; i < c.size(); ++i)
       if (!std::isfinite(d[i]))
-        throw InvalidInput(str(name, " has a non-finite pixel ", d[i], " at (", i / c.shape(1), ", ", i % c.shape(1), ")"));
+        throw InvalidInput(
+            str(name, " has a non-finite pixel ", d[i], " at (", i / c.shape(1), ", ", i % c.shape(1), ")"));
   }
   return c;
 }
@@ -65,8 +66,8 @@ inline image::MorphOp parse_op(const std::string& op) {
   if (op == "close") return image::MorphOp::close;
   if (op == "tophat") return image::MorphOp::tophat;
   if (op == "bottomhat") return image::MorphOp::bottomhat;
-  throw InvalidInput(str("unknown morphological operation '", op,
-                         "'; expected erode, dilate, open, close, tophat or bottomhat"));
+  throw InvalidInput(
+      str("unknown morphological operation '", op, "'; expected erode, dilate, open, close, tophat or bottomhat"));
 }
 
 // An (H, W) mask as 0/1 bytes (any numeric dtype, nonzero = set).

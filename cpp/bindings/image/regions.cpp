@@ -45,7 +45,7 @@ void bind_regions(py::module_& m) {
         {
           py::gil_scoped_release release;
           image::area_open(in.data(), static_cast<int>(in.shape(0)), static_cast<int>(in.shape(1)), min_area,
-                       connectivity, dst);
+                           connectivity, dst);
         }
         return as_bool(out);
       },

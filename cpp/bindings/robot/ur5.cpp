@@ -38,7 +38,8 @@ Eigen::Isometry3d pose_at(const DoubleArray& T, py::ssize_t i) {
   Eigen::Isometry3d P;
   P.matrix() = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(T.data() + 16 * i);
   const Eigen::RowVector4d last = P.matrix().row(3);
-  if (!(last - Eigen::RowVector4d(0, 0, 0, 1)).isZero(1e-12)) throw InvalidInput("the last row of a pose must be [0 0 0 1]");
+  if (!(last - Eigen::RowVector4d(0, 0, 0, 1)).isZero(1e-12))
+    throw InvalidInput("the last row of a pose must be [0 0 0 1]");
   return P;
 }
 
@@ -75,7 +76,8 @@ void bind_ur5(py::module_& m) {
       .def("__repr__", [](const IkBatch& b) { return str("IkBatch(poses=", b.counts.size(), ")"); });
 
   py::class_<UR5::NumericResult>(m, "IkNumericResult", "A numeric IK solution and how well it reproduces the pose.")
-      .def_property_readonly("q", [](const UR5::NumericResult& r) { return Vector6d(r.q); }, "(6,) joint angles.")
+      .def_property_readonly(
+          "q", [](const UR5::NumericResult& r) { return Vector6d(r.q); }, "(6,) joint angles.")
       .def_readonly("success", &UR5::NumericResult::success,
                     "q is within the limits and reproduces the pose to 1e-9 m and 1e-9 rad.")
       .def_readonly("attempts", &UR5::NumericResult::attempts, "Solver runs made (the seed, then restarts).")
@@ -101,29 +103,35 @@ workspaces: use one per thread.
              const bool tool = !r.tool().isApprox(Eigen::Isometry3d::Identity());
              return str("UR5(dof=6", tool ? ", tool=set" : "", ")");
            })
-      .def_property_readonly("dh", [](const UR5&) {
-        py::array_t<double> a({6, 3});
-        auto r = a.mutable_unchecked<2>();
-        for (int i = 0; i < 6; ++i) r(i, 0) = UR5::kDH[i].a, r(i, 1) = UR5::kDH[i].alpha, r(i, 2) = UR5::kDH[i].d;
-        return a;
-      }, "The DH table, rows (a, alpha, d) per joint.")
-      .def_property_readonly("tool", [](const UR5& r) {
-        py::array_t<double> a({4, 4});
-        put_pose(r.tool(), a.mutable_data());
-        return a;
-      })
-      .def_property_readonly("joint_limits", [](const UR5& r) {
-        py::array_t<double> a({6, 2});
-        for (int i = 0; i < 6; ++i) a.mutable_data()[2 * i] = r.lower()[i], a.mutable_data()[2 * i + 1] = r.upper()[i];
-        return a;
-      })
+      .def_property_readonly(
+          "dh",
+          [](const UR5&) {
+            py::array_t<double> a({6, 3});
+            auto r = a.mutable_unchecked<2>();
+            for (int i = 0; i < 6; ++i) r(i, 0) = UR5::kDH[i].a, r(i, 1) = UR5::kDH[i].alpha, r(i, 2) = UR5::kDH[i].d;
+            return a;
+          },
+          "The DH table, rows (a, alpha, d) per joint.")
+      .def_property_readonly("tool",
+                             [](const UR5& r) {
+                               py::array_t<double> a({4, 4});
+                               put_pose(r.tool(), a.mutable_data());
+                               return a;
+                             })
+      .def_property_readonly("joint_limits",
+                             [](const UR5& r) {
+                               py::array_t<double> a({6, 2});
+                               for (int i = 0; i < 6; ++i)
+                                 a.mutable_data()[2 * i] = r.lower()[i], a.mutable_data()[2 * i + 1] = r.upper()[i];
+                               return a;
+                             })
       .def(
           "fk",
           [](const UR5& r, const ArrayLike& q_obj) {
             const DoubleArray q = as_array(q_obj, "q");
             const auto [n, batch] = configurations(q, "q");
-            py::array_t<double> out = batch ? py::array_t<double>({n, py::ssize_t(4), py::ssize_t(4)})
-                                            : py::array_t<double>({4, 4});
+            py::array_t<double> out =
+                batch ? py::array_t<double>({n, py::ssize_t(4), py::ssize_t(4)}) : py::array_t<double>({4, 4});
             double* o = out.mutable_data();
             {
               py::gil_scoped_release release;  // the closed form keeps no state
@@ -147,10 +155,11 @@ workspaces: use one per thread.
           [](const UR5& r, const ArrayLike& q_obj) {
             const DoubleArray q = as_array(q_obj, "q");
             const auto [n, batch] = configurations(q, "q");
-            py::array_t<double> out = batch ? py::array_t<double>({n, py::ssize_t(6), py::ssize_t(6)})
-                                            : py::array_t<double>({6, 6});
+            py::array_t<double> out =
+                batch ? py::array_t<double>({n, py::ssize_t(6), py::ssize_t(6)}) : py::array_t<double>({6, 6});
             for (py::ssize_t i = 0; i < n; ++i)
-              Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(out.mutable_data() + 36 * i) = r.jacobian(vec6(q, i));
+              Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(out.mutable_data() + 36 * i) =
+                  r.jacobian(vec6(q, i));
             return out;
           },
           py::arg("q"), "Geometric Jacobian [v; w] of the TCP in the base frame (KDL), (6, 6) or (N, 6, 6).")
@@ -172,8 +181,7 @@ workspaces: use one per thread.
             if (poses(T, "T").second) throw InvalidInput("ik takes one pose (4, 4); use ik_batch for (N, 4, 4)");
             const auto sols = r.ik(pose_at(T, 0), q6_free);
             py::array_t<double> out({static_cast<py::ssize_t>(sols.size()), py::ssize_t(6)});
-            for (std::size_t k = 0; k < sols.size(); ++k)
-              Eigen::Map<Vector6d>(out.mutable_data() + 6 * k) = sols[k];
+            for (std::size_t k = 0; k < sols.size(); ++k) Eigen::Map<Vector6d>(out.mutable_data() + 6 * k) = sols[k];
             return out;
           },
           py::arg("T"), py::kw_only(), py::arg("q6_free") = 0.0, R"doc(
@@ -213,15 +221,18 @@ rvc.UnreachablePoseError saying how far outside the workspace the pose is.
           "ik_nearest",
           [](const UR5& r, const ArrayLike& T_obj, const ArrayLike& q_ref) {
             const DoubleArray T = as_array(T_obj, "T"), q = as_array(q_ref, "q_ref");
-            if (poses(T, "T").second || configurations(q, "q_ref").second) throw InvalidInput("ik_nearest takes one pose and one q_ref");
+            if (poses(T, "T").second || configurations(q, "q_ref").second)
+              throw InvalidInput("ik_nearest takes one pose and one q_ref");
             return Vector6d(r.ik_nearest(pose_at(T, 0), vec6(q)));
           },
-          py::arg("T"), py::arg("q_ref"), "The analytic solution nearest q_ref (joints shifted by 2 pi k within limits).")
+          py::arg("T"), py::arg("q_ref"),
+          "The analytic solution nearest q_ref (joints shifted by 2 pi k within limits).")
       .def(
           "ik_numeric",
           [](const UR5& r, const ArrayLike& T_obj, const ArrayLike& q_seed, int restarts, unsigned seed) {
             const DoubleArray T = as_array(T_obj, "T"), q = as_array(q_seed, "q_seed");
-            if (poses(T, "T").second || configurations(q, "q_seed").second) throw InvalidInput("ik_numeric takes one pose and one seed");
+            if (poses(T, "T").second || configurations(q, "q_seed").second)
+              throw InvalidInput("ik_numeric takes one pose and one seed");
             if (restarts < 0) throw InvalidInput(str("restarts=", restarts, " must be >= 0"));
             const auto res = r.ik_numeric(pose_at(T, 0), vec6(q), restarts, seed);
             return res;

@@ -70,8 +70,7 @@ traj::PiecewisePolynomial cubic_spline(const ArrayLike& t_obj, const ArrayLike& 
       throw InvalidInput("velocities= gives the end velocities too: leave v0 and vn at 0");
     const DoubleArray v = as_array(*velocities, "velocities");
     if (v.size() != q.size() || (v.ndim() == 2 ? v.shape(1) : 1) != dof || v.ndim() > 2)
-      throw InvalidInput(
-          str("velocities must have the shape of q, (", q.rows(), dof > 1 ? str(", ", dof) : "", ")"));
+      throw InvalidInput(str("velocities must have the shape of q, (", q.rows(), dof > 1 ? str(", ", dof) : "", ")"));
     return cubic_hermite(t, q, Eigen::Map<const RowMatrix>(v.data(), q.rows(), dof));
   }
   if (bc == "periodic") {

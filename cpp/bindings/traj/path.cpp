@@ -65,8 +65,7 @@ CartesianSample cartesian_sample(const CartesianTrajectory& ct, const std::optio
   return r;
 }
 
-CartesianTrajectory cartesian(const Path& path, const traj::PiecewisePolynomial& timing,
-                              const ArrayLike& orientation) {
+CartesianTrajectory cartesian(const Path& path, const traj::PiecewisePolynomial& timing, const ArrayLike& orientation) {
   Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity(), R1 = Eigen::Matrix3d::Identity();
   Orientation o;
   const py::handle h = orientation.h;

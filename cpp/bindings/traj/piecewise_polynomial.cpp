@@ -65,8 +65,7 @@ void evaluate(const PiecewisePolynomial& pp, const DoubleArray& t, int max_deriv
   }
 }
 
-std::variant<double, py::array_t<double>> call(const PiecewisePolynomial& pp, const ArrayLike& t_obj,
-                                               int derivative) {
+std::variant<double, py::array_t<double>> call(const PiecewisePolynomial& pp, const ArrayLike& t_obj, int derivative) {
   if (derivative < 0 || derivative > PiecewisePolynomial::kMaxDerivative)
     throw InvalidInput(str("derivative=", derivative, " must be in [0, ", PiecewisePolynomial::kMaxDerivative, "]"));
   double* outs[PiecewisePolynomial::kMaxDerivative + 1] = {};
@@ -87,7 +86,7 @@ Sample sample(const PiecewisePolynomial& pp, const std::optional<ArrayLike>& t_o
   const auto shape = out_shape(t, pp.dof());
   py::array_t<double> q = new_array(shape), qd = new_array(shape), qdd = new_array(shape), qddd = new_array(shape);
   double* outs[PiecewisePolynomial::kMaxDerivative + 1] = {q.mutable_data(), qd.mutable_data(), qdd.mutable_data(),
-                                                          qddd.mutable_data()};
+                                                           qddd.mutable_data()};
   evaluate(pp, t, 3, outs);
   return Sample{t, q, qd, qdd, qddd};
 }
@@ -194,8 +193,7 @@ Outside [t0, t1] the trajectory holds its end position with zero derivatives.
           "Coefficients, shape (pieces, dof, degree+1), ascending powers of (t - breaks[k]).")
       .def("__call__", &call, py::arg("t"), py::arg("derivative") = 0,
            "Derivative `derivative` (0 position .. 4 snap) at t (a number or an array of any shape).")
-      .def("evaluate", &evaluate_up_to, py::arg("t"), py::kw_only(), py::arg("up_to") = 2,
-           py::arg("out") = py::none(),
+      .def("evaluate", &evaluate_up_to, py::arg("t"), py::kw_only(), py::arg("up_to") = 2, py::arg("out") = py::none(),
            "Derivatives 0..up_to at times t in one pass, as a tuple (q, qd, ...); with out=, written\n"
            "into those arrays (float64, C-contiguous, of the output shape) and returned.")
       .def("sample", &sample, py::arg("t") = py::none(), py::kw_only(), py::arg("n") = 501,

@@ -12,25 +12,37 @@ namespace v = rvc::vision;
 
 void bind_boundary(py::module_& m) {
   py::class_<v::Boundary>(m, "Boundary", "Outer contour of a mask, its 3D points, side lines and corners.")
-      .def_property_readonly("contour", [](py::object self) {
-        const auto& b = self.cast<const v::Boundary&>();
-        return view(b.contour, {static_cast<py::ssize_t>(b.contour.size() / 2), 2}, self);
-      }, "(M, 2) int pixels (u, v) in contour order.")
-      .def_property_readonly("points", [](py::object self) {
-        const auto& b = self.cast<const v::Boundary&>();
-        return view(b.points, {static_cast<py::ssize_t>(b.points.size() / 3), 3}, self);
-      }, "(K, 3) 3D points of the contour's valid pixels.")
-      .def_property_readonly("polygon", [](py::object self) {
-        const auto& b = self.cast<const v::Boundary&>();
-        return view(b.polygon, {static_cast<py::ssize_t>(b.polygon.size())}, self);
-      }, "Contour indices of the simplified polygon's vertices.")
+      .def_property_readonly(
+          "contour",
+          [](py::object self) {
+            const auto& b = self.cast<const v::Boundary&>();
+            return view(b.contour, {static_cast<py::ssize_t>(b.contour.size() / 2), 2}, self);
+          },
+          "(M, 2) int pixels (u, v) in contour order.")
+      .def_property_readonly(
+          "points",
+          [](py::object self) {
+            const auto& b = self.cast<const v::Boundary&>();
+            return view(b.points, {static_cast<py::ssize_t>(b.points.size() / 3), 3}, self);
+          },
+          "(K, 3) 3D points of the contour's valid pixels.")
+      .def_property_readonly(
+          "polygon",
+          [](py::object self) {
+            const auto& b = self.cast<const v::Boundary&>();
+            return view(b.polygon, {static_cast<py::ssize_t>(b.polygon.size())}, self);
+          },
+          "Contour indices of the simplified polygon's vertices.")
       .def_readonly("lines", &v::Boundary::lines, "One Line per side, in contour order.")
-      .def_property_readonly("corners", [](const v::Boundary& b) {
-        py::array_t<double> c({static_cast<py::ssize_t>(b.corners.size()), py::ssize_t{3}});
-        for (std::size_t i = 0; i < b.corners.size(); ++i)
-          for (int k = 0; k < 3; ++k) c.mutable_data()[3 * i + k] = b.corners[i][k];
-        return c;
-      }, "(C, 3): corner i is where lines i and i + 1 (cyclically) meet.");
+      .def_property_readonly(
+          "corners",
+          [](const v::Boundary& b) {
+            py::array_t<double> c({static_cast<py::ssize_t>(b.corners.size()), py::ssize_t{3}});
+            for (std::size_t i = 0; i < b.corners.size(); ++i)
+              for (int k = 0; k < 3; ++k) c.mutable_data()[3 * i + k] = b.corners[i][k];
+            return c;
+          },
+          "(C, 3): corner i is where lines i and i + 1 (cyclically) meet.");
   m.def(
       "fit_boundary",
       [](const ArrayLike& xyz_obj, const ArrayLike& valid_obj, const ArrayLike& mask_obj, std::optional<v::Plane> plane,
@@ -44,8 +56,8 @@ void bind_boundary(py::module_& m) {
                                static_cast<int>(xyz.shape(1)), plane, o);
       },
       py::arg("xyz"), py::arg("valid"), py::arg("mask"), py::arg("plane"), py::arg("line_threshold"),
-      py::arg("epsilon"), py::arg("trim"), py::arg("min_points"), py::arg("close_radius"),
-      py::arg("max_parallel_deg"), py::arg("seed"));
+      py::arg("epsilon"), py::arg("trim"), py::arg("min_points"), py::arg("close_radius"), py::arg("max_parallel_deg"),
+      py::arg("seed"));
   m.def(
       "intersect_lines",
       [](const v::Line& a, const v::Line& b, double max_parallel_deg) { return v::intersect(a, b, max_parallel_deg); },

@@ -18,10 +18,13 @@ void bind_fitting(py::module_& m) {
   py::class_<v::Plane>(m, "Plane", "Plane n . p + d = 0, |n| = 1, n towards the origin (d >= 0).")
       .def_readonly("normal", &v::Plane::normal)
       .def_readonly("d", &v::Plane::d)
-      .def_property_readonly("inliers", [](py::object self) {
-        const auto& p = self.cast<const v::Plane&>();
-        return view(p.inliers, {static_cast<py::ssize_t>(p.inliers.size())}, self);
-      }, "Indices of the inliers into the points, increasing (int64).")
+      .def_property_readonly(
+          "inliers",
+          [](py::object self) {
+            const auto& p = self.cast<const v::Plane&>();
+            return view(p.inliers, {static_cast<py::ssize_t>(p.inliers.size())}, self);
+          },
+          "Indices of the inliers into the points, increasing (int64).")
       .def_readonly("rms", &v::Plane::rms, "RMS distance of the inliers.")
       .def_readonly("iterations", &v::Plane::iterations, "RANSAC hypotheses drawn (-1: not reported by PCL).")
       .def(
@@ -42,20 +45,24 @@ void bind_fitting(py::module_& m) {
   py::class_<v::Line>(m, "Line", "3D line point + s direction; point is the inliers' centroid.")
       .def_readonly("point", &v::Line::point)
       .def_readonly("direction", &v::Line::direction)
-      .def_property_readonly("inliers", [](py::object self) {
-        const auto& l = self.cast<const v::Line&>();
-        return view(l.inliers, {static_cast<py::ssize_t>(l.inliers.size())}, self);
-      })
+      .def_property_readonly("inliers",
+                             [](py::object self) {
+                               const auto& l = self.cast<const v::Line&>();
+                               return view(l.inliers, {static_cast<py::ssize_t>(l.inliers.size())}, self);
+                             })
       .def_readonly("rms", &v::Line::rms)
       .def_readonly("iterations", &v::Line::iterations)
       .def_readonly("s_min", &v::Line::s_min, "Extent of the inliers along the direction.")
       .def_readonly("s_max", &v::Line::s_max)
-      .def_property_readonly("endpoints", [](const v::Line& l) {
-        Eigen::Matrix<double, 2, 3, Eigen::RowMajor> e;
-        e.row(0) = l.point + l.s_min * l.direction;
-        e.row(1) = l.point + l.s_max * l.direction;
-        return e;
-      }, "(2, 3): the segment the inliers span.")
+      .def_property_readonly(
+          "endpoints",
+          [](const v::Line& l) {
+            Eigen::Matrix<double, 2, 3, Eigen::RowMajor> e;
+            e.row(0) = l.point + l.s_min * l.direction;
+            e.row(1) = l.point + l.s_max * l.direction;
+            return e;
+          },
+          "(2, 3): the segment the inliers span.")
       .def("__repr__", [](const v::Line& l) {
         return str("Line(point=[", l.point[0], ", ", l.point[1], ", ", l.point[2], "], direction=[", l.direction[0],
                    ", ", l.direction[1], ", ", l.direction[2], "], inliers=", l.inliers.size(), ")");

@@ -32,12 +32,14 @@ void bind_io(py::module_& m) {
       py::arg("path"));
   m.def(
       "write_mesh",
-      [](const std::string& path, const ArrayLike& vertices, const ArrayLike& faces_obj, const std::optional<ArrayLike>& colors, bool binary) {
+      [](const std::string& path, const ArrayLike& vertices, const ArrayLike& faces_obj,
+         const std::optional<ArrayLike>& colors, bool binary) {
         v::MeshData mesh;
         mesh.vertices = float_triples(vertices, "vertices");
         mesh.colors = colors_of(colors, mesh.vertices.size() / 3);
         const py::array f = as_numeric(faces_obj, "faces");
-        if (f.ndim() != 2 || f.shape(1) != 3) throw InvalidInput(str("faces must have shape (M, 3), got ", shape_of(f)));
+        if (f.ndim() != 2 || f.shape(1) != 3)
+          throw InvalidInput(str("faces must have shape (M, 3), got ", shape_of(f)));
         if (f.dtype().kind() != 'i' && f.dtype().kind() != 'u')
           throw InvalidInput(str("faces must be integers, got dtype ", std::string(py::str(f.dtype()))));
         auto fi = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(f);
@@ -50,8 +52,7 @@ void bind_io(py::module_& m) {
         }
         v::write_mesh(path, mesh, binary);
       },
-      py::arg("path"), py::arg("vertices"), py::arg("faces"), py::arg("colors") = py::none(),
-      py::arg("binary") = true);
+      py::arg("path"), py::arg("vertices"), py::arg("faces"), py::arg("colors") = py::none(), py::arg("binary") = true);
   m.def(
       "read_mesh",
       [](const std::string& path) {
@@ -60,7 +61,7 @@ void bind_io(py::module_& m) {
         std::optional<py::array_t<std::uint8_t>> colors;
         if (!d.colors.empty()) colors = copy_out(d.colors, {n, 3});
         return std::make_tuple(copy_out(d.vertices, {n, 3}),
-                              copy_out(d.faces, {static_cast<py::ssize_t>(d.faces.size() / 3), 3}), colors);
+                               copy_out(d.faces, {static_cast<py::ssize_t>(d.faces.size() / 3), 3}), colors);
       },
       py::arg("path"));
 }

@@ -38,7 +38,7 @@ inline std::pair<FloatArray, ByteArray> as_organized(const ArrayLike& xyz_obj, c
 }
 
 inline vision::RansacOptions ransac(double threshold, int max_iterations, std::uint64_t seed, double probability,
-                        int refine_iterations) {
+                                    int refine_iterations) {
   vision::RansacOptions o;
   o.threshold = threshold;
   o.max_iterations = max_iterations;

@@ -12,7 +12,8 @@
 namespace rvc::camera {
 
 bool find_chessboard(const GreyImage& image, int cols, int rows, std::vector<double>& corners) {
-  if (cols < 2 || rows < 2) throw InvalidInput(str("the board needs at least 2 x 2 inner corners, got ", cols, " x ", rows));
+  if (cols < 2 || rows < 2)
+    throw InvalidInput(str("the board needs at least 2 x 2 inner corners, got ", cols, " x ", rows));
   if (image.data == nullptr || image.height < 1 || image.width < 1)
     throw InvalidInput(str("the image is empty: ", image.height, " x ", image.width));
   const cv::Mat m(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.data));
@@ -32,11 +33,13 @@ bool find_chessboard(const GreyImage& image, int cols, int rows, std::vector<dou
 
 ChessboardCalibration calibrate_chessboard(const std::vector<GreyImage>& images, int cols, int rows, double square,
                                            bool fix_distortion) {
-  if (!(square > 0.0) || !std::isfinite(square)) throw InvalidInput(str("square=", square, " must be finite and positive"));
+  if (!(square > 0.0) || !std::isfinite(square))
+    throw InvalidInput(str("square=", square, " must be finite and positive"));
   if (images.empty()) throw InvalidInput("no images given");
   std::vector<cv::Point3f> board;
   for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < cols; ++i) board.emplace_back(static_cast<float>(i * square), static_cast<float>(j * square), 0.f);
+    for (int i = 0; i < cols; ++i)
+      board.emplace_back(static_cast<float>(i * square), static_cast<float>(j * square), 0.f);
   ChessboardCalibration out;
   std::vector<std::vector<cv::Point3f>> object;
   std::vector<std::vector<cv::Point2f>> image_points;
@@ -63,7 +66,8 @@ ChessboardCalibration calibrate_chessboard(const std::vector<GreyImage>& images,
   int flags = cv::CALIB_FIX_K3;
   if (fix_distortion) flags |= cv::CALIB_FIX_K1 | cv::CALIB_FIX_K2 | cv::CALIB_ZERO_TANGENT_DIST;
   out.rms_px = cv::calibrateCamera(object, image_points, size, camera, dist, rvecs, tvecs, flags);
-  out.K = Intrinsics{camera.at<double>(0, 0), camera.at<double>(1, 1), camera.at<double>(0, 2), camera.at<double>(1, 2)};
+  out.K =
+      Intrinsics{camera.at<double>(0, 0), camera.at<double>(1, 1), camera.at<double>(0, 2), camera.at<double>(1, 2)};
   out.distortion.assign(dist.ptr<double>(), dist.ptr<double>() + 5);
   for (std::size_t k = 0; k < rvecs.size(); ++k) {
     cv::Mat R;

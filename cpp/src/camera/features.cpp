@@ -42,8 +42,8 @@ Features detect_sift(const std::uint8_t* grey, int height, int width, const Sift
   return f;
 }
 
-Matches match_descriptors(const float* query, std::size_t nq, const float* train, std::size_t nt, int dim,
-                          double ratio, bool cross_check) {
+Matches match_descriptors(const float* query, std::size_t nq, const float* train, std::size_t nt, int dim, double ratio,
+                          bool cross_check) {
   if (!(ratio > 0.0 && ratio <= 1.0)) throw InvalidInput(str("ratio=", ratio, " must lie in (0, 1]"));
   if (dim < 1) throw InvalidInput(str("descriptor dimension ", dim, " must be positive"));
   for (std::size_t i = 0; i < nq * static_cast<std::size_t>(dim); ++i)

@@ -1,14 +1,14 @@
 // Fiore's linear exterior orientation in its O(n) form, and absolute orientation with scale.
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <cmath>
 #include <vector>
 
-#include "rvc/error.hpp"
 #include "pose_support.hpp"
 #include "rvc/camera/pose.hpp"
+#include "rvc/error.hpp"
 
 namespace rvc::camera {
 namespace {
@@ -82,8 +82,7 @@ Eigen::Matrix<double, D, 1> leading_eigenvector(const Eigen::Matrix<double, D, D
 
 /// The pose from Fiore's depths for a row space of dimension M (4 general, 3 coplanar).
 template <int M>
-Pose fiore_pose(const double* points3d, const double* points2d, std::size_t n, const Intrinsics& K,
-                const Spread& s) {
+Pose fiore_pose(const double* points3d, const double* points2d, std::size_t n, const Intrinsics& K, const Spread& s) {
   constexpr int D = 3 * M;
   constexpr int P = M - 1;                    // centred coordinates in the row-space basis
   constexpr int F = 1 + P + P * (P + 1) / 2;  // monomials 1, q_a, q_a q_b (a <= b)
@@ -129,10 +128,14 @@ Pose fiore_pose(const double* points3d, const double* points2d, std::size_t n, c
       for (int a = 0; a < M; ++a)
         for (int b = 0; b < M; ++b) {
           double value;
-          if (a == 0 && b == 0) value = q0 * q0 * row(0);
-          else if (a == 0) value = q0 * row(b);
-          else if (b == 0) value = q0 * row(a);
-          else value = row(pair_index[a - 1][b - 1]);
+          if (a == 0 && b == 0)
+            value = q0 * q0 * row(0);
+          else if (a == 0)
+            value = q0 * row(b);
+          else if (b == 0)
+            value = q0 * row(a);
+          else
+            value = row(pair_index[a - 1][b - 1]);
           CtC(r * M + a, c * M + b) = value;
         }
     }

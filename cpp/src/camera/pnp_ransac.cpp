@@ -4,10 +4,10 @@
 #include <random>
 #include <vector>
 
-#include "rvc/error.hpp"
 #include "../ransac_support.hpp"
 #include "pose_support.hpp"
 #include "rvc/camera/pose.hpp"
+#include "rvc/error.hpp"
 
 namespace rvc::camera {
 namespace {

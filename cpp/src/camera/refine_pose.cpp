@@ -3,9 +3,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "rvc/error.hpp"
 #include "pose_support.hpp"
 #include "rvc/camera/pose.hpp"
+#include "rvc/error.hpp"
 
 namespace rvc::camera {
 namespace {

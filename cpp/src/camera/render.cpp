@@ -80,7 +80,8 @@ void render_mesh(const MeshView& mesh, const Intrinsics& K, const Pose& pose, co
     for (int c = 0; c < 3; ++c) cbuf[3 * i + c] = o.background[c];
 
   std::vector<Eigen::Vector3d> cam(mesh.vertex_count);
-  for (std::size_t i = 0; i < mesh.vertex_count; ++i) cam[i] = pose.R * Eigen::Vector3d::Map(mesh.vertices + 3 * i) + pose.t;
+  for (std::size_t i = 0; i < mesh.vertex_count; ++i)
+    cam[i] = pose.R * Eigen::Vector3d::Map(mesh.vertices + 3 * i) + pose.t;
   // Sample j of a row sits at pixel coordinate (j + 0.5) / s - 0.5.
   auto to_sample = [s](double pixel) { return (pixel + 0.5) * s - 0.5; };
 

@@ -94,8 +94,7 @@ int pair_depth(const StereoView& a, const StereoView& b, const StereoOptions& o,
   // Disparity x_a - x_b = f B / Z + (cx_a - cx_b) over the depth range.
   const double doffs = cx_a - cx_b;
   const double dmin = f * B / o.zmax + doffs, dmax = f * B / o.zmin + doffs;
-  if (!(std::isfinite(dmin) && std::isfinite(dmax)) || dmax - dmin + 4 > o.max_disparities ||
-      std::abs(dmin) > 1e6)
+  if (!(std::isfinite(dmin) && std::isfinite(dmax)) || dmax - dmin + 4 > o.max_disparities || std::abs(dmin) > 1e6)
     throw InvalidInput(str("the depth range [", o.zmin, ", ", o.zmax, "] needs disparities ", dmin, " to ", dmax,
                            " for this pair (max_disparities=", o.max_disparities, "): choose a closer neighbour"));
   const int min_disp = static_cast<int>(std::floor(dmin)) - 2;

@@ -24,20 +24,20 @@ namespace {
 
 // dst = op(dst, a) and dst = op(dst, op(a, b)), one non-template function per type and
 // operation so that RVC_CLONES can give each an AVX2 variant.
-#define RVC_MORPH_KERNELS(T, NAME, EXPR)                                            \
-  RVC_CLONES void NAME(T* __restrict d, const T* __restrict a, int n) {             \
-    for (int i = 0; i < n; ++i) {                                                   \
-      const T x = d[i], y = a[i];                                                   \
-      d[i] = EXPR;                                                                  \
-    }                                                                               \
-  }                                                                                 \
+#define RVC_MORPH_KERNELS(T, NAME, EXPR)                                                       \
+  RVC_CLONES void NAME(T* __restrict d, const T* __restrict a, int n) {                        \
+    for (int i = 0; i < n; ++i) {                                                              \
+      const T x = d[i], y = a[i];                                                              \
+      d[i] = EXPR;                                                                             \
+    }                                                                                          \
+  }                                                                                            \
   RVC_CLONES void NAME(T* __restrict d, const T* __restrict a, const T* __restrict b, int n) { \
-    for (int i = 0; i < n; ++i) {                                                   \
-      T x = d[i], y = a[i];                                                         \
-      x = EXPR;                                                                     \
-      y = b[i];                                                                     \
-      d[i] = EXPR;                                                                  \
-    }                                                                               \
+    for (int i = 0; i < n; ++i) {                                                              \
+      T x = d[i], y = a[i];                                                                    \
+      x = EXPR;                                                                                \
+      y = b[i];                                                                                \
+      d[i] = EXPR;                                                                             \
+    }                                                                                          \
   }
 
 RVC_MORPH_KERNELS(std::uint8_t, fold_min, (y < x ? y : x))
@@ -89,7 +89,10 @@ void flat_disk(const T* in, int height, int width, int r, T* out) {
   std::vector<T> padded(W + 2 * static_cast<std::size_t>(r), id), window(W);
   std::fill(out, out + W * static_cast<std::size_t>(height), id);
   auto fold = [&](T* d, const T* a) {
-    if constexpr (Min) fold_min(d, a, width); else fold_max(d, a, width);
+    if constexpr (Min)
+      fold_min(d, a, width);
+    else
+      fold_max(d, a, width);
   };
   for (int s = 0; s < height; ++s) {
     const T* row = in + W * static_cast<std::size_t>(s);
@@ -97,8 +100,10 @@ void flat_disk(const T* in, int height, int width, int r, T* out) {
     std::copy(row, row + W, window.begin());
     for (int k = 0; k <= r; ++k) {
       if (k > 0) {
-        if constexpr (Min) fold_min(window.data(), padded.data() + r - k, padded.data() + r + k, width);
-        else fold_max(window.data(), padded.data() + r - k, padded.data() + r + k, width);
+        if constexpr (Min)
+          fold_min(window.data(), padded.data() + r - k, padded.data() + r + k, width);
+        else
+          fold_max(window.data(), padded.data() + r - k, padded.data() + r + k, width);
       }
       for (int d = first[k]; d <= last[k] && d >= 0; ++d) {
         if (s - d >= 0) fold(out + W * static_cast<std::size_t>(s - d), window.data());
@@ -127,9 +132,14 @@ void morphology(const T* in, int height, int width, MorphOp op, int radius, T* o
   const std::size_t n = static_cast<std::size_t>(height) * width;
   std::vector<T> tmp;
   switch (op) {
-    case MorphOp::erode: flat_disk<true>(in, height, width, radius, out); return;
-    case MorphOp::dilate: flat_disk<false>(in, height, width, radius, out); return;
-    default: break;
+    case MorphOp::erode:
+      flat_disk<true>(in, height, width, radius, out);
+      return;
+    case MorphOp::dilate:
+      flat_disk<false>(in, height, width, radius, out);
+      return;
+    default:
+      break;
   }
   tmp.resize(n);
   const bool opening = op == MorphOp::open || op == MorphOp::tophat;
@@ -197,8 +207,8 @@ double otsu_threshold(const T* image, std::size_t count) {
   return first + step * static_cast<double>(best_bin);
 }
 
-#define RVC_INSTANTIATE(T)                                                                     \
-  template void morphology<T>(const T*, int, int, MorphOp, int, T*);                           \
+#define RVC_INSTANTIATE(T)                                           \
+  template void morphology<T>(const T*, int, int, MorphOp, int, T*); \
   template double otsu_threshold<T>(const T*, std::size_t);
 RVC_INSTANTIATE(std::uint8_t)
 RVC_INSTANTIATE(std::uint16_t)

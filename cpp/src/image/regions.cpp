@@ -16,7 +16,8 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void check_size(int height, int width, const char* what) {
-  if (height <= 0 || width <= 0) throw InvalidInput(str(what, ": the image must not be empty, got ", height, " x ", width));
+  if (height <= 0 || width <= 0)
+    throw InvalidInput(str(what, ": the image must not be empty, got ", height, " x ", width));
 }
 
 // Marks (reached = 1) the pixels with inside == 0 that are 4-connected to the border
@@ -136,8 +137,7 @@ int area_open(const std::uint8_t* mask, int height, int width, int min_area, int
 
 int label(const std::uint8_t* mask, int height, int width, int connectivity, std::int32_t* labels) {
   if (height <= 0 || width <= 0) throw InvalidInput(str("mask is empty (", height, " x ", width, ")"));
-  if (connectivity != 4 && connectivity != 8)
-    throw InvalidInput(str("connectivity=", connectivity, " must be 4 or 8"));
+  if (connectivity != 4 && connectivity != 8) throw InvalidInput(str("connectivity=", connectivity, " must be 4 or 8"));
   const cv::Mat m(height, width, CV_8U, const_cast<std::uint8_t*>(mask));
   cv::Mat out(height, width, CV_32S, labels);
   return cv::connectedComponents(m != 0, out, connectivity, CV_32S) - 1;
@@ -184,8 +184,8 @@ RegionProps regionprops(const std::int32_t* labels, int height, int width, const
   RegionProps p;
   p.count = n;
   const std::size_t un = static_cast<std::size_t>(n);
-  for (auto* v : {&p.area, &p.major_axis, &p.minor_axis, &p.eccentricity, &p.orientation, &p.perimeter,
-                  &p.circularity, &p.equiv_diameter, &p.convex_area, &p.solidity, &p.filled_area, &p.extent})
+  for (auto* v : {&p.area, &p.major_axis, &p.minor_axis, &p.eccentricity, &p.orientation, &p.perimeter, &p.circularity,
+                  &p.equiv_diameter, &p.convex_area, &p.solidity, &p.filled_area, &p.extent})
     v->assign(un, kNaN);
   p.centroid.assign(un, {kNaN, kNaN});
   p.bounding_box.assign(un, {kNaN, kNaN, kNaN, kNaN});
@@ -221,9 +221,12 @@ RegionProps regionprops(const std::int32_t* labels, int height, int width, const
       num = 2 * uxy;
       den = uxx - uyy + common;
     }
-    if (num == 0 && den == 0) p.orientation[i] = 0;
-    else if (den == 0) p.orientation[i] = 90;
-    else p.orientation[i] = std::atan(num / den) * 180 / M_PI + 0.0;  // no -0
+    if (num == 0 && den == 0)
+      p.orientation[i] = 0;
+    else if (den == 0)
+      p.orientation[i] = 90;
+    else
+      p.orientation[i] = std::atan(num / den) * 180 / M_PI + 0.0;  // no -0
 
     // The region alone in its bounding box with a one-pixel empty margin.
     const int rw = bw + 2, rh = bh + 2;
@@ -284,7 +287,8 @@ RegionProps regionprops(const std::int32_t* labels, int height, int width, const
         continue;
       }
       p.mean_intensity[i] /= p.area[i];
-      if (weighted[i][2] != 0) p.weighted_centroid[i] = {weighted[i][0] / weighted[i][2], weighted[i][1] / weighted[i][2]};
+      if (weighted[i][2] != 0)
+        p.weighted_centroid[i] = {weighted[i][0] / weighted[i][2], weighted[i][1] / weighted[i][2]};
     }
   }
   return p;

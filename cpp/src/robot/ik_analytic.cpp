@@ -46,8 +46,8 @@ int UR5::ik(const Eigen::Isometry3d& T, double q6_free, Vector6d out[8]) const {
   const Eigen::Vector3d P05 = T06i * Eigen::Vector3d(0, 0, -d6);
   const double R = norm2(P05.x(), P05.y());
   if (R < d4 - 1e-10)  // R = d4 is the shoulder singularity: the two q1 roots meet
-    throw Unreachable(str("the wrist centre is ", d4 - R, " m inside the cylinder of radius d4=", d4,
-                          " m about the base axis"));
+    throw Unreachable(
+        str("the wrist centre is ", d4 - R, " m inside the cylinder of radius d4=", d4, " m about the base axis"));
   const double phi = std::atan2(P05.y(), P05.x()), psi = std::acos(std::min(1.0, d4 / R));
   const Eigen::Isometry3d target_flange = T06i;
   int count = 0;
@@ -72,7 +72,8 @@ int UR5::ik(const Eigen::Isometry3d& T, double q6_free, Vector6d out[8]) const {
       if (std::abs(s[4]) < 1e-12) {
         q6 = q6_free, c[5] = std::cos(q6), s[5] = std::sin(q6);
       } else {
-        const double y6 = (-T06(0, 1) * s[0] + T06(1, 1) * c[0]) / s[4], x6 = (T06(0, 0) * s[0] - T06(1, 0) * c[0]) / s[4];
+        const double y6 = (-T06(0, 1) * s[0] + T06(1, 1) * c[0]) / s[4],
+                     x6 = (T06(0, 0) * s[0] - T06(1, 0) * c[0]) / s[4];
         const double r6 = norm2(x6, y6);
         q6 = std::atan2(y6, x6), c[5] = x6 / r6, s[5] = y6 / r6;
       }
@@ -121,9 +122,10 @@ int UR5::ik(const Eigen::Isometry3d& T, double q6_free, Vector6d out[8]) const {
   }
   if (count == 0) {
     if (std::isfinite(worst_reach))
-      throw Unreachable(str("the pose is ", worst_reach, " m outside the elbow's reach (|a2| + |a3| = ",
-                            std::abs(a2 + a3), " m)"));
-    throw Unreachable("no joint configuration within the limits reaches this pose (orientation out of reach at this position)");
+      throw Unreachable(
+          str("the pose is ", worst_reach, " m outside the elbow's reach (|a2| + |a3| = ", std::abs(a2 + a3), " m)"));
+    throw Unreachable(
+        "no joint configuration within the limits reaches this pose (orientation out of reach at this position)");
   }
   return count;
 }

@@ -34,7 +34,8 @@ struct UR5::Kdl {
 
   static KDL::Chain build(const Eigen::Isometry3d& tool) {
     KDL::Chain c;
-    for (const DH& p : kDH) c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(p.a, p.alpha, p.d, 0.0)));
+    for (const DH& p : kDH)
+      c.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(p.a, p.alpha, p.d, 0.0)));
     KDL::Frame F;
     for (int r = 0; r < 3; ++r) {
       F.p(r) = tool.translation()[r];
@@ -44,8 +45,13 @@ struct UR5::Kdl {
     return c;
   }
   explicit Kdl(const Eigen::Isometry3d& tool)
-      : chain(build(tool)), fk(chain), jac(chain), lma(chain, Eigen::Matrix<double, 6, 1>::Ones(), 1e-9, 200, 1e-15),
-        q(6), q_out(6), J(6) {}
+      : chain(build(tool)),
+        fk(chain),
+        jac(chain),
+        lma(chain, Eigen::Matrix<double, 6, 1>::Ones(), 1e-9, 200, 1e-15),
+        q(6),
+        q_out(6),
+        J(6) {}
 };
 
 namespace {
@@ -74,7 +80,8 @@ UR5::UR5(const Eigen::Isometry3d& tool, const Vector6d& lower, const Vector6d& u
     throw InvalidInput(str("tool rotation is not a rotation matrix (|R^T R - I| = ", err, ")"));
   for (int i = 0; i < 6; ++i) {
     if (!std::isfinite(lower[i]) || !std::isfinite(upper[i]) || !(lower[i] < upper[i]))
-      throw InvalidInput(str("joint ", i, ": limits [", lower[i], ", ", upper[i], "] must be finite with lower < upper"));
+      throw InvalidInput(
+          str("joint ", i, ": limits [", lower[i], ", ", upper[i], "] must be finite with lower < upper"));
   }
   kdl_ = std::make_unique<Kdl>(tool_);
 }

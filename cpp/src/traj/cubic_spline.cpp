@@ -42,8 +42,7 @@ RowMatrix end_velocities(Times t, Points q, AxisValues v0, AxisValues vn) {
 
 // Velocity-continuity rows for knots 1..n-2 (and the clamped end rows when `clamped`):
 // returns w (n, dof). Knowns w_0 = a0, w_{n-1} = an are used when !clamped.
-RowMatrix solve_accelerations(Times t, Points q, bool clamped,
-                              AxisValues e0, AxisValues e1) {
+RowMatrix solve_accelerations(Times t, Points q, bool clamped, AxisValues e0, AxisValues e1) {
   const Eigen::Index n = t.size(), dof = q.cols();
   RowMatrix w(n, dof);
   const Eigen::Index first = clamped ? 0 : 1, last = clamped ? n - 1 : n - 2;
@@ -80,8 +79,8 @@ RowMatrix solve_accelerations(Times t, Points q, bool clamped,
 PiecewisePolynomial cubic_hermite(Times t, Points q, Points v) {
   check_waypoints(t, q);
   if (v.rows() != q.rows() || v.cols() != q.cols())
-    throw InvalidInput(str("velocities has shape (", v.rows(), ", ", v.cols(), ") but q has (", q.rows(), ", ",
-                           q.cols(), ")"));
+    throw InvalidInput(
+        str("velocities has shape (", v.rows(), ", ", v.cols(), ") but q has (", q.rows(), ", ", q.cols(), ")"));
   for (Eigen::Index k = 0; k < v.rows(); ++k)
     for (Eigen::Index a = 0; a < v.cols(); ++a)
       if (!std::isfinite(v(k, a))) throw InvalidInput(str("velocities[", k, "]=", v(k, a), " is not finite"));

@@ -14,7 +14,6 @@
 #include "rvc/error.hpp"
 #include "rvc/traj/piecewise_polynomial.hpp"
 
-
 namespace rvc::traj {
 namespace {
 
@@ -62,32 +61,56 @@ template <int D>
 inline __attribute__((always_inline)) void horner_idx_k(int K, const double* c, int stride, const int* idx,
                                                         const double* tau, double* const* ys, int n) {
   switch (K) {
-    case 0: horner_idx_all<D, 0>(c, stride, idx, tau, ys, n); break;
-    case 1: horner_idx_all<D, 1>(c, stride, idx, tau, ys, n); break;
-    case 2: horner_idx_all<D, 2>(c, stride, idx, tau, ys, n); break;
-    case 3: horner_idx_all<D, 3>(c, stride, idx, tau, ys, n); break;
-    default: horner_idx_all<D, 4>(c, stride, idx, tau, ys, n); break;
+    case 0:
+      horner_idx_all<D, 0>(c, stride, idx, tau, ys, n);
+      break;
+    case 1:
+      horner_idx_all<D, 1>(c, stride, idx, tau, ys, n);
+      break;
+    case 2:
+      horner_idx_all<D, 2>(c, stride, idx, tau, ys, n);
+      break;
+    case 3:
+      horner_idx_all<D, 3>(c, stride, idx, tau, ys, n);
+      break;
+    default:
+      horner_idx_all<D, 4>(c, stride, idx, tau, ys, n);
+      break;
   }
 }
 
-inline __attribute__((always_inline)) void horner_indexed_all(int d, int K, const double* c, int stride,
-                                                              const int* idx, const double* tau, double* const* ys,
-                                                              int n) {
+inline __attribute__((always_inline)) void horner_indexed_all(int d, int K, const double* c, int stride, const int* idx,
+                                                              const double* tau, double* const* ys, int n) {
   switch (d) {
-    case 0: horner_idx_k<0>(K, c, stride, idx, tau, ys, n); break;
-    case 1: horner_idx_k<1>(K, c, stride, idx, tau, ys, n); break;
-    case 2: horner_idx_k<2>(K, c, stride, idx, tau, ys, n); break;
-    case 3: horner_idx_k<3>(K, c, stride, idx, tau, ys, n); break;
-    case 4: horner_idx_k<4>(K, c, stride, idx, tau, ys, n); break;
-    case 5: horner_idx_k<5>(K, c, stride, idx, tau, ys, n); break;
-    case 6: horner_idx_k<6>(K, c, stride, idx, tau, ys, n); break;
-    default: horner_idx_k<7>(K, c, stride, idx, tau, ys, n); break;
+    case 0:
+      horner_idx_k<0>(K, c, stride, idx, tau, ys, n);
+      break;
+    case 1:
+      horner_idx_k<1>(K, c, stride, idx, tau, ys, n);
+      break;
+    case 2:
+      horner_idx_k<2>(K, c, stride, idx, tau, ys, n);
+      break;
+    case 3:
+      horner_idx_k<3>(K, c, stride, idx, tau, ys, n);
+      break;
+    case 4:
+      horner_idx_k<4>(K, c, stride, idx, tau, ys, n);
+      break;
+    case 5:
+      horner_idx_k<5>(K, c, stride, idx, tau, ys, n);
+      break;
+    case 6:
+      horner_idx_k<6>(K, c, stride, idx, tau, ys, n);
+      break;
+    default:
+      horner_idx_k<7>(K, c, stride, idx, tau, ys, n);
+      break;
   }
 }
 
 template <int D>
-inline __attribute__((always_inline)) void horner(const double* __restrict c,
-                                                  const double* __restrict tau,
+inline __attribute__((always_inline)) void horner(const double* __restrict c, const double* __restrict tau,
                                                   double* __restrict y, int n) {
   for (int i = 0; i < n; ++i) {
     double acc = c[D];
@@ -96,17 +119,33 @@ inline __attribute__((always_inline)) void horner(const double* __restrict c,
   }
 }
 
-inline __attribute__((always_inline)) void horner_dispatch(int d, const double* c,
-                                                           const double* tau, double* y, int n) {
+inline __attribute__((always_inline)) void horner_dispatch(int d, const double* c, const double* tau, double* y,
+                                                           int n) {
   switch (d) {
-    case 0: horner<0>(c, tau, y, n); break;
-    case 1: horner<1>(c, tau, y, n); break;
-    case 2: horner<2>(c, tau, y, n); break;
-    case 3: horner<3>(c, tau, y, n); break;
-    case 4: horner<4>(c, tau, y, n); break;
-    case 5: horner<5>(c, tau, y, n); break;
-    case 6: horner<6>(c, tau, y, n); break;
-    default: horner<7>(c, tau, y, n); break;
+    case 0:
+      horner<0>(c, tau, y, n);
+      break;
+    case 1:
+      horner<1>(c, tau, y, n);
+      break;
+    case 2:
+      horner<2>(c, tau, y, n);
+      break;
+    case 3:
+      horner<3>(c, tau, y, n);
+      break;
+    case 4:
+      horner<4>(c, tau, y, n);
+      break;
+    case 5:
+      horner<5>(c, tau, y, n);
+      break;
+    case 6:
+      horner<6>(c, tau, y, n);
+      break;
+    default:
+      horner<7>(c, tau, y, n);
+      break;
   }
 }
 
@@ -136,16 +175,14 @@ RVC_CLONES bool locate_uniform(const double* b, int k, const double* __restrict 
 
 inline __attribute__((always_inline)) int find_piece(const double* b, int pieces, double ti, int cache) {
   if (b[cache] <= ti && (ti < b[cache + 1] || cache == pieces - 1)) return cache;
-  if (cache + 1 < pieces && b[cache + 1] <= ti && (ti < b[cache + 2] || cache + 1 == pieces - 1))
-    return cache + 1;
+  if (cache + 1 < pieces && b[cache + 1] <= ti && (ti < b[cache + 2] || cache + 1 == pieces - 1)) return cache + 1;
   return std::min(static_cast<int>(std::upper_bound(b, b + pieces, ti) - b) - 1, pieces - 1);
 }
 
 // Finds piece index and local time for n <= kChunk times; `cache` carries the last
 // piece between chunks so that sorted times cost O(1) each. Returns the index of the
 // first non-finite time, or -1. (No throw here: exceptions do not cross ifunc clones.)
-RVC_CLONES int locate(const std::vector<double>& breaks, const double* t, int n, int& cache,
-                      Chunk& ch) {
+RVC_CLONES int locate(const std::vector<double>& breaks, const double* t, int n, int& cache, Chunk& ch) {
   const int pieces = static_cast<int>(breaks.size()) - 1;
   const double* b = breaks.data();
   const double t0 = b[0], t1 = b[pieces];
@@ -208,8 +245,8 @@ RVC_CLONES int locate(const std::vector<double>& breaks, const double* t, int n,
   return -1;
 }
 
-RVC_CLONES void sweep(const PiecewisePolynomial& pp, const Chunk& ch, int n, int max_derivative,
-                      double* const* out, std::size_t start) {
+RVC_CLONES void sweep(const PiecewisePolynomial& pp, const Chunk& ch, int n, int max_derivative, double* const* out,
+                      std::size_t start) {
   const int dof = pp.dof(), degree = pp.degree(), width = degree + 1;
   const double* coeffs = pp.coefficients().data();
   alignas(64) double buf[PiecewisePolynomial::kMaxDerivative + 1][kChunk];
@@ -250,8 +287,7 @@ RVC_CLONES void sweep(const PiecewisePolynomial& pp, const Chunk& ch, int n, int
 
 }  // namespace
 
-void PiecewisePolynomial::evaluate(const double* t, std::size_t n, int max_derivative,
-                                   double* const* out) const {
+void PiecewisePolynomial::evaluate(const double* t, std::size_t n, int max_derivative, double* const* out) const {
   if (max_derivative < 0 || max_derivative > kMaxDerivative)
     throw InvalidInput(str("max_derivative=", max_derivative, " must be in [0, ", kMaxDerivative, "]"));
   Chunk ch;

@@ -8,8 +8,8 @@
 
 namespace rvc::traj {
 
-void thomas(const double* __restrict sub, double* __restrict diag, const double* __restrict sup,
-            double* __restrict rhs, std::size_t n, std::size_t nrhs) {
+void thomas(const double* __restrict sub, double* __restrict diag, const double* __restrict sup, double* __restrict rhs,
+            std::size_t n, std::size_t nrhs) {
   if (n == 0) return;
   // Forward elimination: row k loses its sub-diagonal entry; diag keeps the reciprocal
   // pivots for the backward pass (one division per row). The previous pivot and right-hand
@@ -56,8 +56,8 @@ void thomas(const double* __restrict sub, double* __restrict diag, const double*
   }
 }
 
-void cyclic_thomas(const double* sub, const double* diag, const double* sup, double* rhs,
-                   std::size_t n, std::size_t nrhs) {
+void cyclic_thomas(const double* sub, const double* diag, const double* sup, double* rhs, std::size_t n,
+                   std::size_t nrhs) {
   if (n < 3) throw InvalidInput(str("cyclic tridiagonal system needs n >= 3, got ", n));
   // A = B + u v^T with u = (gamma, 0, ..., 0, sup[n-1]), v = (1, 0, ..., 0, sub[0]/gamma):
   // B differs from A only in its first and last diagonal entries.

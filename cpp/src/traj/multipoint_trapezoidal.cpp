@@ -38,8 +38,8 @@ Failure plan_all(const Eigen::MatrixXd& q, const Eigen::VectorXd& amax, const Ei
         s.duration = T, s.amax = amax[i], s.v0 = V(k, i), s.v1 = V(k + 1, i);
         seg[i] = plan_trapezoid(q(k, i), q(k + 1, i), s);
         if (std::abs(seg[i].vc) > vmax[i] * (1.0 + 1e-12))
-          throw Infeasible(str("synchronised to T=", T, ", the cruise velocity |vc|=",
-                               std::abs(seg[i].vc), " exceeds vmax=", vmax[i]));
+          throw Infeasible(str("synchronised to T=", T, ", the cruise velocity |vc|=", std::abs(seg[i].vc),
+                               " exceeds vmax=", vmax[i]));
       }
     } catch (const Infeasible& e) {
       return {k, i, e.what()};
@@ -97,8 +97,8 @@ PiecewisePolynomial multipoint_trapezoidal(const Eigen::MatrixXd& q, const Eigen
       lowered = true;
     }
     if (!lowered)
-      throw Infeasible(str("segment ", f.segment, " (waypoint ", f.segment, " to ", f.segment + 1,
-                           ")", dof > 1 ? str(", axis ", f.axis) : std::string(), ": ", f.what));
+      throw Infeasible(str("segment ", f.segment, " (waypoint ", f.segment, " to ", f.segment + 1, ")",
+                           dof > 1 ? str(", axis ", f.axis) : std::string(), ": ", f.what));
   }
 
   std::vector<PiecewisePolynomial> axes;

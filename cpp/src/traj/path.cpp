@@ -58,12 +58,12 @@ Segment line(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) {
   return s;
 }
 
-Segment arc(const Eigen::Vector3d& center, const Eigen::Vector3d& start, const Eigen::Vector3d& normal,
-            double angle) {
+Segment arc(const Eigen::Vector3d& center, const Eigen::Vector3d& start, const Eigen::Vector3d& normal, double angle) {
   require_finite(center, "center");
   require_finite(start, "start");
   require_finite(normal, "normal");
-  if (!std::isfinite(angle) || angle == 0.0) throw InvalidInput(str("arc: angle=", angle, " must be finite and nonzero"));
+  if (!std::isfinite(angle) || angle == 0.0)
+    throw InvalidInput(str("arc: angle=", angle, " must be finite and nonzero"));
   const Eigen::Vector3d r = start - center;
   const double radius = r.norm(), nn = normal.norm();
   if (!(radius > 0.0)) throw InvalidInput("arc: start coincides with center");
@@ -112,8 +112,8 @@ Path::Path(std::vector<Segment> segments, double tolerance) : segs_(std::move(se
       const Eigen::Vector3d prev = segs_[k - 1].end();
       const double gap = (segs_[k].start() - prev).norm();
       if (gap > tolerance * std::max(1.0, prev.norm()))
-        throw InvalidInput(str("segment ", k, " starts ", gap, " away from the end of segment ", k - 1,
-                               " (tolerance ", tolerance, ")"));
+        throw InvalidInput(str("segment ", k, " starts ", gap, " away from the end of segment ", k - 1, " (tolerance ",
+                               tolerance, ")"));
     }
     starts_.push_back(starts_.back() + segs_[k].length);
   }
@@ -125,8 +125,8 @@ Path::Path(std::vector<Segment> segments, double tolerance) : segs_(std::move(se
     Eigen::Vector3d ref = std::abs(u.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
     bool found = false;
     for (std::size_t d = 1; d <= segs_.size() && !found; ++d)
-      for (std::ptrdiff_t j : {static_cast<std::ptrdiff_t>(k) - static_cast<std::ptrdiff_t>(d),
-                               static_cast<std::ptrdiff_t>(k + d)}) {
+      for (std::ptrdiff_t j :
+           {static_cast<std::ptrdiff_t>(k) - static_cast<std::ptrdiff_t>(d), static_cast<std::ptrdiff_t>(k + d)}) {
         if (j < 0 || j >= static_cast<std::ptrdiff_t>(segs_.size()) || segs_[j].kind != Segment::Kind::Arc) continue;
         Eigen::Vector3d dd[4];
         segs_[j].eval(j < static_cast<std::ptrdiff_t>(k) ? segs_[j].length : 0.0, dd);
@@ -163,7 +163,8 @@ void Path::evaluate(const double* s, std::size_t n, double* const d[4], double* 
       if (d[r]) Eigen::Map<Eigen::Vector3d>(d[r] + 3 * i) = dd[r];
     if (frame) {
       const Eigen::Vector3d t = dd[1];
-      const Eigen::Vector3d nn = seg.kind == Segment::Kind::Arc ? Eigen::Vector3d(dd[2] * seg.radius) : line_normals_[k];
+      const Eigen::Vector3d nn =
+          seg.kind == Segment::Kind::Arc ? Eigen::Vector3d(dd[2] * seg.radius) : line_normals_[k];
       const Eigen::Vector3d b = t.cross(nn);
       double* F = frame + 9 * i;  // row-major 3x3 with columns t, n, b
       for (int r = 0; r < 3; ++r) F[3 * r] = t[r], F[3 * r + 1] = nn[r], F[3 * r + 2] = b[r];
@@ -193,7 +194,8 @@ Path Path::blended(double radius) const {
       const Eigen::Vector3d corner = s.a, tangent_point = corner - trim[k] * a.e1;
       const Eigen::Vector3d inward = perpendicular(a.e1, s.e1);
       const Eigen::Vector3d axis = a.e1.cross(s.e1).normalized();
-      out.push_back(arc(tangent_point + radius * inward, tangent_point, axis, std::acos(std::clamp(a.e1.dot(s.e1), -1.0, 1.0))));
+      out.push_back(
+          arc(tangent_point + radius * inward, tangent_point, axis, std::acos(std::clamp(a.e1.dot(s.e1), -1.0, 1.0))));
     }
     if (s.kind == Segment::Kind::Line) {
       const double rest = s.length - trim[k] - trim[k + 1];
@@ -234,8 +236,8 @@ Path sphere_path(const Eigen::Vector3d& center, double radius, const std::vector
     const double s = axis.norm(), c = u[i].dot(u[i + 1]);
     if (s < 1e-9) {
       if (c > 0.0) throw InvalidInput(str("points[", i, "] and points[", i + 1, "] coincide"));
-      throw InvalidInput(str("points[", i, "] and points[", i + 1,
-                             "] are antipodal: every great circle through them is a geodesic"));
+      throw InvalidInput(
+          str("points[", i, "] and points[", i + 1, "] are antipodal: every great circle through them is a geodesic"));
     }
     arcs.push_back(arc(center, center + radius * u[i], axis / s, std::atan2(s, c)));  // r_g = r1 x r2
   }

@@ -40,8 +40,7 @@ PiecewisePolynomial::PiecewisePolynomial(std::vector<double> breaks, int dof, in
   if (dof_ < 1) throw InvalidInput(str("dof=", dof_, " must be at least 1"));
   if (degree_ < 0 || degree_ > kMaxDegree)
     throw InvalidInput(str("degree=", degree_, " must be in [0, ", kMaxDegree, "]"));
-  if (breaks_.size() < 2)
-    throw InvalidInput(str("breaks has ", breaks_.size(), " entries; at least 2 are needed"));
+  if (breaks_.size() < 2) throw InvalidInput(str("breaks has ", breaks_.size(), " entries; at least 2 are needed"));
   const bool point = breaks_.size() == 2 && breaks_[0] == breaks_[1];
   bool ok = std::isfinite(breaks_[0]);  // one branch-free pass; details only on failure
   for (std::size_t k = 1; k < breaks_.size(); ++k)
@@ -51,16 +50,16 @@ PiecewisePolynomial::PiecewisePolynomial(std::vector<double> breaks, int dof, in
       if (!std::isfinite(breaks_[k])) throw InvalidInput(str("breaks[", k, "]=", breaks_[k], " is not finite"));
     for (std::size_t k = 1; k < breaks_.size(); ++k)
       if (!(breaks_[k] > breaks_[k - 1]))
-        throw InvalidInput(str("breaks must be strictly increasing: breaks[", k, "]=", breaks_[k],
-                               " <= breaks[", k - 1, "]=", breaks_[k - 1]));
+        throw InvalidInput(str("breaks must be strictly increasing: breaks[", k, "]=", breaks_[k], " <= breaks[", k - 1,
+                               "]=", breaks_[k - 1]));
   }
   if (!std::isfinite(breaks_.back() - breaks_.front()))
-    throw InvalidInput(str("breaks span [", breaks_.front(), ", ", breaks_.back(),
-                           "]: the duration overflows double precision"));
+    throw InvalidInput(
+        str("breaks span [", breaks_.front(), ", ", breaks_.back(), "]: the duration overflows double precision"));
   const std::size_t expected = static_cast<std::size_t>(pieces()) * dof_ * (degree_ + 1);
   if (coeffs_.size() != expected)
-    throw InvalidInput(str("coefficients has ", coeffs_.size(), " entries; ", pieces(), " pieces x ",
-                           dof_, " dof x ", degree_ + 1, " powers = ", expected, " expected"));
+    throw InvalidInput(str("coefficients has ", coeffs_.size(), " entries; ", pieces(), " pieces x ", dof_, " dof x ",
+                           degree_ + 1, " powers = ", expected, " expected"));
   // Every derivative up to snap must stay finite on its piece. With M = max(1, L),
   // sum_j |c_j| j!/(j-r)! L^(j-r) <= degree^r sum_j |c_j| M^j bounds derivative r (and every
   // Horner partial sum) for 0 <= tau <= L; one pass checks them all (a NaN or inf
@@ -126,8 +125,8 @@ PiecewisePolynomial PiecewisePolynomial::concatenate(const std::vector<Piecewise
   int degree = 0;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     if (parts[i].dof() != parts[0].dof())
-      throw InvalidInput(str("concatenate: part ", i, " has dof=", parts[i].dof(), ", part 0 has dof=",
-                             parts[0].dof()));
+      throw InvalidInput(
+          str("concatenate: part ", i, " has dof=", parts[i].dof(), ", part 0 has dof=", parts[0].dof()));
     degree = std::max(degree, parts[i].degree());
   }
   const int dof = parts[0].dof();
@@ -156,8 +155,8 @@ PiecewisePolynomial PiecewisePolynomial::stack(const std::vector<PiecewisePolyno
   for (std::size_t i = 0; i < axes.size(); ++i) {
     const auto& a = axes[i];
     if (std::abs(a.t0() - t0) > tol || std::abs(a.t1() - t1) > tol)
-      throw InvalidInput(str("stack: trajectory ", i, " spans [", a.t0(), ", ", a.t1(),
-                             "], trajectory 0 spans [", t0, ", ", t1, "]"));
+      throw InvalidInput(
+          str("stack: trajectory ", i, " spans [", a.t0(), ", ", a.t1(), "], trajectory 0 spans [", t0, ", ", t1, "]"));
     degree = std::max(degree, a.degree());
     dof += a.dof();
     all.insert(all.end(), a.breaks().begin() + 1, a.breaks().end() - 1);

@@ -23,11 +23,9 @@ double falling(int j, int r) {
   return f;
 }
 
-Eigen::VectorXd derivative_or_zero(const Eigen::VectorXd& v, Eigen::Index dof, const char* name,
-                                   const char* end) {
+Eigen::VectorXd derivative_or_zero(const Eigen::VectorXd& v, Eigen::Index dof, const char* name, const char* end) {
   if (v.size() == 0) return Eigen::VectorXd::Zero(dof);
-  if (v.size() != dof)
-    throw InvalidInput(str(name, end, " has ", v.size(), " entries but q0 has ", dof));
+  if (v.size() != dof) throw InvalidInput(str(name, end, " has ", v.size(), " entries but q0 has ", dof));
   for (Eigen::Index i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i])) throw InvalidInput(str(name, end, "[", i, "]=", v[i], " is not finite"));
   return v;
@@ -35,17 +33,14 @@ Eigen::VectorXd derivative_or_zero(const Eigen::VectorXd& v, Eigen::Index dof, c
 
 }  // namespace
 
-PiecewisePolynomial polynomial(const PolynomialEnd& start, const PolynomialEnd& end, double t0,
-                               double t1, int order) {
-  if (order != 3 && order != 5 && order != 7)
-    throw InvalidInput(str("order=", order, " must be 3, 5 or 7"));
+PiecewisePolynomial polynomial(const PolynomialEnd& start, const PolynomialEnd& end, double t0, double t1, int order) {
+  if (order != 3 && order != 5 && order != 7) throw InvalidInput(str("order=", order, " must be 3, 5 or 7"));
   if (!std::isfinite(t0)) throw InvalidInput(str("t0=", t0, " is not finite"));
   if (!std::isfinite(t1)) throw InvalidInput(str("t1=", t1, " is not finite"));
   if (!(t1 > t0)) throw InvalidInput(str("t1=", t1, " must be greater than t0=", t0));
   const Eigen::Index dof = start.q.size();
   if (dof < 1) throw InvalidInput("q0 is empty");
-  if (end.q.size() != dof)
-    throw InvalidInput(str("q1 has ", end.q.size(), " entries but q0 has ", dof));
+  if (end.q.size() != dof) throw InvalidInput(str("q1 has ", end.q.size(), " entries but q0 has ", dof));
 
   const int m = (order + 1) / 2;  // conditions per end
   const Eigen::VectorXd* s_raw[4] = {&start.q, &start.v, &start.a, &start.j};
@@ -57,9 +52,8 @@ PiecewisePolynomial polynomial(const PolynomialEnd& start, const PolynomialEnd& 
     if (r >= m)
       for (Eigen::Index i = 0; i < dof; ++i)
         if (s[r][i] != 0.0 || e[r][i] != 0.0)
-          throw InvalidInput(str("order=", order, " imposes derivatives up to ", m - 1, "; ",
-                                 kDerivName[r], s[r][i] != 0.0 ? "0" : "1", "[", i, "]=",
-                                 s[r][i] != 0.0 ? s[r][i] : e[r][i],
+          throw InvalidInput(str("order=", order, " imposes derivatives up to ", m - 1, "; ", kDerivName[r],
+                                 s[r][i] != 0.0 ? "0" : "1", "[", i, "]=", s[r][i] != 0.0 ? s[r][i] : e[r][i],
                                  " needs order ", 2 * r + 1));
   }
 

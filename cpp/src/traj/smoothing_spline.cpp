@@ -17,9 +17,7 @@
 
 namespace rvc::traj {
 
-PiecewisePolynomial smoothing_spline(Times t, Points q, double mu,
-                                     AxisValues w, AxisValues v0,
-                                     AxisValues vn) {
+PiecewisePolynomial smoothing_spline(Times t, Points q, double mu, AxisValues w, AxisValues v0, AxisValues vn) {
   detail::check_waypoints(t, q);
   const Eigen::Index n = t.size(), dof = q.cols();
   detail::check_axis_vector(v0, dof, "v0");

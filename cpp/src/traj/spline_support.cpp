@@ -48,10 +48,9 @@ inline double overflow_flag(const double* p, double L) {
 }
 
 PiecewisePolynomial adopt(Times t, Eigen::Index dof, std::vector<double> c, double bad) {
-  if (bad != 0.0)
-    throw InvalidInput("the spline overflows double precision: the waypoints or times are too large");
-  return PiecewisePolynomial::unchecked(std::vector<double>(t.data(), t.data() + t.size()), static_cast<int>(dof),
-                                        3, std::move(c));
+  if (bad != 0.0) throw InvalidInput("the spline overflows double precision: the waypoints or times are too large");
+  return PiecewisePolynomial::unchecked(std::vector<double>(t.data(), t.data() + t.size()), static_cast<int>(dof), 3,
+                                        std::move(c));
 }
 
 }  // namespace

@@ -52,8 +52,7 @@ PiecewisePolynomial to_trajectory(const std::vector<TrapezoidProfile>& segments,
   std::vector<double> breaks{t0}, coeffs;
   breaks.reserve(kept.size() + 1);
   coeffs.reserve(3 * kept.size());
-  for (std::size_t k = 0; k < kept.size(); ++k)
-    breaks.push_back(k + 1 == kept.size() ? t0 + total : t0 + kept[k]->end);
+  for (std::size_t k = 0; k < kept.size(); ++k) breaks.push_back(k + 1 == kept.size() ? t0 + total : t0 + kept[k]->end);
   for (std::size_t k = 0; k < kept.size(); ++k) {
     const Phase& ph = *kept[k];
     const double c2 = 0.5 * ph.acc;
@@ -69,13 +68,12 @@ PiecewisePolynomial to_trajectory(const std::vector<TrapezoidProfile>& segments,
   return PiecewisePolynomial(std::move(breaks), 1, 2, std::move(coeffs));
 }
 
-PiecewisePolynomial trapezoidal(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
-                                const TrapezoidalRequest& r, double t0) {
+PiecewisePolynomial trapezoidal(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, const TrapezoidalRequest& r,
+                                double t0) {
   const Eigen::Index dof = q0.size();
   if (dof < 1) throw InvalidInput("q0 is empty");
   auto check_size = [dof](const Eigen::VectorXd& v, const char* name) {
-    if (v.size() != 0 && v.size() != dof)
-      throw InvalidInput(str(name, " has ", v.size(), " entries but q0 has ", dof));
+    if (v.size() != 0 && v.size() != dof) throw InvalidInput(str(name, " has ", v.size(), " entries but q0 has ", dof));
   };
   check_size(q1, "q1");
   if (q1.size() == 0) throw InvalidInput("q1 is empty");
@@ -120,13 +118,11 @@ PiecewisePolynomial trapezoidal(const Eigen::VectorXd& q0, const Eigen::VectorXd
       try {
         prof[i] = plan_trapezoid(q0[i], q1[i], s);
       } catch (const Infeasible& e) {
-        throw Infeasible(str("axis ", i, ": synchronised to the duration T=", T, " of axis ", slow,
-                             ": ", e.what()));
+        throw Infeasible(str("axis ", i, ": synchronised to the duration T=", T, " of axis ", slow, ": ", e.what()));
       }
       if (std::abs(prof[i].vc) > (*r.vmax)[i] * (1.0 + 1e-12))
         throw Infeasible(str("axis ", i, ": synchronised to the duration T=", T, " of axis ", slow,
-                             ", its cruise velocity |vc|=", std::abs(prof[i].vc),
-                             " exceeds vmax=", (*r.vmax)[i]));
+                             ", its cruise velocity |vc|=", std::abs(prof[i].vc), " exceeds vmax=", (*r.vmax)[i]));
     }
   }
   std::vector<PiecewisePolynomial> axes;

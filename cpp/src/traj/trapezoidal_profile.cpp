@@ -34,8 +34,8 @@ double displacement(double vc, double T, double a, double v0, double v1) {  // e
   return vc * T - ((vc - v0) * std::abs(vc - v0) + (vc - v1) * std::abs(vc - v1)) / (2.0 * a);
 }
 
-TrapezoidProfile make(double h, double v0, double vc, double v1, double ta, double td, double T,
-                      double a_acc, double a_dec) {
+TrapezoidProfile make(double h, double v0, double vc, double v1, double ta, double td, double T, double a_acc,
+                      double a_dec) {
   TrapezoidProfile p;
   p.h = h, p.v0 = v0, p.vc = vc, p.v1 = v1;
   p.ta = ta, p.td = td, p.T = T;
@@ -57,8 +57,8 @@ namespace profile {
 
 TrapezoidProfile duration_tc(double h, double T, double tc, double v0, double v1) {
   if (tc > 0.5 * T + tol(T, tc))
-    throw Infeasible(str("tc=", tc, " exceeds duration/2=", 0.5 * T,
-                         ": the acceleration and deceleration phases would overlap"));
+    throw Infeasible(
+        str("tc=", tc, " exceeds duration/2=", 0.5 * T, ": the acceleration and deceleration phases would overlap"));
   tc = std::min(tc, 0.5 * T);
   // h = (v0 + vc) tc / 2 + vc (T - 2 tc) + (vc + v1) tc / 2
   const double vc = (h - 0.5 * (v0 + v1) * tc) / (T - tc);
@@ -69,22 +69,21 @@ TrapezoidProfile duration_amax(double h, double T, double a, double v0, double v
   const double m = std::min(v0, v1), M = std::max(v0, v1);
   if (a * T < (M - m) - tol(a * T, M - m))
     throw Infeasible(str("amax=", a, " is below |v1 - v0|/T=", (M - m) / T,
-                         ", the least acceleration that changes the velocity from v0=", v0,
-                         " to v1=", v1, " in T=", T));
+                         ", the least acceleration that changes the velocity from v0=", v0, " to v1=", v1,
+                         " in T=", T));
   const double vlo = 0.5 * (v0 + v1 - a * T), vhi = 0.5 * (v0 + v1 + a * T);
   const double h_hi = displacement(vhi, T, a, v0, v1), h_lo = displacement(vlo, T, a, v0, v1);
   if (h > h_hi + tol(h, h_hi)) {
     // B&M eq. (3.15): the acceleration at which the cruise phase vanishes.
     const double s = v0 + v1;
     const double alim =
-        (2.0 * h - T * s + std::sqrt(4.0 * h * h - 4.0 * h * s * T + 2.0 * (v0 * v0 + v1 * v1) * T * T)) /
-        (T * T);
-    throw Infeasible(str("amax=", a, " is below the minimum ", alim, " for h=", h, ", T=", T,
-                         ", v0=", v0, ", v1=", v1));
+        (2.0 * h - T * s + std::sqrt(4.0 * h * h - 4.0 * h * s * T + 2.0 * (v0 * v0 + v1 * v1) * T * T)) / (T * T);
+    throw Infeasible(
+        str("amax=", a, " is below the minimum ", alim, " for h=", h, ", T=", T, ", v0=", v0, ", v1=", v1));
   }
   if (h < h_lo - tol(h, h_lo))
-    throw Infeasible(str("h=", h, " is below the minimum displacement ", h_lo, " reachable in T=", T,
-                         " from v0=", v0, " to v1=", v1, " with amax=", a,
+    throw Infeasible(str("h=", h, " is below the minimum displacement ", h_lo, " reachable in T=", T, " from v0=", v0,
+                         " to v1=", v1, " with amax=", a,
                          ": the end velocities carry the motion further (shorten T or raise amax)"));
   h = std::clamp(h, h_lo, h_hi);
   double vc;
@@ -112,8 +111,8 @@ TrapezoidProfile duration_vmax(double h, double T, double vc, double v0, double 
   if (std::abs(num) <= tol(vc * vc, 0.0) && std::abs(den) <= tol(h, vc * T))
     return make(h, v0, vc, v1, 0.0, 0.0, T, 0.0, 0.0);  // pure cruise
   if (!(den > 0.0))
-    throw Infeasible(str("vmax=", vc, " is too low: covering h=", h, " in T=", T,
-                         " needs a cruise velocity above h/T=", h / T));
+    throw Infeasible(
+        str("vmax=", vc, " is too low: covering h=", h, " in T=", T, " needs a cruise velocity above h/T=", h / T));
   if (!(num > 0.0))
     throw Infeasible(str("vmax=", vc, " with v0=", v0, ", v1=", v1,
                          " gives no trapezoidal profile: the cruise velocity must exceed the end "
@@ -122,8 +121,7 @@ TrapezoidProfile duration_vmax(double h, double T, double vc, double v0, double 
   double ta = std::abs(vc - v0) / a, td = std::abs(vc - v1) / a;
   if (ta + td > T + tol(T, 0.0)) {
     if (v0 == 0.0 && v1 == 0.0)
-      throw Infeasible(str("vmax=", vc, " exceeds the maximum 2h/T=", 2.0 * h / T, " for h=", h,
-                           ", T=", T));
+      throw Infeasible(str("vmax=", vc, " exceeds the maximum 2h/T=", 2.0 * h / T, " for h=", h, ", T=", T));
     throw Infeasible(str("vmax=", vc, " is too high for h=", h, ", T=", T, ", v0=", v0, ", v1=", v1,
                          ": its acceleration phases last ", ta + td, " > T"));
   }
@@ -132,24 +130,22 @@ TrapezoidProfile duration_vmax(double h, double T, double vc, double v0, double 
 }
 
 TrapezoidProfile amax_vmax(double h, double a, double vmax, double v0, double v1) {
-  if (std::abs(v0) > vmax * (1.0 + kRel))
-    throw Infeasible(str("|v0|=", std::abs(v0), " exceeds vmax=", vmax));
-  if (std::abs(v1) > vmax * (1.0 + kRel))
-    throw Infeasible(str("|v1|=", std::abs(v1), " exceeds vmax=", vmax));
+  if (std::abs(v0) > vmax * (1.0 + kRel)) throw Infeasible(str("|v0|=", std::abs(v0), " exceeds vmax=", vmax));
+  if (std::abs(v1) > vmax * (1.0 + kRel)) throw Infeasible(str("|v1|=", std::abs(v1), " exceeds vmax=", vmax));
   const double dv2 = std::abs(v0 * v0 - v1 * v1);
   if (h * a < 0.5 * dv2 - tol(h * a, dv2)) {
     if (h == 0.0)
       throw Infeasible(str("h=0 with |v0|=", std::abs(v0), " != |v1|=", std::abs(v1),
                            ": no acceleration changes the speed without moving"));
     throw Infeasible(str("amax=", a, " is below the minimum ", dv2 / (2.0 * h),
-                         " (|v0^2 - v1^2|/(2h)) that changes the velocity from v0=", v0, " to v1=",
-                         v1, " within h=", h));
+                         " (|v0^2 - v1^2|/(2h)) that changes the velocity from v0=", v0, " to v1=", v1,
+                         " within h=", h));
   }
   // B&M section 3.2.7: is vmax reached?
   if (h * a > vmax * vmax - 0.5 * (v0 * v0 + v1 * v1)) {
     const double ta = (vmax - v0) / a, td = (vmax - v1) / a;
-    const double T = h / vmax + (vmax - v0) * (vmax - v0) / (2.0 * a * vmax) +
-                     (vmax - v1) * (vmax - v1) / (2.0 * a * vmax);
+    const double T =
+        h / vmax + (vmax - v0) * (vmax - v0) / (2.0 * a * vmax) + (vmax - v1) * (vmax - v1) / (2.0 * a * vmax);
     return make(h, v0, vmax, v1, ta, td, T, a, -a);
   }
   const double vlim = std::sqrt(std::max(0.0, h * a + 0.5 * (v0 * v0 + v1 * v1)));

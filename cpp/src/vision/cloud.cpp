@@ -63,9 +63,8 @@ std::size_t back_project_impl(const D* depth, int height, int width, std::ptrdif
   // Two halves in parallel: the work is a memory stream, and each core has its own path to it.
   const int mid = height / 2;
   std::size_t second = 0;
-  std::thread worker([&] {
-    second = rows(depth, mid, height, width, stride, a.data(), b.data(), scale, zmin, zmax, xyz, valid);
-  });
+  std::thread worker(
+      [&] { second = rows(depth, mid, height, width, stride, a.data(), b.data(), scale, zmin, zmax, xyz, valid); });
   const std::size_t first = rows(depth, 0, mid, width, stride, a.data(), b.data(), scale, zmin, zmax, xyz, valid);
   worker.join();
   return first + second;

@@ -116,7 +116,8 @@ void refine_plane(const double* p, std::size_t n, const RansacOptions& o, Plane&
     Plane ls = plane_through(p, best.inliers);
     const Eigen::Vector3d nn = ls.normal;
     const double d = ls.d;
-    ls.inliers = select(p, n, thr, [&](const double* q) { return std::fabs(nn[0] * q[0] + nn[1] * q[1] + nn[2] * q[2] + d); });
+    ls.inliers =
+        select(p, n, thr, [&](const double* q) { return std::fabs(nn[0] * q[0] + nn[1] * q[1] + nn[2] * q[2] + d); });
     if (ls.inliers.size() < 3) break;
     const bool same = ls.inliers == best.inliers;
     ls.iterations = best.iterations;
@@ -167,7 +168,8 @@ Plane fit_plane(const double* p, std::size_t n, const RansacOptions& o) {
   best.normal = best_n;
   best.d = best_d;
   best.iterations = it;
-  best.inliers = select(p, n, thr, [&](const double* x) { return std::fabs(best_n.dot(Eigen::Map<const Eigen::Vector3d>(x)) + best_d); });
+  best.inliers = select(
+      p, n, thr, [&](const double* x) { return std::fabs(best_n.dot(Eigen::Map<const Eigen::Vector3d>(x)) + best_d); });
   refine_plane(p, n, o, best);
   return best;
 }

@@ -58,7 +58,8 @@ void check_readable(const std::string& path, const std::string& ext) {
       break;
     }
   }
-  if (ext == "pcd" && !(fields && data)) throw InvalidInput(str("'", path, "' is not a PCD file (no FIELDS and DATA header)"));
+  if (ext == "pcd" && !(fields && data))
+    throw InvalidInput(str("'", path, "' is not a PCD file (no FIELDS and DATA header)"));
   if (ext == "obj" && !vertex) throw InvalidInput(str("'", path, "' is not an OBJ mesh (no vertex line)"));
 }
 

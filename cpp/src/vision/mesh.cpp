@@ -52,11 +52,20 @@ std::size_t cells(const std::int32_t* index, int r0, int r1, int width, const Ed
         if (e.template ok<kEdge>(i, j) && e.template ok<kEdge>(j, k) && e.template ok<kEdge>(k, i)) put(i, j, k);
       };
       switch (mask) {
-        case 14: tri(b, cc, d); break;  // a missing
-        case 13: tri(a, cc, d); break;  // b missing
-        case 11: tri(a, d, b); break;   // c missing
-        case 7: tri(a, cc, b); break;   // d missing
-        default: break;
+        case 14:
+          tri(b, cc, d);
+          break;  // a missing
+        case 13:
+          tri(a, cc, d);
+          break;  // b missing
+        case 11:
+          tri(a, d, b);
+          break;  // c missing
+        case 7:
+          tri(a, cc, b);
+          break;  // d missing
+        default:
+          break;
       }
     }
   }
@@ -66,8 +75,7 @@ std::size_t cells(const std::int32_t* index, int r0, int r1, int width, const Ed
 }  // namespace
 
 MeshCounts mesh_from_organized(const float* xyz, const std::uint8_t* valid, int height, int width,
-                               const MeshOptions& options, float* vertices, std::int64_t* pixel,
-                               std::int32_t* faces) {
+                               const MeshOptions& options, float* vertices, std::int64_t* pixel, std::int32_t* faces) {
   if (height <= 0 || width <= 0) throw InvalidInput(str("organised cloud is empty (", height, " x ", width, ")"));
   if (std::isnan(options.max_edge)) throw InvalidInput("max_edge is NaN");
   if (std::isnan(options.max_depth_jump)) throw InvalidInput("max_depth_jump is NaN");
@@ -123,8 +131,8 @@ Mesh mesh_from_organized(const float* xyz, const std::uint8_t* valid, int height
   mesh.vertices.resize(3 * pixels);
   mesh.pixel.resize(pixels);
   mesh.faces.resize(6 * static_cast<std::size_t>(height - 1) * static_cast<std::size_t>(width > 1 ? width - 1 : 0));
-  const MeshCounts c =
-      mesh_from_organized(xyz, valid, height, width, options, mesh.vertices.data(), mesh.pixel.data(), mesh.faces.data());
+  const MeshCounts c = mesh_from_organized(xyz, valid, height, width, options, mesh.vertices.data(), mesh.pixel.data(),
+                                           mesh.faces.data());
   mesh.vertices.resize(3 * c.vertices);
   mesh.pixel.resize(c.vertices);
   mesh.faces.resize(3 * c.faces);

@@ -123,7 +123,8 @@ Frame canonical_frame(const double* p, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i)
       for (int k = 0; k < 3; ++k)
         if (!std::isfinite(p[3 * i + k]))
-          throw InvalidInput(str("point ", i, " is not finite (", p[3 * i], ", ", p[3 * i + 1], ", ", p[3 * i + 2], ")"));
+          throw InvalidInput(
+              str("point ", i, " is not finite (", p[3 * i], ", ", p[3 * i + 1], ", ", p[3 * i + 2], ")"));
   }
 
   Moments m;
@@ -145,7 +146,7 @@ Frame canonical_frame(const double* p, std::size_t n) {
 
   const double inv = 1.0 / static_cast<double>(n);
   const Eigen::Vector3d mu(m.m1[0] * inv, m.m1[1] * inv, m.m1[2] * inv);  // mean - s
-  Eigen::Matrix3d S;  // raw second moments about s, / n
+  Eigen::Matrix3d S;                                                      // raw second moments about s, / n
   S << m.m2[0], m.m2[1], m.m2[2], m.m2[1], m.m2[3], m.m2[4], m.m2[2], m.m2[4], m.m2[5];
   S *= inv;
   Frame f;

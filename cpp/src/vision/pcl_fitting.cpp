@@ -35,7 +35,8 @@ Plane fit_plane_pcl(const double* p, std::size_t n, const RansacOptions& o) {
   pcl::PointIndices inliers;
   pcl::ModelCoefficients coefficients;
   seg.segment(inliers, coefficients);
-  if (inliers.indices.size() < 3) throw Error(str("PCL's SACSegmentation found no plane (", inliers.indices.size(), " inliers)"));
+  if (inliers.indices.size() < 3)
+    throw Error(str("PCL's SACSegmentation found no plane (", inliers.indices.size(), " inliers)"));
   std::vector<std::int64_t> in(inliers.indices.begin(), inliers.indices.end());
   std::sort(in.begin(), in.end());
   // Least squares in double on PCL's inliers, then the same re-selection as fit_plane.

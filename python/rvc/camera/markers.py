@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Optional, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -21,8 +21,9 @@ def marker_corners(side: float) -> np.ndarray:
     return np.array([[-h, h, 0.0], [h, h, 0.0], [h, -h, 0.0], [-h, -h, 0.0]])
 
 
-def marker_pose(corners: np.ndarray, side: float, K, *, refine: bool = True,
-                normal_hint: Optional[Sequence[float]] = None) -> Pose:
+def marker_pose(
+    corners: np.ndarray, side: float, K, *, refine: bool = True, normal_hint: Sequence[float] | None = None
+) -> Pose:
     """Marker-to-camera pose from its 4 detected corners (4, 2): Fiore's method on the
     coplanar corners, then Levenberg-Marquardt on their reprojection error.
 

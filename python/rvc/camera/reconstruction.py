@@ -22,8 +22,8 @@ import json
 import os
 import shutil
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional, Sequence, Union
 
 import numpy as np
 
@@ -32,8 +32,15 @@ from rvc.errors import InvalidInputError
 from rvc.progress import ProgressLike, track
 from rvc.vision.mesh import Mesh
 
-__all__ = ["CameraView", "Reconstruction", "DenseOptions", "reconstruct", "densify", "load_reconstruction",
-           "IMAGE_SUFFIXES"]
+__all__ = [
+    "CameraView",
+    "Reconstruction",
+    "DenseOptions",
+    "reconstruct",
+    "densify",
+    "load_reconstruction",
+    "IMAGE_SUFFIXES",
+]
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".tif", ".tiff", ".bmp")
 
@@ -56,8 +63,10 @@ class CameraView:
 
     def __repr__(self) -> str:
         c = self.center
-        return (f"CameraView({self.name!r}, {self.width} x {self.height}, fx={self.K[0, 0]:.6g}, "
-                f"center=[{c[0]:.4g}, {c[1]:.4g}, {c[2]:.4g}])")
+        return (
+            f"CameraView({self.name!r}, {self.width} x {self.height}, fx={self.K[0, 0]:.6g}, "
+            f"center=[{c[0]:.4g}, {c[1]:.4g}, {c[2]:.4g}])"
+        )
 
     @property
     def center(self) -> np.ndarray:
@@ -72,27 +81,29 @@ class CameraView:
 class Reconstruction:
     """Registered cameras, the sparse cloud and its visibility; dense results when made."""
 
-    cameras: Dict[str, CameraView]
-    points: np.ndarray           # (N, 3)
-    colors: np.ndarray           # (N, 3) uint8
-    point_ids: np.ndarray        # (N,) ids used by the visibility
-    visibility: Dict[str, np.ndarray]  # point_id (M,), image (M,) names, u (M,), v (M,)
-    images: List[str]            # every input image
+    cameras: dict[str, CameraView]
+    points: np.ndarray  # (N, 3)
+    colors: np.ndarray  # (N, 3) uint8
+    point_ids: np.ndarray  # (N,) ids used by the visibility
+    visibility: dict[str, np.ndarray]  # point_id (M,), image (M,) names, u (M,), v (M,)
+    images: list[str]  # every input image
     out_dir: str = ""
     report: dict = field(default_factory=dict)
-    dense_points: Optional[np.ndarray] = None   # (P, 3)
-    dense_colors: Optional[np.ndarray] = None   # (P, 3) uint8
-    dense_normals: Optional[np.ndarray] = None  # (P, 3), towards the cameras
-    mesh: Optional[Mesh] = None                 # vertices (n, 3), faces (m, 3), colours (n, 3) uint8
+    dense_points: np.ndarray | None = None  # (P, 3)
+    dense_colors: np.ndarray | None = None  # (P, 3) uint8
+    dense_normals: np.ndarray | None = None  # (P, 3), towards the cameras
+    mesh: Mesh | None = None  # vertices (n, 3), faces (m, 3), colours (n, 3) uint8
 
     def __repr__(self) -> str:
         dense = "" if self.dense_points is None else f", dense_points={len(self.dense_points)}"
         mesh = "" if self.mesh is None else f", mesh_faces={len(self.mesh.faces)}"
-        return (f"Reconstruction(registered={len(self.cameras)}/{len(self.images)}, points={len(self.points)}"
-                f"{dense}{mesh}, out_dir={self.out_dir!r})")
+        return (
+            f"Reconstruction(registered={len(self.cameras)}/{len(self.images)}, points={len(self.points)}"
+            f"{dense}{mesh}, out_dir={self.out_dir!r})"
+        )
 
     @property
-    def registered(self) -> List[str]:
+    def registered(self) -> list[str]:
         return sorted(self.cameras)
 
     def observations(self, image: str):
@@ -104,7 +115,7 @@ class Reconstruction:
         return ids, uv, self.points[rows] if len(rows) else np.zeros((0, 3))
 
 
-def _list_images(images: Union[str, os.PathLike, Sequence[Union[str, os.PathLike]]]) -> List[str]:
+def _list_images(images: str | os.PathLike | Sequence[str | os.PathLike]) -> list[str]:
     if isinstance(images, (str, os.PathLike)):
         folder = os.fspath(images)
         if not os.path.isdir(folder):
@@ -148,9 +159,9 @@ def _opencv_distortion(cam) -> np.ndarray:
     raise InvalidInputError(f"camera model {model} has no OpenCV equivalent here")
 
 
-def _export(rec, out_dir: str, images: List[str], report: dict) -> Reconstruction:
+def _export(rec, out_dir: str, images: list[str], report: dict) -> Reconstruction:
 
-    cameras: Dict[str, CameraView] = {}
+    cameras: dict[str, CameraView] = {}
     for img in rec.images.values():
         if not img.has_pose:
             continue
@@ -159,8 +170,15 @@ def _export(rec, out_dir: str, images: List[str], report: dict) -> Reconstructio
         K[0, 2] -= 0.5  # COLMAP: pixel centres at half-integers
         K[1, 2] -= 0.5
         T = img.cam_from_world()
-        cameras[img.name] = CameraView(img.name, int(cam.width), int(cam.height), K, _opencv_distortion(cam),
-                                       np.array(T.rotation.matrix()), np.array(T.translation))
+        cameras[img.name] = CameraView(
+            img.name,
+            int(cam.width),
+            int(cam.height),
+            K,
+            _opencv_distortion(cam),
+            np.array(T.rotation.matrix()),
+            np.array(T.translation),
+        )
     ids = np.array(sorted(rec.points3D), dtype=np.int64)
     pts = np.array([rec.points3D[i].xyz for i in ids], dtype=float).reshape(-1, 3)
     cols = np.array([rec.points3D[i].color for i in ids], dtype=np.uint8).reshape(-1, 3)
@@ -173,10 +191,13 @@ def _export(rec, out_dir: str, images: List[str], report: dict) -> Reconstructio
             vis_img.append(im.name)
             vis_u.append(float(xy[0]) - 0.5)
             vis_v.append(float(xy[1]) - 0.5)
-    visibility = {"point_id": np.array(vis_id, dtype=np.int64), "image": np.array(vis_img, dtype=object),
-                  "u": np.array(vis_u), "v": np.array(vis_v)}
-    out = Reconstruction(cameras, pts, cols, ids, visibility, [os.path.basename(p) for p in images], out_dir,
-                         report)
+    visibility = {
+        "point_id": np.array(vis_id, dtype=np.int64),
+        "image": np.array(vis_img, dtype=object),
+        "u": np.array(vis_u),
+        "v": np.array(vis_v),
+    }
+    out = Reconstruction(cameras, pts, cols, ids, visibility, [os.path.basename(p) for p in images], out_dir, report)
     _write(out)
     return out
 
@@ -185,10 +206,21 @@ def _write(r: Reconstruction) -> None:
     from rvc import vision
 
     os.makedirs(r.out_dir, exist_ok=True)
-    doc = {"convention": "x_cam = R x_world + t; x right, y down, z forward; pixel centres at integers",
-           "images": [{"name": c.name, "width": c.width, "height": c.height, "K": c.K.tolist(),
-                       "distortion": c.distortion.tolist(), "R": c.R.tolist(), "t": c.t.tolist()}
-                      for c in (r.cameras[n] for n in r.registered)]}
+    doc = {
+        "convention": "x_cam = R x_world + t; x right, y down, z forward; pixel centres at integers",
+        "images": [
+            {
+                "name": c.name,
+                "width": c.width,
+                "height": c.height,
+                "K": c.K.tolist(),
+                "distortion": c.distortion.tolist(),
+                "R": c.R.tolist(),
+                "t": c.t.tolist(),
+            }
+            for c in (r.cameras[n] for n in r.registered)
+        ],
+    }
     with open(os.path.join(r.out_dir, "cameras.json"), "w", encoding="utf-8") as fh:
         json.dump(doc, fh, indent=1)
     if len(r.points):
@@ -196,8 +228,7 @@ def _write(r: Reconstruction) -> None:
     with open(os.path.join(r.out_dir, "visibility.csv"), "w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
         w.writerow(["point_id", "image", "u", "v"])
-        for p, im, u, v in zip(r.visibility["point_id"], r.visibility["image"], r.visibility["u"],
-                               r.visibility["v"]):
+        for p, im, u, v in zip(r.visibility["point_id"], r.visibility["image"], r.visibility["u"], r.visibility["v"]):
             w.writerow([int(p), im, f"{u:.4f}", f"{v:.4f}"])
     # The point ids of sparse.ply, in its order (PLY carries no ids).
     np.savetxt(os.path.join(r.out_dir, "sparse_ids.txt"), r.point_ids, fmt="%d")
@@ -205,7 +236,7 @@ def _write(r: Reconstruction) -> None:
         json.dump(r.report, fh, indent=1)
 
 
-def load_reconstruction(path: Union[str, os.PathLike]) -> Reconstruction:
+def load_reconstruction(path: str | os.PathLike) -> Reconstruction:
     """A reconstruction from the files :func:`reconstruct` wrote into `path`."""
     from rvc import vision
 
@@ -215,9 +246,18 @@ def load_reconstruction(path: Union[str, os.PathLike]) -> Reconstruction:
             doc = json.load(fh)
     except OSError as e:
         raise InvalidInputError(f"no reconstruction in {folder!r}: {e}") from None
-    cameras = {d["name"]: CameraView(d["name"], int(d["width"]), int(d["height"]), np.array(d["K"], float),
-                                     np.array(d["distortion"], float), np.array(d["R"], float),
-                                     np.array(d["t"], float)) for d in doc["images"]}
+    cameras = {
+        d["name"]: CameraView(
+            d["name"],
+            int(d["width"]),
+            int(d["height"]),
+            np.array(d["K"], float),
+            np.array(d["distortion"], float),
+            np.array(d["R"], float),
+            np.array(d["t"], float),
+        )
+        for d in doc["images"]
+    }
     ply = os.path.join(folder, "sparse.ply")
     if os.path.exists(ply):
         pts, cols = vision.read_cloud(ply)
@@ -232,20 +272,43 @@ def load_reconstruction(path: Union[str, os.PathLike]) -> Reconstruction:
             vis["image"].append(row["image"])
             vis["u"].append(float(row["u"]))
             vis["v"].append(float(row["v"]))
-    visibility = {"point_id": np.array(vis["point_id"], dtype=np.int64), "image": np.array(vis["image"], object),
-                  "u": np.array(vis["u"]), "v": np.array(vis["v"])}
+    visibility = {
+        "point_id": np.array(vis["point_id"], dtype=np.int64),
+        "image": np.array(vis["image"], object),
+        "u": np.array(vis["u"]),
+        "v": np.array(vis["v"]),
+    }
     report = {}
     if os.path.exists(os.path.join(folder, "report.json")):
         with open(os.path.join(folder, "report.json"), encoding="utf-8") as fh:
             report = json.load(fh)
-    return Reconstruction(cameras, pts, cols if cols is not None else np.zeros((len(pts), 3), np.uint8), ids,
-                          visibility, report.get("images", sorted(cameras)), folder, report)
+    return Reconstruction(
+        cameras,
+        pts,
+        cols if cols is not None else np.zeros((len(pts), 3), np.uint8),
+        ids,
+        visibility,
+        report.get("images", sorted(cameras)),
+        folder,
+        report,
+    )
 
 
-def reconstruct(images, out_dir: Union[str, os.PathLike], *, intrinsics=None, matcher: str = "exhaustive",
-                dense: bool = True, mesh: bool = True, texture: bool = True,
-                dense_options: Optional[DenseOptions] = None, max_features: int = 8192, seed: int = 0,
-                progress: ProgressLike = True, stream=None) -> Reconstruction:
+def reconstruct(
+    images,
+    out_dir: str | os.PathLike,
+    *,
+    intrinsics=None,
+    matcher: str = "exhaustive",
+    dense: bool = True,
+    mesh: bool = True,
+    texture: bool = True,
+    dense_options: DenseOptions | None = None,
+    max_features: int = 8192,
+    seed: int = 0,
+    progress: ProgressLike = True,
+    stream=None,
+) -> Reconstruction:
     """Cameras and a sparse cloud from photos: pycolmap on the CPU (SIFT, exhaustive or
     sequential matching, incremental mapping; one camera for every image). With
     `intrinsics` (an Intrinsics or 3 x 3 K in OpenCV's pixel convention) the camera is a
@@ -290,8 +353,14 @@ def reconstruct(images, out_dir: Union[str, os.PathLike], *, intrinsics=None, ma
     with track(progress, len(stages), "rvc reconstruct", stream) as bar:
         t = time.perf_counter()
         bar.update(f"SIFT features of {len(paths)} images")
-        pycolmap.extract_features(db, image_dir, camera_mode=pycolmap.CameraMode.SINGLE, reader_options=reader,
-                                  extraction_options=extraction, device=cpu)
+        pycolmap.extract_features(
+            db,
+            image_dir,
+            camera_mode=pycolmap.CameraMode.SINGLE,
+            reader_options=reader,
+            extraction_options=extraction,
+            device=cpu,
+        )
         report["times_s"]["features"] = time.perf_counter() - t
         t = time.perf_counter()
         bar.update(f"{matcher} matching")
@@ -324,7 +393,8 @@ def reconstruct(images, out_dir: Union[str, os.PathLike], *, intrinsics=None, ma
                 json.dump(report, fh, indent=1)
             raise InvalidInputError(
                 f"only {len(registered)} of {len(paths)} images registered ({', '.join(registered) or 'none'}): the "
-                f"images share too few features; the partial results and report.json are in {out!r}")
+                f"images share too few features; the partial results and report.json are in {out!r}"
+            )
         report["points"] = int(best.num_points3D())
         report["mean_reprojection_error_px"] = float(best.compute_mean_reprojection_error())
         result = _export(best, out, paths, report)
@@ -335,18 +405,18 @@ def reconstruct(images, out_dir: Union[str, os.PathLike], *, intrinsics=None, ma
 
 @dataclass
 class DenseOptions:
-    neighbours: int = 3              # stereo partners per view; depths kept where two pairs agree
-    min_angle_deg: float = 6.0       # partners' viewing directions differ by at least this
-    max_angle_deg: float = 35.0      # and at most this
-    tolerance: float = 0.01          # relative depth agreement between the pairs
-    block_size: int = 5              # SGBM window
-    uniqueness: int = 5              # SGBM uniqueness ratio (percent); the pair check removes the wrong ones
-    voxel: float = 0.0               # fusion voxel (world units); 0: two pixels at the median depth
+    neighbours: int = 3  # stereo partners per view; depths kept where two pairs agree
+    min_angle_deg: float = 6.0  # partners' viewing directions differ by at least this
+    max_angle_deg: float = 35.0  # and at most this
+    tolerance: float = 0.01  # relative depth agreement between the pairs
+    block_size: int = 5  # SGBM window
+    uniqueness: int = 5  # SGBM uniqueness ratio (percent); the pair check removes the wrong ones
+    voxel: float = 0.0  # fusion voxel (world units); 0: two pixels at the median depth
     poisson_depth: int = 8
-    trim_voxels: float = 3.0         # mesh triangles farther than this many voxels from the cloud are cut
+    trim_voxels: float = 3.0  # mesh triangles farther than this many voxels from the cloud are cut
 
 
-def _partners(rec: Reconstruction, name: str, o: DenseOptions) -> List[str]:
+def _partners(rec: Reconstruction, name: str, o: DenseOptions) -> list[str]:
     cam = rec.cameras[name]
     z = cam.R[2]
     cands = []
@@ -371,13 +441,14 @@ def _undistorted(image: np.ndarray, cam: CameraView) -> np.ndarray:
     x = (u - cam.K[0, 2]) / cam.K[0, 0]
     y = (v - cam.K[1, 2]) / cam.K[1, 1]
     r2 = x * x + y * y
-    radial = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2 ** 3
+    radial = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2**3
     xd = x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x)
     yd = y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y
     coords = np.stack([yd * cam.K[1, 1] + cam.K[1, 2], xd * cam.K[0, 0] + cam.K[0, 2]])
     channels = image[..., None] if image.ndim == 2 else image
-    out = np.stack([warp(channels[..., c], coords, order=1, preserve_range=True) for c in range(channels.shape[2])],
-                   axis=-1)
+    out = np.stack(
+        [warp(channels[..., c], coords, order=1, preserve_range=True) for c in range(channels.shape[2])], axis=-1
+    )
     out = out[..., 0] if image.ndim == 2 else out
     return np.clip(np.round(out), 0, 255).astype(np.uint8)
 
@@ -394,7 +465,7 @@ def undistort_points(uv: np.ndarray, cam: CameraView) -> np.ndarray:
     x, y = xd.copy(), yd.copy()
     for _ in range(20):
         r2 = x * x + y * y
-        radial = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2 ** 3
+        radial = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2**3
         dx = 2 * p1 * x * y + p2 * (r2 + 2 * x * x)
         dy = p1 * (r2 + 2 * y * y) + 2 * p2 * x * y
         x, y = (xd - dx) / radial, (yd - dy) / radial
@@ -415,8 +486,9 @@ def _normals(xyz: np.ndarray) -> np.ndarray:
     return n
 
 
-def best_view_colors(rec: Reconstruction, vertices: np.ndarray, faces: np.ndarray,
-                     images: Dict[str, np.ndarray]) -> np.ndarray:
+def best_view_colors(
+    rec: Reconstruction, vertices: np.ndarray, faces: np.ndarray, images: dict[str, np.ndarray]
+) -> np.ndarray:
     """Vertex colours from the camera that sees each vertex most squarely: the mesh's own
     z-buffer in every view decides visibility, the angle between the vertex normal and the
     ray to the camera picks the view, the colour is read bilinearly there."""
@@ -439,8 +511,7 @@ def best_view_colors(rec: Reconstruction, vertices: np.ndarray, faces: np.ndarra
         depth = vision.render_mesh(V, F, cam.K, cam.pose, width=w, height=h, colors=dummy, supersample=1).depth
         uv = vision.project(V, cam.K, cam.pose)
         z = V @ cam.R[2] + cam.t[2]
-        ok = np.isfinite(uv).all(axis=1) & (uv[:, 0] >= 0) & (uv[:, 0] <= w - 1) & (uv[:, 1] >= 0) & \
-            (uv[:, 1] <= h - 1)
+        ok = np.isfinite(uv).all(axis=1) & (uv[:, 0] >= 0) & (uv[:, 0] <= w - 1) & (uv[:, 1] >= 0) & (uv[:, 1] <= h - 1)
         uv = np.where(np.isfinite(uv), uv, -1.0)
         iu = np.clip(np.rint(uv[:, 0]).astype(int), 0, w - 1)
         iv = np.clip(np.rint(uv[:, 1]).astype(int), 0, h - 1)
@@ -454,15 +525,26 @@ def best_view_colors(rec: Reconstruction, vertices: np.ndarray, faces: np.ndarra
         x0, y0 = np.floor(x).astype(int), np.floor(y).astype(int)
         x1, y1 = np.minimum(x0 + 1, w - 1), np.minimum(y0 + 1, h - 1)
         fx, fy = (x - x0)[:, None], (y - y0)[:, None]
-        c = (img[y0, x0] * (1 - fx) * (1 - fy) + img[y0, x1] * fx * (1 - fy) + img[y1, x0] * (1 - fx) * fy
-             + img[y1, x1] * fx * fy)
+        c = (
+            img[y0, x0] * (1 - fx) * (1 - fy)
+            + img[y0, x1] * fx * (1 - fy)
+            + img[y1, x0] * (1 - fx) * fy
+            + img[y1, x1] * fx * fy
+        )
         colors[take] = c
         best[take] = score[take]
     return np.clip(np.round(colors), 0, 255).astype(np.uint8)
 
 
-def densify(rec: Reconstruction, options: Optional[DenseOptions] = None, *, mesh: bool = True,
-            texture: bool = True, progress: ProgressLike = True, stream=None) -> Reconstruction:
+def densify(
+    rec: Reconstruction,
+    options: DenseOptions | None = None,
+    *,
+    mesh: bool = True,
+    texture: bool = True,
+    progress: ProgressLike = True,
+    stream=None,
+) -> Reconstruction:
     """Dense cloud (and mesh) of a reconstruction: for every registered view, depth maps
     from its stereo partners (rvc's rectification, OpenCV's SGBM) kept where they agree,
     back-projected with normals and colours, fused on a voxel grid; then a Poisson mesh
@@ -487,8 +569,7 @@ def densify(rec: Reconstruction, options: Optional[DenseOptions] = None, *, mesh
     times = {}
     t0 = time.perf_counter()
     depth_scale = []
-    with track(progress, len(names) + (1 if mesh else 0), "rvc dense", stream) \
-            as bar:
+    with track(progress, len(names) + (1 if mesh else 0), "rvc dense", stream) as bar:
         for n in names:
             bar.update(f"depth of {n}")
             cam = rec.cameras[n]
@@ -501,9 +582,21 @@ def densify(rec: Reconstruction, options: Optional[DenseOptions] = None, *, mesh
             for m in _partners(rec, n, o):
                 c2 = rec.cameras[m]
                 try:
-                    maps.append(pair_depth(grey[n], cam.K, cam.pose, grey[m], c2.K, c2.pose, zmin=zmin, zmax=zmax,
-                                           block_size=o.block_size, uniqueness=o.uniqueness,
-                                           max_disparities=768))
+                    maps.append(
+                        pair_depth(
+                            grey[n],
+                            cam.K,
+                            cam.pose,
+                            grey[m],
+                            c2.K,
+                            c2.pose,
+                            zmin=zmin,
+                            zmax=zmax,
+                            block_size=o.block_size,
+                            uniqueness=o.uniqueness,
+                            max_disparities=768,
+                        )
+                    )
                 except InvalidInputError:
                     continue
             if len(maps) < 2:
@@ -554,8 +647,13 @@ def densify(rec: Reconstruction, options: Optional[DenseOptions] = None, *, mesh
         if mesh:
             bar.update("Poisson mesh")
             t1 = time.perf_counter()
-            surface = poisson_mesh(rec.dense_points, rec.dense_normals, rec.dense_colors, depth=o.poisson_depth,
-                                   trim_distance=o.trim_voxels * voxel)
+            surface = poisson_mesh(
+                rec.dense_points,
+                rec.dense_normals,
+                rec.dense_colors,
+                depth=o.poisson_depth,
+                trim_distance=o.trim_voxels * voxel,
+            )
             V, F = surface.vertices, surface.faces
             if texture and len(F):
                 surface.colors = best_view_colors(rec, V, F, rgb)

@@ -12,8 +12,8 @@ Levenberg-Marquardt.
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Optional, Sequence
 
 import numpy as np
 
@@ -26,14 +26,23 @@ __all__ = ["ReferenceModel", "Localization", "visible_points", "plot_localizatio
 def _check_image(image: np.ndarray, name: str = "image") -> np.ndarray:
     a = np.asarray(image)
     if a.dtype != np.uint8 or a.ndim not in (2, 3) or (a.ndim == 3 and a.shape[2] != 3) or a.size == 0:
-        raise InvalidInputError(f"{name} must be a non-empty (H, W) or (H, W, 3) uint8 image, got shape "
-                                f"{a.shape} dtype {a.dtype}")
+        raise InvalidInputError(
+            f"{name} must be a non-empty (H, W) or (H, W, 3) uint8 image, got shape {a.shape} dtype {a.dtype}"
+        )
     return a
 
 
-def visible_points(points: np.ndarray, K: Intrinsics, pose: Pose, width: int, height: int, *,
-                   depth: Optional[np.ndarray] = None, tolerance: Optional[float] = None,
-                   splat_px: int = 1) -> np.ndarray:
+def visible_points(
+    points: np.ndarray,
+    K: Intrinsics,
+    pose: Pose,
+    width: int,
+    height: int,
+    *,
+    depth: np.ndarray | None = None,
+    tolerance: float | None = None,
+    splat_px: int = 1,
+) -> np.ndarray:
     """Boolean mask of the model points that a camera sees: in front of it, inside the
     image and not hidden. With a `depth` map (H, W) a point is visible where its depth is
     within `tolerance` (relative, default 1 %) of the map at its pixel; without one, the
@@ -97,18 +106,27 @@ class ReferenceModel:
     image: np.ndarray
     K: Intrinsics
     pose: Pose
-    keypoints: np.ndarray    # (N, 2) pixels
+    keypoints: np.ndarray  # (N, 2) pixels
     descriptors: np.ndarray  # (N, 128) float32
-    points3d: np.ndarray     # (N, 3) model points, world frame
+    points3d: np.ndarray  # (N, 3) model points, world frame
 
     @staticmethod
     def _sift(image, max_features, contrast_threshold):
         return detect_sift(_check_image(image), max_features=max_features, contrast_threshold=contrast_threshold)
 
     @classmethod
-    def from_mesh(cls, image: np.ndarray, K: Intrinsics, pose: Pose, vertices: np.ndarray, faces: np.ndarray, *,
-                  max_features: int = 0, contrast_threshold: float = 0.04,
-                  max_depth_step: float = 0.01) -> "ReferenceModel":
+    def from_mesh(
+        cls,
+        image: np.ndarray,
+        K: Intrinsics,
+        pose: Pose,
+        vertices: np.ndarray,
+        faces: np.ndarray,
+        *,
+        max_features: int = 0,
+        contrast_threshold: float = 0.04,
+        max_depth_step: float = 0.01,
+    ) -> ReferenceModel:
         """Each keypoint is back-projected through the mesh's z-buffer in the reference view
         (bilinear depth at its subpixel position); keypoints on a depth discontinuity (the
         four depths differ by more than `max_depth_step`, relative) or off the mesh are
@@ -128,7 +146,7 @@ class ReferenceModel:
         d = np.where(np.isfinite(d), d, 1.0)
         smooth = finite & ((d.max(axis=1) - d.min(axis=1)) <= max_depth_step * d.min(axis=1))
         fx, fy = kp_ok[:, 0] - x0, kp_ok[:, 1] - y0
-        z = ((1 - fy) * ((1 - fx) * d[:, 0] + fx * d[:, 1]) + fy * ((1 - fx) * d[:, 2] + fx * d[:, 3]))
+        z = (1 - fy) * ((1 - fx) * d[:, 0] + fx * d[:, 1]) + fy * ((1 - fx) * d[:, 2] + fx * d[:, 3])
         rays = np.stack([(kp_ok[:, 0] - K.cx) / K.fx, (kp_ok[:, 1] - K.cy) / K.fy, np.ones(len(kp_ok))], axis=1)
         cam = rays * z[:, None]
         world = (cam - pose.t) @ pose.R  # R^T (x_cam - t)
@@ -136,9 +154,19 @@ class ReferenceModel:
         return cls(img, K, pose, kp[keep], f.descriptors[keep], world[smooth])
 
     @classmethod
-    def from_points(cls, image: np.ndarray, K: Intrinsics, pose: Pose, points: np.ndarray, *,
-                    max_px: float = 1.0, max_features: int = 0, contrast_threshold: float = 0.04,
-                    depth: Optional[np.ndarray] = None, splat_px: int = 1) -> "ReferenceModel":
+    def from_points(
+        cls,
+        image: np.ndarray,
+        K: Intrinsics,
+        pose: Pose,
+        points: np.ndarray,
+        *,
+        max_px: float = 1.0,
+        max_features: int = 0,
+        contrast_threshold: float = 0.04,
+        depth: np.ndarray | None = None,
+        splat_px: int = 1,
+    ) -> ReferenceModel:
         """Each keypoint takes the nearest (in the image) of the visible model points (see
         :func:`visible_points`) that project within `max_px` of it and lie on the surface
         nearest the camera there (within 1 % of the smallest depth); keypoints with none
@@ -169,7 +197,7 @@ class ReferenceModel:
                 lo = np.searchsorted(sorted_keys, q, "left")
                 hi = np.searchsorted(sorted_keys, q, "right")
                 for k in np.flatnonzero(hi > lo):
-                    cands[k].append(order[lo[k]:hi[k]])
+                    cands[k].append(order[lo[k] : hi[k]])
         best = np.full(len(kp), -1, np.int64)
         best_d = np.full(len(kp), np.inf)
         for k, c in enumerate(cands):
@@ -187,8 +215,9 @@ class ReferenceModel:
         return cls(img, K, pose, kp[keep], f.descriptors[keep], Pv[best[keep]])
 
     @classmethod
-    def from_reconstruction(cls, rec, image: str, *, max_px: float = 1.5, max_features: int = 0,
-                            contrast_threshold: float = 0.04) -> "ReferenceModel":
+    def from_reconstruction(
+        cls, rec, image: str, *, max_px: float = 1.5, max_features: int = 0, contrast_threshold: float = 0.04
+    ) -> ReferenceModel:
         """The report's workflow: the reference image, its K, R, t and its point visibility
         come from a reconstruction (rvc.camera.reconstruction). Each SIFT keypoint of the
         reference image takes the sparse point observed nearest to it, within `max_px`.
@@ -231,28 +260,41 @@ class ReferenceModel:
     def __len__(self) -> int:
         return len(self.keypoints)
 
-    def localize(self, image: np.ndarray, *, K: Optional[Intrinsics] = None, ratio: float = 0.8,
-                 threshold_px: float = 2.0, seed: int = 0, max_features: int = 0,
-                 contrast_threshold: float = 0.04, min_inliers: int = 12) -> Localization:
+    def localize(
+        self,
+        image: np.ndarray,
+        *,
+        K: Intrinsics | None = None,
+        ratio: float = 0.8,
+        threshold_px: float = 2.0,
+        seed: int = 0,
+        max_features: int = 0,
+        contrast_threshold: float = 0.04,
+        min_inliers: int = 12,
+    ) -> Localization:
         """The pose of the camera that took `image` (intrinsics K, by default the reference
         camera's). Raises InvalidInputError when fewer than `min_inliers` matches agree."""
         K = self.K if K is None else K
         f = self._sift(image, max_features, contrast_threshold)
         pairs = match_descriptors(f.descriptors, self.descriptors, ratio=ratio).pairs
         if len(pairs) < max(6, min_inliers):
-            raise InvalidInputError(f"only {len(pairs)} features of the image match the reference model "
-                                    f"(at least {max(6, min_inliers)} needed)")
+            raise InvalidInputError(
+                f"only {len(pairs)} features of the image match the reference model "
+                f"(at least {max(6, min_inliers)} needed)"
+            )
         x = f.keypoints[pairs[:, 0]]
         X = self.points3d[pairs[:, 1]]
         r = pnp_ransac(X, x, K, threshold_px=threshold_px, seed=seed)
         if len(r.inliers) < min_inliers:
-            raise InvalidInputError(f"only {len(r.inliers)} of {len(pairs)} matches agree on a pose "
-                                    f"(min_inliers={min_inliers})")
+            raise InvalidInputError(
+                f"only {len(r.inliers)} of {len(pairs)} matches agree on a pose (min_inliers={min_inliers})"
+            )
         return Localization(r.pose, x, X, r.inliers, r.rms_px, len(pairs), K)
 
 
-def plot_localization(ax, image: np.ndarray, loc: Localization, *, title: str = "", inliers_only: bool = True,
-                      markersize: float = 3.0) -> None:
+def plot_localization(
+    ax, image: np.ndarray, loc: Localization, *, title: str = "", inliers_only: bool = True, markersize: float = 3.0
+) -> None:
     """The report's figure: detected feature points in red, the model points reprojected
     with the estimated pose in blue."""
     ax.imshow(image)
@@ -265,8 +307,7 @@ def plot_localization(ax, image: np.ndarray, loc: Localization, *, title: str = 
     ax.set_axis_off()
 
 
-def _frustum(ax, pose: Pose, K: Intrinsics, width: int, height: int, scale: float, color, label=None, lw=1.0,
-             ls="-"):
+def _frustum(ax, pose: Pose, K: Intrinsics, width: int, height: int, scale: float, color, label=None, lw=1.0, ls="-"):
     corners = np.array([[0, 0], [width - 1, 0], [width - 1, height - 1], [0, height - 1]], float)
     rays = np.stack([(corners[:, 0] - K.cx) / K.fx, (corners[:, 1] - K.cy) / K.fy, np.ones(4)], axis=1) * scale
     world = (rays - pose.t) @ pose.R
@@ -277,9 +318,18 @@ def _frustum(ax, pose: Pose, K: Intrinsics, width: int, height: int, scale: floa
     ax.plot(*loop.T, color=color, lw=lw, ls=ls, label=label)
 
 
-def plot_cameras(ax, poses: Sequence[Pose], K: Intrinsics, width: int, height: int, *,
-                 truth: Optional[Sequence[Pose]] = None, points: Optional[np.ndarray] = None,
-                 scale: float = 0.08, labels: Optional[Sequence[str]] = None) -> None:
+def plot_cameras(
+    ax,
+    poses: Sequence[Pose],
+    K: Intrinsics,
+    width: int,
+    height: int,
+    *,
+    truth: Sequence[Pose] | None = None,
+    points: np.ndarray | None = None,
+    scale: float = 0.08,
+    labels: Sequence[str] | None = None,
+) -> None:
     """Camera frustums in 3D (estimated in blue, true in green dashed when given) around the
     model points."""
     if points is not None and len(points):

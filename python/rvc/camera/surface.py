@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Optional
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -14,8 +14,14 @@ if TYPE_CHECKING:
 __all__ = ["poisson_mesh"]
 
 
-def poisson_mesh(points: np.ndarray, normals: np.ndarray, colors: Optional[np.ndarray] = None, *, depth: int = 8,
-                 trim_distance: float = 0.0) -> "Mesh":
+def poisson_mesh(
+    points: np.ndarray,
+    normals: np.ndarray,
+    colors: np.ndarray | None = None,
+    *,
+    depth: int = 8,
+    trim_distance: float = 0.0,
+) -> Mesh:
     """Poisson surface reconstruction (PCL) of points (N, 3) with normals (N, 3) and optional
     colours (N, 3) uint8 carried to the vertices; octree ``depth``; triangles with a vertex
     farther than ``trim_distance`` from every point are dropped (0: none)."""

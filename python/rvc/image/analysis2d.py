@@ -19,8 +19,8 @@ then get MATLAB-style region properties (:func:`rvc.vision.regionprops`).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -31,14 +31,29 @@ from rvc.image.regions import regionprops
 from rvc.image.size_calibration import PolynomialCalibration, fit_calibration
 
 __all__ = [
-    "SegmentParams", "Segmentation", "segment", "CoinParams", "Analysis", "analyze_coins",
-    "PartsParams", "PartsCalibration", "calibrate_parts", "analyze_washers_bolts", "bolt_shank",
-    "CLASS_COLORS", "plot_analysis",
+    "SegmentParams",
+    "Segmentation",
+    "segment",
+    "CoinParams",
+    "Analysis",
+    "analyze_coins",
+    "PartsParams",
+    "PartsCalibration",
+    "calibrate_parts",
+    "analyze_washers_bolts",
+    "bolt_shank",
+    "CLASS_COLORS",
+    "plot_analysis",
 ]
 
-CLASS_COLORS: Dict[str, Tuple[int, int, int]] = {
-    "small coin": (66, 135, 245), "large coin": (245, 160, 40), "coin": (66, 135, 245), "USB stick": (60, 200, 90),
-    "other": (200, 60, 60), "washer": (40, 200, 220), "bolt": (230, 70, 200),
+CLASS_COLORS: dict[str, tuple[int, int, int]] = {
+    "small coin": (66, 135, 245),
+    "large coin": (245, 160, 40),
+    "coin": (66, 135, 245),
+    "USB stick": (60, 200, 90),
+    "other": (200, 60, 60),
+    "washer": (40, 200, 220),
+    "bolt": (230, 70, 200),
 }
 
 
@@ -51,7 +66,7 @@ class SegmentParams:
     close_radius: int = 3
     smooth_radius: int = 5  # opening after hole filling; 0: none
     min_area: int = 50
-    threshold: Union[str, float] = "otsu"
+    threshold: str | float = "otsu"
     threshold_scale: float = 1.0  # multiplies Otsu's threshold (below 1 keeps dim parts of objects)
 
     def validate(self) -> None:
@@ -79,7 +94,7 @@ class Segmentation:
     mask: np.ndarray
     labels: np.ndarray
     count: int
-    props: Dict[str, np.ndarray]
+    props: dict[str, np.ndarray]
 
 
 def _grey(image: np.ndarray) -> np.ndarray:
@@ -115,9 +130,9 @@ class Analysis:
     overlay of the classes on the image."""
 
     segmentation: Segmentation
-    classes: List[str]
-    names: List[str]
-    measurements: Dict[str, np.ndarray]
+    classes: list[str]
+    names: list[str]
+    measurements: dict[str, np.ndarray]
     overlay: np.ndarray
 
     @property
@@ -168,7 +183,7 @@ class CoinParams(SegmentParams):
 
     threshold_scale: float = 0.85
     min_circularity: float = 0.8
-    size_split_px: Optional[float] = None
+    size_split_px: float | None = None
 
 
 def analyze_coins(image: np.ndarray, params: CoinParams = CoinParams()) -> Analysis:
@@ -188,13 +203,16 @@ def analyze_coins(image: np.ndarray, params: CoinParams = CoinParams()) -> Analy
             classes.append("large coin" if diameter[k] > split else "small coin")
         else:
             classes.append("coin")
-    measurements = {"diameter_px": np.where(is_coin, diameter, np.nan),
-                    "length_px": np.where(is_coin, np.nan, p["MajorAxisLength"]),
-                    "size_split_px": np.full(seg.count, split)}
+    measurements = {
+        "diameter_px": np.where(is_coin, diameter, np.nan),
+        "length_px": np.where(is_coin, np.nan, p["MajorAxisLength"]),
+        "size_split_px": np.full(seg.count, split),
+    }
     return Analysis(seg, classes, list(classes), measurements, overlay(seg.image, seg.labels, classes))
 
 
 # ---- washers and bolts -------------------------------------------------------------------
+
 
 @dataclass(frozen=True)
 class PartsParams(SegmentParams):
@@ -207,8 +225,9 @@ class PartsParams(SegmentParams):
     head_ratio: float = 1.2
 
 
-def bolt_shank(labels: np.ndarray, k: int, orientation_deg: float, centroid: Sequence[float],
-               head_ratio: float = 1.2) -> Tuple[np.ndarray, float]:
+def bolt_shank(
+    labels: np.ndarray, k: int, orientation_deg: float, centroid: Sequence[float], head_ratio: float = 1.2
+) -> tuple[np.ndarray, float]:
     """The pixels of region ``k`` beyond the bolt's head, as a mask, and the axis direction
     (degrees, counter-clockwise, y up) from head to tip.
 
@@ -230,10 +249,10 @@ def bolt_shank(labels: np.ndarray, k: int, orientation_deg: float, centroid: Seq
     np.minimum.at(lo, bins, w)
     np.maximum.at(hi, bins, w)
     width = np.where(np.isfinite(lo), hi - lo + 1.0, 0.0)
-    shank_width = np.median(width[n // 4: n - n // 4]) if n >= 4 else width.mean()
+    shank_width = np.median(width[n // 4 : n - n // 4]) if n >= 4 else width.mean()
     end = max(1, n // 8)
     direction = orientation_deg
-    if width[:end].mean() < width[n - end:].mean():  # the head is at +u: flip so it is at the start
+    if width[:end].mean() < width[n - end :].mean():  # the head is at +u: flip so it is at the start
         width, bins, direction = width[::-1], n - 1 - bins, orientation_deg + 180.0
     wide = np.flatnonzero(width[: n // 2] > head_ratio * shank_width)
     cut = int(wide.max()) + 1 if wide.size else 0
@@ -244,7 +263,7 @@ def bolt_shank(labels: np.ndarray, k: int, orientation_deg: float, centroid: Seq
     return mask, direction
 
 
-def _measure_parts(seg: Segmentation, params: PartsParams) -> Tuple[np.ndarray, Dict[str, np.ndarray]]:
+def _measure_parts(seg: Segmentation, params: PartsParams) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     p = seg.props
     is_washer = p["Circularity"] >= params.min_circularity
     outer = 0.5 * (p["MajorAxisLength"] + p["MinorAxisLength"])
@@ -252,12 +271,17 @@ def _measure_parts(seg: Segmentation, params: PartsParams) -> Tuple[np.ndarray, 
     shank_minor = np.full(seg.count, np.nan)
     direction = np.full(seg.count, np.nan)
     for k in np.flatnonzero(~is_washer):
-        mask, direction[k] = bolt_shank(seg.labels, int(k) + 1, p["Orientation"][k], p["Centroid"][k],
-                                        params.head_ratio)
+        mask, direction[k] = bolt_shank(
+            seg.labels, int(k) + 1, p["Orientation"][k], p["Centroid"][k], params.head_ratio
+        )
         sp = regionprops(mask)
         shank_major[k], shank_minor[k] = sp["MajorAxisLength"][0], sp["MinorAxisLength"][0]
-    return is_washer, {"outer_px": np.where(is_washer, outer, np.nan), "shank_major_px": shank_major,
-                       "shank_minor_px": shank_minor, "direction_deg": direction}
+    return is_washer, {
+        "outer_px": np.where(is_washer, outer, np.nan),
+        "shank_major_px": shank_major,
+        "shank_minor_px": shank_minor,
+        "direction_deg": direction,
+    }
 
 
 @dataclass(frozen=True)
@@ -268,8 +292,8 @@ class PartsCalibration:
     washer_inner: PolynomialCalibration
     bolt_length: PolynomialCalibration
     bolt_diameter: PolynomialCalibration
-    washer_samples: Tuple[np.ndarray, np.ndarray] = field(repr=False, default=None)
-    bolt_samples: Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] = field(repr=False, default=None)
+    washer_samples: tuple[np.ndarray, np.ndarray] = field(repr=False, default=None)
+    bolt_samples: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] = field(repr=False, default=None)
 
 
 def _ground_truth_of(seg: Segmentation, truth_labels: np.ndarray) -> np.ndarray:
@@ -285,8 +309,14 @@ def _ground_truth_of(seg: Segmentation, truth_labels: np.ndarray) -> np.ndarray:
     return best
 
 
-def calibrate_parts(washer_images: Sequence, bolt_images: Sequence, params: PartsParams = PartsParams(), *,
-                    washer_degree: int = 5, bolt_degree: int = 3) -> PartsCalibration:
+def calibrate_parts(
+    washer_images: Sequence,
+    bolt_images: Sequence,
+    params: PartsParams = PartsParams(),
+    *,
+    washer_degree: int = 5,
+    bolt_degree: int = 3,
+) -> PartsCalibration:
     """Fits the three polynomials on rendered images of known parts
     (:func:`rvc.synthetic.parts.calibration_set`): each segmented region is matched to the
     part that covers most of it and measured as :func:`analyze_washers_bolts` does."""
@@ -301,8 +331,9 @@ def calibrate_parts(washer_images: Sequence, bolt_images: Sequence, params: Part
                     continue
                 part = im.parts[truth[k] - 1]
                 if part.kind != kind or is_washer[k] != (kind == "washer"):
-                    raise InvalidInputError(f"calibration image: {part.name} was classified as "
-                                            f"{'washer' if is_washer[k] else 'bolt'}")
+                    raise InvalidInputError(
+                        f"calibration image: {part.name} was classified as {'washer' if is_washer[k] else 'bolt'}"
+                    )
                 if kind == "washer":
                     wx.append(m["outer_px"][k])
                     wy.append(part.size_mm["inner_diameter"])
@@ -312,16 +343,22 @@ def calibrate_parts(washer_images: Sequence, bolt_images: Sequence, params: Part
                     bl.append(part.size_mm["length"])
                     bd.append(part.size_mm["diameter"])
     wx, wy, bmaj, bmin, bl, bd = map(np.asarray, (wx, wy, bmaj, bmin, bl, bd))
-    return PartsCalibration(fit_calibration(wx, wy, washer_degree), fit_calibration(bmaj, bl, bolt_degree),
-                            fit_calibration(bmin, bd, bolt_degree), (wx, wy), (bmaj, bmin, bl, bd))
+    return PartsCalibration(
+        fit_calibration(wx, wy, washer_degree),
+        fit_calibration(bmaj, bl, bolt_degree),
+        fit_calibration(bmin, bd, bolt_degree),
+        (wx, wy),
+        (bmaj, bmin, bl, bd),
+    )
 
 
-def _nearest(value: float, table: Dict[str, float]) -> str:
+def _nearest(value: float, table: dict[str, float]) -> str:
     return min(table, key=lambda name: abs(table[name] - value))
 
 
-def analyze_washers_bolts(image: np.ndarray, calibration: PartsCalibration,
-                          params: PartsParams = PartsParams()) -> Analysis:
+def analyze_washers_bolts(
+    image: np.ndarray, calibration: PartsCalibration, params: PartsParams = PartsParams()
+) -> Analysis:
     """Washers and bolts: classification by Circularity, sizes through ``calibration``, and
     names of the nearest standard size (ISO 7089 washers, metric threads)."""
     from rvc.synthetic.parts import WASHERS_ISO7089  # the standard sizes, for display names
@@ -350,7 +387,14 @@ def plot_analysis(ax, analysis: Analysis, *, fontsize: float = 7.0) -> None:
     ax.imshow(analysis.overlay)
     for k, name in enumerate(analysis.names):
         x, y = analysis.segmentation.props["Centroid"][k]
-        ax.text(x, y, name, color="white", fontsize=fontsize, ha="center", va="center",
-                bbox={"boxstyle": "round,pad=0.15", "fc": "black", "alpha": 0.55, "lw": 0})
+        ax.text(
+            x,
+            y,
+            name,
+            color="white",
+            fontsize=fontsize,
+            ha="center",
+            va="center",
+            bbox={"boxstyle": "round,pad=0.15", "fc": "black", "alpha": 0.55, "lw": 0},
+        )
     ax.set_axis_off()
-

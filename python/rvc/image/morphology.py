@@ -20,15 +20,25 @@ Cost: each erosion or dilation takes about 3 r + 1 vectorised min/max passes per
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Union
 
 import numpy as np
 
 from rvc import _image as _v
 from rvc.errors import InvalidInputError
 
-__all__ = ["disk", "erode", "dilate", "open", "close", "tophat", "bottomhat", "otsu_threshold", "binarize",
-           "Binarization", "binarize_with_threshold"]
+__all__ = [
+    "disk",
+    "erode",
+    "dilate",
+    "open",
+    "close",
+    "tophat",
+    "bottomhat",
+    "otsu_threshold",
+    "binarize",
+    "Binarization",
+    "binarize_with_threshold",
+]
 
 
 def disk(radius: int) -> np.ndarray:
@@ -95,13 +105,13 @@ class Binarization:
         return f"Binarization(shape={self.mask.shape}, threshold={self.threshold:g}, foreground={int(self.mask.sum())})"
 
 
-def binarize(image: np.ndarray, method: Union[str, float] = "otsu") -> np.ndarray:
+def binarize(image: np.ndarray, method: str | float = "otsu") -> np.ndarray:
     """Foreground mask ``image > t`` with t from Otsu's method (``method="otsu"``) or the
     number given as ``method``."""
     return binarize_with_threshold(image, method).mask
 
 
-def binarize_with_threshold(image: np.ndarray, method: Union[str, float] = "otsu") -> Binarization:
+def binarize_with_threshold(image: np.ndarray, method: str | float = "otsu") -> Binarization:
     """:func:`binarize` with the threshold used."""
     if isinstance(method, str):
         if method != "otsu":

@@ -48,8 +48,6 @@ Mapping to scikit-image's ``regionprops`` (``to_skimage`` applies it):
 
 from __future__ import annotations
 
-from typing import Dict, Optional
-
 import numpy as np
 
 from rvc import _image as _v
@@ -59,14 +57,14 @@ from rvc.errors import InvalidInputError
 __all__ = ["fill_holes", "area_open", "label", "Labels", "regionprops", "to_skimage"]
 
 
-def regionprops(labels: np.ndarray, intensity: Optional[np.ndarray] = None) -> Dict[str, np.ndarray]:
+def regionprops(labels: np.ndarray, intensity: np.ndarray | None = None) -> dict[str, np.ndarray]:
     """The property table of ``labels`` ((H, W) integers >= 0 or bool; 0 is background)
     as a dict of numpy arrays, one row per label 1..max(labels). With ``intensity``
     ((H, W) numeric) the intensity columns are added."""
     return _v.regionprops(labels, intensity)
 
 
-def to_skimage(props: Dict[str, np.ndarray]) -> Dict[str, np.ndarray]:
+def to_skimage(props: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     """The table in scikit-image's names and conventions (see the module docstring)."""
     x0, y0, w, h = (props["BoundingBox"][:, i] for i in range(4))
     major = np.sqrt(np.maximum(props["MajorAxisLength"] ** 2 - 4.0 / 3.0, 0.0))

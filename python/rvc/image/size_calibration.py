@@ -50,8 +50,9 @@ def fit_calibration(pixels, sizes, degree: int) -> PolynomialCalibration:
         raise InvalidInputError("pixels and sizes must be finite")
     distinct = np.unique(x).size
     if distinct < degree + 1:
-        raise InvalidInputError(f"a degree-{degree} calibration needs >= {degree + 1} distinct measurements, "
-                                f"got {distinct}")
+        raise InvalidInputError(
+            f"a degree-{degree} calibration needs >= {degree + 1} distinct measurements, got {distinct}"
+        )
     lo, hi = float(x.min()), float(x.max())
     if hi == lo:
         hi = lo + 1.0
@@ -59,5 +60,6 @@ def fit_calibration(pixels, sizes, degree: int) -> PolynomialCalibration:
     V = np.polynomial.polynomial.polyvander(t, degree)
     coef, *_ = np.linalg.lstsq(V, y, rcond=None)
     residual = V @ coef - y
-    return PolynomialCalibration(int(degree), coef, (lo, hi), float(np.sqrt(np.mean(residual ** 2))),
-                                 float(np.max(np.abs(residual))))
+    return PolynomialCalibration(
+        int(degree), coef, (lo, hi), float(np.sqrt(np.mean(residual**2))), float(np.max(np.abs(residual)))
+    )

@@ -11,8 +11,9 @@ import html
 import os
 import sys
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Callable, Dict, List, Optional, Sequence
+from typing import Callable
 
 from rvc.progress import Progress
 
@@ -21,13 +22,13 @@ from rvc.progress import Progress
 class Figure:
     number: str
     caption: str
-    params: Dict[str, object]
-    draw: Callable[[], "object"]  # returns a matplotlib Figure
+    params: dict[str, object]
+    draw: Callable[[], object]  # returns a matplotlib Figure
     notes: str = ""
     file: str = ""
     # Optional extra file (an animation, say): called with the output directory, writes the
     # file and returns its path relative to it; the caption links to it.
-    media: Optional[Callable[[str], str]] = None
+    media: Callable[[str], str] | None = None
     media_file: str = ""
 
 
@@ -35,10 +36,10 @@ class Figure:
 class Section:
     title: str
     intro: str
-    figures: List[Figure] = field(default_factory=list)
+    figures: list[Figure] = field(default_factory=list)
 
 
-def sections() -> List[Section]:
+def sections() -> list[Section]:
     """All sections of the report, in the report's order."""
     from rvc.report import (
         cartesian_section,
@@ -78,7 +79,7 @@ def _fmt(v: object) -> str:
     return str(v)
 
 
-def build_report(out_dir: str, *, only: Optional[Sequence[str]] = None, stream=None) -> str:
+def build_report(out_dir: str, *, only: Sequence[str] | None = None, stream=None) -> str:
     """Render every figure into ``out_dir`` and write ``out_dir/index.html``; return its path."""
     import matplotlib
 
@@ -112,8 +113,7 @@ def build_report(out_dir: str, *, only: Optional[Sequence[str]] = None, stream=N
         "table.p{font-size:0.8em;border-collapse:collapse}table.p td{padding:0 0.6em 0 0}"
         "</style></head><body>",
         "<h1>rvc — Robotics, Vision and Control</h1>",
-        f"<p>Every figure below was computed by rvc in this run ({len(todo)} figures, "
-        f"{elapsed:.1f} s).</p>",
+        f"<p>Every figure below was computed by rvc in this run ({len(todo)} figures, {elapsed:.1f} s).</p>",
     ]
     for s in secs:
         parts.append(f"<h2>{html.escape(s.title)}</h2><p>{html.escape(s.intro)}</p>")

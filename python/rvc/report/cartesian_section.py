@@ -12,7 +12,7 @@ BLEND = 0.05
 AMAX, VMAX = 0.5, 0.2
 
 
-def reference_path() -> "traj.Path":
+def reference_path() -> traj.Path:
     """A rectangle in z = 0 with rounded corners, a vertical half circle up to z = 0.2 and
     a second level: the spirit of the report's Figure 1.23."""
     A, B, C, D, E = [0, 0, 0], [0.4, 0, 0], [0.4, 0.3, 0], [0, 0.3, 0], [0, 0.1, 0]
@@ -22,7 +22,7 @@ def reference_path() -> "traj.Path":
     return traj.compose(parts, blend_radius=BLEND)
 
 
-def times_at(timing: "traj.Trajectory", s_values: np.ndarray) -> np.ndarray:
+def times_at(timing: traj.Trajectory, s_values: np.ndarray) -> np.ndarray:
     """Times at which the monotone timing law reaches each arc length (bisection)."""
     lo = np.full(len(s_values), timing.t0)
     hi = np.full(len(s_values), timing.t1)
@@ -62,8 +62,11 @@ def section() -> Section:
     t = np.linspace(ct.t0, ct.t1, 3001)
     ref = ct.sample(t)
     errors = {name: np.linalg.norm(sp(t) - ref.p, axis=1) for name, (sp, _) in fits.items()}
-    params = {"segments": " ".join(path.kinds), "length [m]": round(path.length, 6),
-              "duration [s]": round(ct.duration, 6)}
+    params = {
+        "segments": " ".join(path.kinds),
+        "length [m]": round(path.length, 6),
+        "duration [s]": round(ct.duration, 6),
+    }
 
     def fig23():
         return path.plot(frames=40, title="Figure 1.23")
@@ -108,12 +111,19 @@ def section() -> Section:
 
     notes = "; ".join(f"{name}: max error {e.max() * 1e3:.2f} mm" for name, e in errors.items())
     sec.figures += [
-        Figure("1.23", "3-D path of lines and blended arcs with its Frenet frames (t red, n green, b blue)",
-               params, fig23),
-        Figure("1.24", "The path of lines and arcs against smoothing splines per axis (w = inf, mu = 1)",
-               params, fig24, notes=notes),
-        Figure("1.25", "Position error of the spline trajectories against the lines and arcs", params, fig25,
-               notes=notes),
+        Figure(
+            "1.23", "3-D path of lines and blended arcs with its Frenet frames (t red, n green, b blue)", params, fig23
+        ),
+        Figure(
+            "1.24",
+            "The path of lines and arcs against smoothing splines per axis (w = inf, mu = 1)",
+            params,
+            fig24,
+            notes=notes,
+        ),
+        Figure(
+            "1.25", "Position error of the spline trajectories against the lines and arcs", params, fig25, notes=notes
+        ),
         Figure("1.26", "Speed, acceleration and jerk norms: lines and arcs against the splines", params, fig26),
     ]
     return sec
@@ -145,10 +155,19 @@ def sphere_section() -> Section:
             set_lim(-1.05 * radius, 1.05 * radius)
         return fig
 
-    sec.figures.append(Figure(
-        "1.27", "Geodesics between three random points of the unit sphere with their Frenet frames "
-        "(t red, n green, b blue)",
-        {"center": list(center), "radius": radius, "points": np.round(points, 4).tolist(),
-         "length": round(path.length, 6)},
-        fig27, notes=f"max |z - (c - p)/R| over 2001 samples: {z_error:.1e}"))
+    sec.figures.append(
+        Figure(
+            "1.27",
+            "Geodesics between three random points of the unit sphere with their Frenet frames "
+            "(t red, n green, b blue)",
+            {
+                "center": list(center),
+                "radius": radius,
+                "points": np.round(points, 4).tolist(),
+                "length": round(path.length, 6),
+            },
+            fig27,
+            notes=f"max |z - (c - p)/R| over 2001 samples: {z_error:.1e}",
+        )
+    )
     return sec

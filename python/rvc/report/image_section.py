@@ -4,7 +4,7 @@ shipped with scikit-image and on parts rendered by rvc.synthetic.parts (ground t
 from __future__ import annotations
 
 from dataclasses import asdict
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
@@ -18,7 +18,7 @@ PARTS_PARAMS = a2.PartsParams()
 SEED = 0
 
 
-@lru_cache(maxsize=None)
+@cache
 def _coins():
     import skimage.data
 
@@ -26,18 +26,18 @@ def _coins():
     return image, a2.analyze_coins(image, COINS_PARAMS)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _rendered_coins():
     im = parts.coins_and_usb(SEED)
     return im, a2.analyze_coins(im.image, RENDERED_COINS_PARAMS)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _calibration():
     return a2.calibrate_parts(parts.calibration_set("washer"), parts.calibration_set("bolt"), PARTS_PARAMS)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _washers_bolts():
     im = parts.washers_and_bolts(SEED)
     return im, a2.analyze_washers_bolts(im.image, _calibration(), PARTS_PARAMS)
@@ -90,46 +90,70 @@ def morphology() -> Section:
         fig.suptitle("Figure 2.3")
         return fig
 
-    sec.figures.append(Figure(
-        "2.3", "Original image (left) vs extracted shapes (right): the real coins photo (top) and a rendered "
-               "image of coins and a USB stick (bottom)",
-        {"coins photo": _params(COINS_PARAMS), "rendered": _params(RENDERED_COINS_PARAMS),
-         "Otsu threshold (photo)": round(coins.segmentation.threshold, 1)}, f23))
+    sec.figures.append(
+        Figure(
+            "2.3",
+            "Original image (left) vs extracted shapes (right): the real coins photo (top) and a rendered "
+            "image of coins and a USB stick (bottom)",
+            {
+                "coins photo": _params(COINS_PARAMS),
+                "rendered": _params(RENDERED_COINS_PARAMS),
+                "Otsu threshold (photo)": round(coins.segmentation.threshold, 1),
+            },
+            f23,
+        )
+    )
 
     matched = _truth_errors(rim, rcoins)
     correct = sum(rcoins.classes[k] == part.name for part, k in matched)
-    diam_err = max(abs(rcoins.measurements["diameter_px"][k] * rim.mm_per_px - part.size_mm["diameter"])
-                   for part, k in matched if part.kind == "coin")
+    diam_err = max(
+        abs(rcoins.measurements["diameter_px"][k] * rim.mm_per_px - part.size_mm["diameter"])
+        for part, k in matched
+        if part.kind == "coin"
+    )
 
     def f24():
         import matplotlib.pyplot as plt
 
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), constrained_layout=True)
         a2.plot_analysis(axes[0], coins, fontsize=6)
-        axes[0].set_title(f"coins photo: {coins.count('small coin')} small, {coins.count('large coin')} large "
-                          f"(split at {coins.measurements['size_split_px'][0]:.1f} px)", fontsize=9)
+        axes[0].set_title(
+            f"coins photo: {coins.count('small coin')} small, {coins.count('large coin')} large "
+            f"(split at {coins.measurements['size_split_px'][0]:.1f} px)",
+            fontsize=9,
+        )
         a2.plot_analysis(axes[1], rcoins, fontsize=7)
         axes[1].set_title(f"rendered: {correct}/{len(rim.parts)} classified as the ground truth", fontsize=9)
         fig.suptitle("Figure 2.4")
         return fig
 
-    sec.figures.append(Figure(
-        "2.4", "Labelled image: classes by Circularity (coin vs USB stick) and mean axis length (small vs large "
-               "coin), names at the centroids",
-        {"min circularity (coin)": COINS_PARAMS.min_circularity,
-         "rendered: parts correctly classified": f"{correct}/{len(rim.parts)}",
-         "rendered: largest coin-diameter error [mm]": round(float(diam_err), 2)}, f24))
+    sec.figures.append(
+        Figure(
+            "2.4",
+            "Labelled image: classes by Circularity (coin vs USB stick) and mean axis length (small vs large "
+            "coin), names at the centroids",
+            {
+                "min circularity (coin)": COINS_PARAMS.min_circularity,
+                "rendered: parts correctly classified": f"{correct}/{len(rim.parts)}",
+                "rendered: largest coin-diameter error [mm]": round(float(diam_err), 2),
+            },
+            f24,
+        )
+    )
 
     def stages():
         import matplotlib.pyplot as plt
 
         s = coins.segmentation
         fig, axes = plt.subplots(2, 3, figsize=(11, 6.4), constrained_layout=True)
-        panels = [(s.image, "input"), (s.background, f"background: opening, disk r={COINS_PARAMS.background_radius}"),
-                  (s.flat, "top-hat: input - background"), (s.binary, f"Otsu x {COINS_PARAMS.threshold_scale}: "
-                                                                     f"t = {s.threshold:.1f}"),
-                  (s.filled, f"closed (r={COINS_PARAMS.close_radius}), holes filled"),
-                  (s.mask, f"opened (r={COINS_PARAMS.smooth_radius}), area >= {COINS_PARAMS.min_area}")]
+        panels = [
+            (s.image, "input"),
+            (s.background, f"background: opening, disk r={COINS_PARAMS.background_radius}"),
+            (s.flat, "top-hat: input - background"),
+            (s.binary, f"Otsu x {COINS_PARAMS.threshold_scale}: t = {s.threshold:.1f}"),
+            (s.filled, f"closed (r={COINS_PARAMS.close_radius}), holes filled"),
+            (s.mask, f"opened (r={COINS_PARAMS.smooth_radius}), area >= {COINS_PARAMS.min_area}"),
+        ]
         for ax, (img, title) in zip(axes.ravel(), panels):
             ax.imshow(img, cmap="gray")
             ax.set_title(title, fontsize=9)
@@ -143,8 +167,9 @@ def morphology() -> Section:
     cal = _calibration()
     wmatched = _truth_errors(wim, wres)
     m = wres.measurements
-    inner_err = max(abs(m["inner_diameter_mm"][k] - p.size_mm["inner_diameter"]) for p, k in wmatched
-                    if p.kind == "washer")
+    inner_err = max(
+        abs(m["inner_diameter_mm"][k] - p.size_mm["inner_diameter"]) for p, k in wmatched if p.kind == "washer"
+    )
     len_err = max(abs(m["length_mm"][k] - p.size_mm["length"]) for p, k in wmatched if p.kind == "bolt")
     dia_err = max(abs(m["diameter_mm"][k] - p.size_mm["diameter"]) for p, k in wmatched if p.kind == "bolt")
     wcorrect = sum(wres.classes[k] == p.kind for p, k in wmatched)
@@ -160,14 +185,24 @@ def morphology() -> Section:
         fig.suptitle("Figure 2.5")
         return fig
 
-    sec.figures.append(Figure(
-        "2.5", "Original image (left) vs extracted shapes (middle) vs labels (right): washers named by the "
-               "inner diameter from the quintic calibration, bolts by the diameter and length of the shank "
-               "beyond the head (aligned by Orientation) from the cubic calibrations",
-        {**_params(PARTS_PARAMS), "parts correctly classified": f"{wcorrect}/{len(wim.parts)}",
-         "largest error vs ground truth [mm]": {"washer inner diameter": round(float(inner_err), 2),
-                                                "bolt length": round(float(len_err), 2),
-                                                "bolt diameter": round(float(dia_err), 2)}}, f25))
+    sec.figures.append(
+        Figure(
+            "2.5",
+            "Original image (left) vs extracted shapes (middle) vs labels (right): washers named by the "
+            "inner diameter from the quintic calibration, bolts by the diameter and length of the shank "
+            "beyond the head (aligned by Orientation) from the cubic calibrations",
+            {
+                **_params(PARTS_PARAMS),
+                "parts correctly classified": f"{wcorrect}/{len(wim.parts)}",
+                "largest error vs ground truth [mm]": {
+                    "washer inner diameter": round(float(inner_err), 2),
+                    "bolt length": round(float(len_err), 2),
+                    "bolt diameter": round(float(dia_err), 2),
+                },
+            },
+            f25,
+        )
+    )
 
     def calibration_fig():
         import matplotlib.pyplot as plt
@@ -190,9 +225,13 @@ def morphology() -> Section:
         fig.suptitle("Figure I.2")
         return fig
 
-    sec.figures.append(Figure(
-        "I.2", "Calibration polynomials fitted on rendered parts of known size (ISO 7089 washers M3-M20; bolts "
-               "M3-M10, 10-50 mm)",
-        {"washer samples": int(len(cal.washer_samples[0])), "bolt samples": int(len(cal.bolt_samples[0]))},
-        calibration_fig))
+    sec.figures.append(
+        Figure(
+            "I.2",
+            "Calibration polynomials fitted on rendered parts of known size (ISO 7089 washers M3-M20; bolts "
+            "M3-M10, 10-50 mm)",
+            {"washer samples": int(len(cal.washer_samples[0])), "bolt samples": int(len(cal.bolt_samples[0]))},
+            calibration_fig,
+        )
+    )
     return sec

@@ -4,7 +4,7 @@ linear and refined estimates under pixel noise and a chessboard calibration."""
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
@@ -18,38 +18,58 @@ W, H = 800, 600
 FOCAL_35MM = 40.0
 BACKGROUND = (40, 40, 40)
 REFERENCE = {"distance [m]": 0.5, "elevation [deg]": 30.0, "azimuth [deg]": -60.0}
-NEW_VIEWS = {"count": 6, "distance [m]": 0.45, "elevations [deg]": (15, 35, 50), "azimuths [deg]": (-100, -40),
-             "jitter [deg]": 4, "seed": 3}
+NEW_VIEWS = {
+    "count": 6,
+    "distance [m]": 0.45,
+    "elevations [deg]": (15, 35, 50),
+    "azimuths [deg]": (-100, -40),
+    "jitter [deg]": 4,
+    "seed": 3,
+}
 RANSAC = {"ratio": 0.8, "threshold_px": 2.0, "seed": 0}
 
 
-@lru_cache(maxsize=None)
+@cache
 def _scene():
     box = models.textured_box(subdivisions=4)
     K = vision.intrinsics_from_35mm(FOCAL_35MM, W, H)
-    ref_pose = models.orbit_poses(1, distance=REFERENCE["distance [m]"], elevation_deg=(REFERENCE["elevation [deg]"],),
-                                  azimuth_range_deg=(REFERENCE["azimuth [deg]"],) * 2)[0]
+    ref_pose = models.orbit_poses(
+        1,
+        distance=REFERENCE["distance [m]"],
+        elevation_deg=(REFERENCE["elevation [deg]"],),
+        azimuth_range_deg=(REFERENCE["azimuth [deg]"],) * 2,
+    )[0]
     ref = models.render(box, K, ref_pose, W, H, background=BACKGROUND)
     model = ReferenceModel.from_mesh(ref.image, K, ref_pose, box.vertices, box.faces)
-    poses = models.orbit_poses(NEW_VIEWS["count"], distance=NEW_VIEWS["distance [m]"],
-                               elevation_deg=NEW_VIEWS["elevations [deg]"],
-                               azimuth_range_deg=NEW_VIEWS["azimuths [deg]"], jitter_deg=NEW_VIEWS["jitter [deg]"],
-                               seed=NEW_VIEWS["seed"])
+    poses = models.orbit_poses(
+        NEW_VIEWS["count"],
+        distance=NEW_VIEWS["distance [m]"],
+        elevation_deg=NEW_VIEWS["elevations [deg]"],
+        azimuth_range_deg=NEW_VIEWS["azimuths [deg]"],
+        jitter_deg=NEW_VIEWS["jitter [deg]"],
+        seed=NEW_VIEWS["seed"],
+    )
     views = [models.render(box, K, p, W, H, background=BACKGROUND, name=f"view {k + 1}") for k, p in enumerate(poses)]
-    locs = [model.localize(v.image, ratio=RANSAC["ratio"], threshold_px=RANSAC["threshold_px"], seed=RANSAC["seed"])
-            for v in views]
+    locs = [
+        model.localize(v.image, ratio=RANSAC["ratio"], threshold_px=RANSAC["threshold_px"], seed=RANSAC["seed"])
+        for v in views
+    ]
     return box, K, ref, model, views, locs
 
 
 def _random_rotation(rng) -> np.ndarray:
     """A uniformly distributed rotation, from a random unit quaternion."""
     w, x, y, z = (q := rng.normal(size=4)) / np.linalg.norm(q)
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
 
 
-@lru_cache(maxsize=None)
+@cache
 def _noise_study():
     """Mean rotation error of Fiore and Fiore + Levenberg-Marquardt over random scenes."""
     rng = np.random.default_rng(0)
@@ -72,7 +92,7 @@ def _noise_study():
     return by_sigma, by_distance
 
 
-@lru_cache(maxsize=None)
+@cache
 def _calibration():
     board = models.chessboard_board(9, 6, 0.025)
     truth = vision.Intrinsics(620.0, 620.0, 319.5, 239.5)
@@ -99,8 +119,12 @@ def section() -> Section:
     )
     box, K, ref, model, views, locs = _scene()
     errors = [vision.pose_errors(loc.pose, v.pose) for loc, v in zip(locs, views)]
-    intr = {"fx = fy [px]": round(K.fx, 2), "cx, cy [px]": (K.cx, K.cy), "35 mm focal [mm]": FOCAL_35MM,
-            "image [px]": f"{W} x {H}"}
+    intr = {
+        "fx = fy [px]": round(K.fx, 2),
+        "cx, cy [px]": (K.cx, K.cy),
+        "35 mm focal [mm]": FOCAL_35MM,
+        "image [px]": f"{W} x {H}",
+    }
 
     def f220():
         import matplotlib.pyplot as plt
@@ -113,27 +137,46 @@ def section() -> Section:
         fig.suptitle("Figure 2.20")
         return fig
 
-    sec.figures.append(Figure("2.20", "Reference image: the rendered reference view and its keypoints that carry a "
-                                      "3D model point", {**REFERENCE, **intr}, f220))
+    sec.figures.append(
+        Figure(
+            "2.20",
+            "Reference image: the rendered reference view and its keypoints that carry a 3D model point",
+            {**REFERENCE, **intr},
+            f220,
+        )
+    )
 
     def f221():
         import matplotlib.pyplot as plt
 
         fig, axes = plt.subplots(2, 3, figsize=(12.5, 6.6), constrained_layout=True)
         for ax, view, loc, (rot, dist) in zip(axes.ravel(), views, locs, errors):
-            plot_localization(ax, view.image, loc, markersize=2.2,
-                              title=f"{view.name}: {len(loc.inliers)}/{loc.matches} inliers, "
-                                    f"RMS {loc.rms_px:.2f} px\nerror {rot:.3f} deg, {100 * dist:.3f} % of distance")
+            plot_localization(
+                ax,
+                view.image,
+                loc,
+                markersize=2.2,
+                title=f"{view.name}: {len(loc.inliers)}/{loc.matches} inliers, "
+                f"RMS {loc.rms_px:.2f} px\nerror {rot:.3f} deg, {100 * dist:.3f} % of distance",
+            )
         axes.ravel()[0].legend(fontsize=7, loc="lower left")
         fig.suptitle("Figure 2.21")
         return fig
 
-    sec.figures.append(Figure(
-        "2.21", "Some results: in red the actual 2D feature points, in blue the reprojection using the computed "
-                "camera poses (inliers of the robust estimate)",
-        {**NEW_VIEWS, **RANSAC,
-         "largest rotation error [deg]": round(max(e[0] for e in errors), 4),
-         "largest camera-centre error [% of distance]": round(100 * max(e[1] for e in errors), 4)}, f221))
+    sec.figures.append(
+        Figure(
+            "2.21",
+            "Some results: in red the actual 2D feature points, in blue the reprojection using the computed "
+            "camera poses (inliers of the robust estimate)",
+            {
+                **NEW_VIEWS,
+                **RANSAC,
+                "largest rotation error [deg]": round(max(e[0] for e in errors), 4),
+                "largest camera-centre error [% of distance]": round(100 * max(e[1] for e in errors), 4),
+            },
+            f221,
+        )
+    )
 
     def f222():
         import matplotlib.pyplot as plt
@@ -141,15 +184,29 @@ def section() -> Section:
         fig = plt.figure(figsize=(7.5, 6.4), constrained_layout=True)
         ax = fig.add_subplot(projection="3d")
         pts = models.textured_box(subdivisions=24).vertices
-        plot_cameras(ax, [ref.pose] + [loc.pose for loc in locs], K, W, H,
-                     truth=[ref.pose] + [v.pose for v in views], points=pts, scale=0.06,
-                     labels=["ref"] + [str(k + 1) for k in range(len(views))])
+        plot_cameras(
+            ax,
+            [ref.pose] + [loc.pose for loc in locs],
+            K,
+            W,
+            H,
+            truth=[ref.pose] + [v.pose for v in views],
+            points=pts,
+            scale=0.06,
+            labels=["ref"] + [str(k + 1) for k in range(len(views))],
+        )
         ax.view_init(elev=28, azim=-120)
         fig.suptitle("Figure 2.22")
         return fig
 
-    sec.figures.append(Figure("2.22", "Reconstructed camera poses (blue) and the true ones (green) around the model",
-                              {"views": len(views) + 1}, f222))
+    sec.figures.append(
+        Figure(
+            "2.22",
+            "Reconstructed camera poses (blue) and the true ones (green) around the model",
+            {"views": len(views) + 1},
+            f222,
+        )
+    )
 
     by_sigma, by_distance = _noise_study()
 
@@ -172,12 +229,22 @@ def section() -> Section:
         fig.suptitle("Figure P.1")
         return fig
 
-    sec.figures.append(Figure(
-        "P.1", "Accuracy of Fiore's linear estimate and of its refinement under Gaussian pixel noise "
-               "(100 random scenes per point)",
-        {"f [px]": 800, "points": 50,
-         "mean error at 1 px [deg]": {"linear": round(float(by_sigma[1.0][0]), 3),
-                                      "refined": round(float(by_sigma[1.0][1]), 3)}}, fp1))
+    sec.figures.append(
+        Figure(
+            "P.1",
+            "Accuracy of Fiore's linear estimate and of its refinement under Gaussian pixel noise "
+            "(100 random scenes per point)",
+            {
+                "f [px]": 800,
+                "points": 50,
+                "mean error at 1 px [deg]": {
+                    "linear": round(float(by_sigma[1.0][0]), 3),
+                    "refined": round(float(by_sigma[1.0][1]), 3),
+                },
+            },
+            fp1,
+        )
+    )
 
     truth, cal_views, cal = _calibration()
 
@@ -191,14 +258,25 @@ def section() -> Section:
             ax.plot(c[:, 0], c[:, 1], "r+", ms=6)
             ax.set_axis_off()
         axes[0].set_title(f"calibration: fx {cal.K.fx:.2f} (true {truth.fx:g}), fy {cal.K.fy:.2f}", fontsize=9)
-        axes[1].set_title(f"cx {cal.K.cx:.2f} (true {truth.cx:g}), cy {cal.K.cy:.2f} (true {truth.cy:g}), "
-                          f"RMS {cal.rms_px:.3f} px", fontsize=9)
+        axes[1].set_title(
+            f"cx {cal.K.cx:.2f} (true {truth.cx:g}), cy {cal.K.cy:.2f} (true {truth.cy:g}), RMS {cal.rms_px:.3f} px",
+            fontsize=9,
+        )
         fig.suptitle("Figure P.2")
         return fig
 
-    sec.figures.append(Figure(
-        "P.2", "Intrinsics from a chessboard (OpenCV calibrateCamera, pinhole model): rendered views with the "
-               "detected inner corners",
-        {"board": "9 x 6 inner corners, 25 mm", "views": len(cal_views), "used": len(cal.used),
-         "RMS reprojection [px]": round(cal.rms_px, 4)}, fp2))
+    sec.figures.append(
+        Figure(
+            "P.2",
+            "Intrinsics from a chessboard (OpenCV calibrateCamera, pinhole model): rendered views with the "
+            "detected inner corners",
+            {
+                "board": "9 x 6 inner corners, 25 mm",
+                "views": len(cal_views),
+                "used": len(cal.used),
+                "RMS reprojection [px]": round(cal.rms_px, 4),
+            },
+            fp2,
+        )
+    )
     return sec

@@ -10,7 +10,7 @@ import atexit
 import os
 import shutil
 import tempfile
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
@@ -33,7 +33,7 @@ def _surface_distance(P: np.ndarray) -> np.ndarray:
     return np.minimum(box, np.abs(P[:, 2] + HALF[2]))
 
 
-@lru_cache(maxsize=None)
+@cache
 def _run():
     from PIL import Image
 
@@ -49,13 +49,16 @@ def _run():
     for k, p in enumerate(poses):
         name = f"view_{k:02d}.png"
         Image.fromarray(models.render(scene, K, p, W, H, background=(60, 60, 60)).image).save(
-            os.path.join(photos, name))
+            os.path.join(photos, name)
+        )
         truth[name] = p
-    rec = rc.reconstruct(photos, os.path.join(work, "model"), intrinsics=K, max_features=SPARSE["max_features"],
-                         dense_options=DENSE)
+    rec = rc.reconstruct(
+        photos, os.path.join(work, "model"), intrinsics=K, max_features=SPARSE["max_features"], dense_options=DENSE
+    )
     names = rec.registered
-    sim = vision.align_similarity(np.array([rec.cameras[n].center for n in names]),
-                                  np.array([truth[n].center for n in names]))
+    sim = vision.align_similarity(
+        np.array([rec.cameras[n].center for n in names]), np.array([truth[n].center for n in names])
+    )
     return scene, K, truth, rec, sim
 
 
@@ -91,8 +94,9 @@ def section() -> Section:
     scene, K, truth, rec, sim = _run()
     names = rec.registered
     W, H = VIEWS["size"]
-    c_err = np.linalg.norm(sim.apply(np.array([rec.cameras[n].center for n in names]))
-                           - np.array([truth[n].center for n in names]), axis=1)
+    c_err = np.linalg.norm(
+        sim.apply(np.array([rec.cameras[n].center for n in names])) - np.array([truth[n].center for n in names]), axis=1
+    )
     r_err = np.array([vision.rotation_error_deg(truth[n].R @ sim.R, rec.cameras[n].R) for n in names])
     dense = sim.apply(rec.dense_points)
     d = _surface_distance(dense)
@@ -107,15 +111,23 @@ def section() -> Section:
         import matplotlib.pyplot as plt
 
         fig, axes = plt.subplots(1, 4, figsize=(15, 3.5), constrained_layout=True)
-        _points_image(axes[0], sim.apply(rec.points), rec.colors, K, view, W, H,
-                      f"sparse cloud: {len(rec.points)} points", size=2.0)
+        _points_image(
+            axes[0],
+            sim.apply(rec.points),
+            rec.colors,
+            K,
+            view,
+            W,
+            H,
+            f"sparse cloud: {len(rec.points)} points",
+            size=2.0,
+        )
         _points_image(axes[1], dense, rec.dense_colors, K, view, W, H, f"dense cloud: {len(dense)} points")
         grey = np.full((len(Vw), 3), 200, np.uint8)
         img = vision.render_mesh(Vw, F, K, view, width=W, height=H, colors=grey, background=[0, 0, 0]).image
         axes[2].imshow(img)
         axes[2].set_title(f"mesh: {len(F)} triangles", fontsize=9)
-        img = vision.render_mesh(Vw, F, K, view, width=W, height=H, colors=C, ambient=1.0,
-                                 background=[0, 0, 0]).image
+        img = vision.render_mesh(Vw, F, K, view, width=W, height=H, colors=C, ambient=1.0, background=[0, 0, 0]).image
         axes[3].imshow(img)
         axes[3].set_title("textured mesh (vertex colours)", fontsize=9)
         for ax in axes[2:]:
@@ -127,18 +139,38 @@ def section() -> Section:
         """The model's files next to the report."""
         rel = "reconstruction"
         os.makedirs(os.path.join(out_dir, rel), exist_ok=True)
-        for f in ("cameras.json", "sparse.ply", "sparse_ids.txt", "visibility.csv", "dense.ply", "mesh.ply",
-                  "report.json"):
+        for f in (
+            "cameras.json",
+            "sparse.ply",
+            "sparse_ids.txt",
+            "visibility.csv",
+            "dense.ply",
+            "mesh.ply",
+            "report.json",
+        ):
             src = os.path.join(rec.out_dir, f)
             if os.path.exists(src):
                 shutil.copyfile(src, os.path.join(out_dir, rel, f))
         return os.path.join(rel, "mesh.ply")
 
-    sec.figures.append(Figure(
-        "2.1", "From left to right: sparse point cloud, dense point cloud, mesh and textured mesh",
-        {**VIEWS, **SPARSE, "registered": f"{len(names)}/{VIEWS['count']}",
-         "dense: median distance to the true surface [% of size]": round(100 * float(np.median(d[near])) / size, 4),
-         "mesh triangles": len(F), "times [s]": times}, f21, media=export))
+    sec.figures.append(
+        Figure(
+            "2.1",
+            "From left to right: sparse point cloud, dense point cloud, mesh and textured mesh",
+            {
+                **VIEWS,
+                **SPARSE,
+                "registered": f"{len(names)}/{VIEWS['count']}",
+                "dense: median distance to the true surface [% of size]": round(
+                    100 * float(np.median(d[near])) / size, 4
+                ),
+                "mesh triangles": len(F),
+                "times [s]": times,
+            },
+            f21,
+            media=export,
+        )
+    )
 
     def r1():
         import matplotlib.pyplot as plt
@@ -161,11 +193,18 @@ def section() -> Section:
         fig.suptitle("Figure R.1")
         return fig
 
-    sec.figures.append(Figure(
-        "R.1", "Reconstructed cameras against the true ones after a similarity alignment of the centres",
-        {"mean centre error [% of distance]": round(100 * float(c_err.mean()) / VIEWS["distance [m]"], 4),
-         "mean rotation error [deg]": round(float(r_err.mean()), 4),
-         "sparse reprojection error [px]": round(rec.report["mean_reprojection_error_px"], 3)}, r1))
+    sec.figures.append(
+        Figure(
+            "R.1",
+            "Reconstructed cameras against the true ones after a similarity alignment of the centres",
+            {
+                "mean centre error [% of distance]": round(100 * float(c_err.mean()) / VIEWS["distance [m]"], 4),
+                "mean rotation error [deg]": round(float(r_err.mean()), 4),
+                "sparse reprojection error [px]": round(rec.report["mean_reprojection_error_px"], 3),
+            },
+            r1,
+        )
+    )
 
     # The canonical orientation of the object: drop the floor (the dominant plane), keep the box.
     plane = vision.fit_plane(dense, threshold=0.002, seed=0)
@@ -188,12 +227,20 @@ def section() -> Section:
         fig.suptitle("Figure R.2")
         return fig
 
-    sec.figures.append(Figure(
-        "R.2", "Canonical orientation of the reconstructed object (floor removed by a plane fit): principal "
-               "axes red, green, blue from the largest spread, centroid green",
-        {"object points": int(len(obj)), "centroid [m]": np.round(frame.centroid, 4).tolist(),
-         "box centre [m]": [0.0, 0.0, 0.0],
-         "note": "the bottom face is never seen, so the cloud's centroid sits above the box centre"}, r2))
+    sec.figures.append(
+        Figure(
+            "R.2",
+            "Canonical orientation of the reconstructed object (floor removed by a plane fit): principal "
+            "axes red, green, blue from the largest spread, centroid green",
+            {
+                "object points": int(len(obj)),
+                "centroid [m]": np.round(frame.centroid, 4).tolist(),
+                "box centre [m]": [0.0, 0.0, 0.0],
+                "note": "the bottom face is never seen, so the cloud's centroid sits above the box centre",
+            },
+            r2,
+        )
+    )
 
     # The pose pipeline on the reconstruction: reference image, K, R, t and visibility from it.
     ref_name = names[0]
@@ -205,24 +252,41 @@ def section() -> Section:
         loc = ref.localize(img)
         est_R = loc.pose.R @ sim.R.T
         est_c = sim.apply(loc.pose.center[None])[0]
-        locs.append((img, loc, vision.rotation_error_deg(est_R, p.R),
-                     float(np.linalg.norm(est_c - p.center) / np.linalg.norm(p.center))))
+        locs.append(
+            (
+                img,
+                loc,
+                vision.rotation_error_deg(est_R, p.R),
+                float(np.linalg.norm(est_c - p.center) / np.linalg.norm(p.center)),
+            )
+        )
 
     def r3():
         import matplotlib.pyplot as plt
 
         fig, axes = plt.subplots(1, 3, figsize=(13, 3.6), constrained_layout=True)
         for ax, (img, loc, rot, dist) in zip(axes, locs):
-            plot_localization(ax, img, loc, markersize=2.0,
-                              title=f"{len(loc.inliers)}/{loc.matches} inliers; {rot:.3f} deg, "
-                                    f"{100 * dist:.3f} % of distance")
+            plot_localization(
+                ax,
+                img,
+                loc,
+                markersize=2.0,
+                title=f"{len(loc.inliers)}/{loc.matches} inliers; {rot:.3f} deg, {100 * dist:.3f} % of distance",
+            )
         fig.suptitle("Figure R.3")
         return fig
 
-    sec.figures.append(Figure(
-        "R.3", "New photos located with the reference model built from the reconstruction (reference image "
-               f"{ref_name}, its K, R, t and point visibility): detected in red, reprojected in blue",
-        {"reference keypoints with a point": len(ref),
-         "largest rotation error [deg]": round(max(x[2] for x in locs), 4),
-         "largest centre error [% of distance]": round(100 * max(x[3] for x in locs), 4)}, r3))
+    sec.figures.append(
+        Figure(
+            "R.3",
+            "New photos located with the reference model built from the reconstruction (reference image "
+            f"{ref_name}, its K, R, t and point visibility): detected in red, reprojected in blue",
+            {
+                "reference keypoints with a point": len(ref),
+                "largest rotation error [deg]": round(max(x[2] for x in locs), 4),
+                "largest centre error [% of distance]": round(100 * max(x[3] for x in locs), 4),
+            },
+            r3,
+        )
+    )
     return sec

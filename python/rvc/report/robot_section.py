@@ -47,13 +47,22 @@ def section() -> Section:
         fig.suptitle("Figure K.1")
         return fig
 
-    sec.figures.append(Figure(
-        "K.1", "Workspace slice y = 0 with the tool pointing down: number of analytic IK solutions per point",
-        {"grid": f"{len(xs)} x {len(zs)}", "reachable points": int(np.count_nonzero(counts))}, ws))
+    sec.figures.append(
+        Figure(
+            "K.1",
+            "Workspace slice y = 0 with the tool pointing down: number of analytic IK solutions per point",
+            {"grid": f"{len(xs)} x {len(zs)}", "reachable points": int(np.count_nonzero(counts))},
+            ws,
+        )
+    )
 
     # A Cartesian line (and back up on an arc) executed in joint space.
-    path = traj.compose([traj.line([0.45, -0.2, 0.25], [0.45, 0.2, 0.25]),
-                         traj.arc(center=[0.45, 0.2, 0.35], start=[0.45, 0.2, 0.25], normal=[1, 0, 0], angle=1.2)])
+    path = traj.compose(
+        [
+            traj.line([0.45, -0.2, 0.25], [0.45, 0.2, 0.25]),
+            traj.arc(center=[0.45, 0.2, 0.35], start=[0.45, 0.2, 0.25], normal=[1, 0, 0], angle=1.2),
+        ]
+    )
     ct = traj.cartesian(path, traj.trapezoidal(0.0, path.length, amax=0.5, vmax=0.15), orientation=DOWN)
     t = np.linspace(ct.t0, ct.t1, 300)
     q_start = ur5.ik_nearest(_pose([0.45, -0.2, 0.25]), np.array([0.0, -1.5, 1.5, -1.5, -1.5, 0.0]))
@@ -78,12 +87,22 @@ def section() -> Section:
         fig.suptitle("Figure K.3")
         return fig
 
-    params = {"path": " ".join(path.kinds), "length [m]": round(path.length, 6), "samples": len(t),
-              "q_start": np.round(q_start, 4).tolist(), "branch (shoulder, elbow, wrist)": res.branch}
+    params = {
+        "path": " ".join(path.kinds),
+        "length [m]": round(path.length, 6),
+        "samples": len(t),
+        "q_start": np.round(q_start, 4).tolist(),
+        "branch (shoulder, elbow, wrist)": res.branch,
+    }
     notes = f"Largest tracking error of the joint trajectory at the samples: {track:.1e} m."
     sec.figures += [
-        Figure("K.2", "A Cartesian line and arc (tool pointing down) executed as a joint trajectory", params, joints,
-               notes=notes),
+        Figure(
+            "K.2",
+            "A Cartesian line and arc (tool pointing down) executed as a joint trajectory",
+            params,
+            joints,
+            notes=notes,
+        ),
         Figure("K.3", "Manipulability and distance to a singularity along the path", params, manip),
     ]
     return sec

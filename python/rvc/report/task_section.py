@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import os
 from dataclasses import asdict
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
@@ -15,7 +15,7 @@ from rvc.report import Figure, Section
 SEED = 0
 
 
-@lru_cache(maxsize=None)
+@cache
 def _run():
     from rvc.tasks import pick_and_place
 
@@ -38,19 +38,46 @@ def section() -> Section:
     )
     r = _run()
     config = pick_and_place.TaskConfig(seed=SEED)
-    summary = {f"cube {c.id} ({c.orientation})": (
-        f"{1000 * c.position_error_m:.1f} mm, {c.yaw_error_deg:.2f} deg" if c.position_error_m is not None
-        else c.reason) for c in r.cubes}
-    common = {"seed": SEED, "cubes placed": f"{r.cubes_placed}/{len(r.cubes)}",
-              "simulated [s]": round(r.simulated_time_s, 1), "wall [s]": round(r.wall_time_s, 1)}
-    est_err = max(np.hypot(c.estimated_pose["x"] - c.true_initial_pose["x"],
-                           c.estimated_pose["y"] - c.true_initial_pose["y"]) for c in r.cubes if c.estimated_pose)
+    summary = {
+        f"cube {c.id} ({c.orientation})": (
+            f"{1000 * c.position_error_m:.1f} mm, {c.yaw_error_deg:.2f} deg"
+            if c.position_error_m is not None
+            else c.reason
+        )
+        for c in r.cubes
+    }
+    common = {
+        "seed": SEED,
+        "cubes placed": f"{r.cubes_placed}/{len(r.cubes)}",
+        "simulated [s]": round(r.simulated_time_s, 1),
+        "wall [s]": round(r.wall_time_s, 1),
+    }
+    est_err = max(
+        np.hypot(c.estimated_pose["x"] - c.true_initial_pose["x"], c.estimated_pose["y"] - c.true_initial_pose["y"])
+        for c in r.cubes
+        if c.estimated_pose
+    )
     specs = [
-        ("1.28", "scan_path", {"scan height [m]": config.scan_height, "camera passes x [m]": config.scan_lines_x,
-                               "speed [m/s]": config.scan_speed}),
-        ("1.29", "frames", {"frames": len(r.frames), "detections": len(r.detections),
-                            "markers found": sorted(r.fused), "dictionary": cell.DICTIONARY,
-                            "largest cube position error of the scan [mm]": round(1000 * float(est_err), 2)}),
+        (
+            "1.28",
+            "scan_path",
+            {
+                "scan height [m]": config.scan_height,
+                "camera passes x [m]": config.scan_lines_x,
+                "speed [m/s]": config.scan_speed,
+            },
+        ),
+        (
+            "1.29",
+            "frames",
+            {
+                "frames": len(r.frames),
+                "detections": len(r.detections),
+                "markers found": sorted(r.fused),
+                "dictionary": cell.DICTIONARY,
+                "largest cube position error of the scan [mm]": round(1000 * float(est_err), 2),
+            },
+        ),
         ("1.30", "pick", {"grasps": [c.orientation for c in r.cubes], "tilt [deg]": config.tilt_deg}),
         ("1.31", "home", {"home TCP [m]": config.home}),
         ("1.32", "place", {**common, **summary}),
@@ -58,6 +85,7 @@ def section() -> Section:
         ("T.2", "end_effector", {"cruise [m/s]": config.speed, "acceleration [m/s^2]": config.acceleration}),
     ]
     for number, name, params in specs:
+
         def draw(name=name, number=number):
             fig = outputs.DRAW[name](r)
             fig.suptitle(f"Figure {number}")
@@ -65,6 +93,7 @@ def section() -> Section:
 
         media = None
         if name == "place":
+
             def media(out_dir: str) -> str:
                 paths = outputs.write(r, os.path.join(out_dir, "pick_and_place"), animation=False)
                 return os.path.relpath(paths["result"], out_dir)
@@ -92,9 +121,17 @@ def section() -> Section:
         frames[0].save(os.path.join(out_dir, rel), save_all=True, append_images=frames[1:], duration=100, loop=0)
         return rel
 
-    sec.figures.append(Figure("T.3", "The whole task seen by the overview camera (the animation plays at twice "
-                                     "the simulated speed)",
-                              {"frame period [s]": config.animation_period, "frames": len(r.animation),
-                               **{k: v for k, v in asdict(config).items() if k in ("seed",)}}, filmstrip,
-                              media=gif))
+    sec.figures.append(
+        Figure(
+            "T.3",
+            "The whole task seen by the overview camera (the animation plays at twice the simulated speed)",
+            {
+                "frame period [s]": config.animation_period,
+                "frames": len(r.animation),
+                **{k: v for k, v in asdict(config).items() if k in ("seed",)},
+            },
+            filmstrip,
+            media=gif,
+        )
+    )
     return sec

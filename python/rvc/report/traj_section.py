@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any, Dict
+from typing import Any
 
 import numpy as np
 
@@ -25,7 +25,7 @@ def _mark_waypoints(fig, t, q, label: str = "waypoints") -> None:
     ax.legend(loc="best", fontsize="small")
 
 
-def _peaks(tr: "traj.Trajectory") -> Dict[str, Any]:
+def _peaks(tr: traj.Trajectory) -> dict[str, Any]:
     s = tr.sample(n=4001)
     return {
         "duration [s]": round(tr.duration, 6),
@@ -42,6 +42,7 @@ def polynomials() -> Section:
         "the velocities of the case, the quintic velocities and accelerations.",
     )
     for case in POLYNOMIALS:
+
         def draw(case=case):
             fig = None
             for order in POLY_ORDERS:

@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
@@ -16,14 +16,14 @@ ZMIN, ZMAX = 0.2, 2.0
 MAX_SCATTER = 6000
 
 
-@lru_cache(maxsize=None)
+@cache
 def _frame(kind: str, seed: int):
     scene = scenes.tabletop_scene(seed, kind=kind)
     frame = scenes.render(scene, seed=seed)
     return scene, frame
 
 
-@lru_cache(maxsize=None)
+@cache
 def _analysis(kind: str, seed: int):
     scene, frame = _frame(kind, seed)
     return pipeline.analyze(frame.rgb, frame.depth, scene.camera.K(), pipeline.PipelineParams(zmin=ZMIN, zmax=ZMAX))
@@ -91,10 +91,18 @@ def clouds_and_meshes() -> Section:
         fig.suptitle("Figure V.1")
         return fig
 
-    sec.figures.append(Figure("V.1", "Rendered RGB image and range image of the tabletop (noise 1 mm at 1 m)",
-                              {"size": f"{frame.depth.shape[1]} x {frame.depth.shape[0]}",
-                               "fx, fy [px]": [scene.camera.fx, scene.camera.fy],
-                               "invalid pixels": int((~frame.valid).sum())}, rgbd))
+    sec.figures.append(
+        Figure(
+            "V.1",
+            "Rendered RGB image and range image of the tabletop (noise 1 mm at 1 m)",
+            {
+                "size": f"{frame.depth.shape[1]} x {frame.depth.shape[0]}",
+                "fx, fy [px]": [scene.camera.fx, scene.camera.fy],
+                "invalid pixels": int((~frame.valid).sum()),
+            },
+            rgbd,
+        )
+    )
 
     def cloud_fig():
         import matplotlib.pyplot as plt
@@ -108,13 +116,23 @@ def clouds_and_meshes() -> Section:
         fig.suptitle("Figure V.2")
         return fig
 
-    sec.figures.append(Figure("V.2", "Point cloud from the range image by back-projection, coloured by the RGB image",
-                              {"zmin [m]": ZMIN, "zmax [m]": ZMAX, "valid points": cloud.count}, cloud_fig))
+    sec.figures.append(
+        Figure(
+            "V.2",
+            "Point cloud from the range image by back-projection, coloured by the RGB image",
+            {"zmin [m]": ZMIN, "zmax [m]": ZMAX, "valid points": cloud.count},
+            cloud_fig,
+        )
+    )
 
     step = 5
-    sub = vision.OrganizedCloud(np.ascontiguousarray(cloud.xyz[::step, ::step]),
-                                np.ascontiguousarray(cloud.valid[::step, ::step]),
-                                np.ascontiguousarray(cloud.rgb[::step, ::step]), cloud.K, 0)
+    sub = vision.OrganizedCloud(
+        np.ascontiguousarray(cloud.xyz[::step, ::step]),
+        np.ascontiguousarray(cloud.valid[::step, ::step]),
+        np.ascontiguousarray(cloud.rgb[::step, ::step]),
+        cloud.K,
+        0,
+    )
     full_mesh = vision.mesh_from_organized(cloud)
     mesh = vision.mesh_from_organized(sub)
 
@@ -134,10 +152,15 @@ def clouds_and_meshes() -> Section:
         fig.suptitle("Figure V.3")
         return fig
 
-    sec.figures.append(Figure("V.3", "Mesh from the organised cloud: triangles over valid 2 x 2 pixel cells, "
-                                     "none across occlusion edges (shaded by face normal)",
-                              {"full-resolution faces": len(full_mesh.faces), "max_depth_jump": 0.05,
-                               "shown": f"every {step}th pixel"}, mesh_fig))
+    sec.figures.append(
+        Figure(
+            "V.3",
+            "Mesh from the organised cloud: triangles over valid 2 x 2 pixel cells, "
+            "none across occlusion edges (shaded by face normal)",
+            {"full-resolution faces": len(full_mesh.faces), "max_depth_jump": 0.05, "shown": f"every {step}th pixel"},
+            mesh_fig,
+        )
+    )
     return sec
 
 
@@ -178,11 +201,19 @@ def canonical() -> Section:
         fig.suptitle("Figure 2.2")
         return fig
 
-    sec.figures.append(Figure(
-        "2.2", "Original orientation (red) vs canonical orientation (blue), centroids (green): the book's "
-               "points in world coordinates and the same points in their canonical frame",
-        {"points": len(pts), "eigenvalues [m^2]": [float(f"{e:.3g}") for e in f.eigenvalues],
-         "skewness": [float(f"{s:.3g}") for s in f.skewness]}, fig22))
+    sec.figures.append(
+        Figure(
+            "2.2",
+            "Original orientation (red) vs canonical orientation (blue), centroids (green): the book's "
+            "points in world coordinates and the same points in their canonical frame",
+            {
+                "points": len(pts),
+                "eigenvalues [m^2]": [float(f"{e:.3g}") for e in f.eigenvalues],
+                "skewness": [float(f"{s:.3g}") for s in f.skewness],
+            },
+            fig22,
+        )
+    )
     return sec
 
 
@@ -221,8 +252,14 @@ def _example(sec: Section, kind: str, seed: int, first: int) -> None:
         fig.suptitle(f"Figure {n[0]}")
         return fig
 
-    sec.figures.append(Figure(n[0], "RGB image (left) vs range image (right)",
-                              {"scene": f"{kind}, seed {seed}", "objects": len(scene.boxes)}, f_rgbd))
+    sec.figures.append(
+        Figure(
+            n[0],
+            "RGB image (left) vs range image (right)",
+            {"scene": f"{kind}, seed {seed}", "objects": len(scene.boxes)},
+            f_rgbd,
+        )
+    )
 
     def f_masks():
         import matplotlib.pyplot as plt
@@ -244,9 +281,14 @@ def _example(sec: Section, kind: str, seed: int, first: int) -> None:
         fig.suptitle(f"Figure {n[1]}")
         return fig
 
-    sec.figures.append(Figure(n[1], "Extracted shapes (left) vs masked image (middle) vs extracted boundary (right)",
-                              {"table plane inliers": len(res.table.inliers), "min height [m]": 0.012,
-                               "min area [px]": 400}, f_masks))
+    sec.figures.append(
+        Figure(
+            n[1],
+            "Extracted shapes (left) vs masked image (middle) vs extracted boundary (right)",
+            {"table plane inliers": len(res.table.inliers), "min height [m]": 0.012, "min area [px]": 400},
+            f_masks,
+        )
+    )
 
     def f_cloud():
         import matplotlib.pyplot as plt
@@ -281,15 +323,28 @@ def _example(sec: Section, kind: str, seed: int, first: int) -> None:
             _equal(ax, all_pts)
             fig.suptitle(f"Figure {num}")
             return fig
+
         return draw
 
     errs_line = [ang(o, o.main_axis_line) for o in objs if o.main_line is not None]
     errs_pca = [ang(o, o.main_axis_pca) for o in objs]
-    sec.figures.append(Figure(n[3], "Main orientation - 3D line fitting (the longest side of each top face, RANSAC "
-                                    "line on its boundary points)",
-                              {"max angle to truth [deg]": round(max(errs_line), 3)}, axes_fig(n[3], False)))
-    sec.figures.append(Figure(n[4], "Orientation - PCA of each top face (axes red, green, blue by decreasing variance)",
-                              {"max main-axis angle to truth [deg]": round(max(errs_pca), 3)}, axes_fig(n[4], True)))
+    sec.figures.append(
+        Figure(
+            n[3],
+            "Main orientation - 3D line fitting (the longest side of each top face, RANSAC "
+            "line on its boundary points)",
+            {"max angle to truth [deg]": round(max(errs_line), 3)},
+            axes_fig(n[3], False),
+        )
+    )
+    sec.figures.append(
+        Figure(
+            n[4],
+            "Orientation - PCA of each top face (axes red, green, blue by decreasing variance)",
+            {"max main-axis angle to truth [deg]": round(max(errs_pca), 3)},
+            axes_fig(n[4], True),
+        )
+    )
 
     def f_plane():
         import matplotlib.pyplot as plt
@@ -306,10 +361,14 @@ def _example(sec: Section, kind: str, seed: int, first: int) -> None:
         fig.suptitle(f"Figure {n[5]}")
         return fig
 
-    sec.figures.append(Figure(n[5], "Plane fitting: RANSAC plane with least-squares refinement; the top-face inliers "
-                                    "of each object in colour",
-                              {"face threshold [m]": 0.004,
-                               "rms [mm]": [round(o.face.rms * 1000, 2) for o in objs]}, f_plane))
+    sec.figures.append(
+        Figure(
+            n[5],
+            "Plane fitting: RANSAC plane with least-squares refinement; the top-face inliers of each object in colour",
+            {"face threshold [m]": 0.004, "rms [mm]": [round(o.face.rms * 1000, 2) for o in objs]},
+            f_plane,
+        )
+    )
 
     def f_boundary():
         import matplotlib.pyplot as plt
@@ -331,11 +390,14 @@ def _example(sec: Section, kind: str, seed: int, first: int) -> None:
         fig.suptitle(f"Figure {n[6]}")
         return fig
 
-    sec.figures.append(Figure(n[6], "Boundary with 3D line fitting (blue) and corner detection (red; ground truth "
-                                    "green crosses)",
-                              {"line threshold [m]": 0.003,
-                               "max corner error [mm]": round(1000 * max(corner_err(o) for o in objs), 2)},
-                              f_boundary))
+    sec.figures.append(
+        Figure(
+            n[6],
+            "Boundary with 3D line fitting (blue) and corner detection (red; ground truth green crosses)",
+            {"line threshold [m]": 0.003, "max corner error [mm]": round(1000 * max(corner_err(o) for o in objs), 2)},
+            f_boundary,
+        )
+    )
 
 
 def analysis() -> Section:

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -17,31 +17,34 @@ _SINGULAR = 1e-6  # |sin q5| below this: the wrist sign is undefined
 class JointTrajectoryResult:
     """The joint trajectory and what it went through."""
 
-    trajectory: "traj.Trajectory"  # Hermite pieces through q_k with qd_k = J^-1 [v; w]
+    trajectory: traj.Trajectory  # Hermite pieces through q_k with qd_k = J^-1 [v; w]
     t: np.ndarray  # sample times (N,)
     q: np.ndarray  # IK solutions at the samples (N, 6)
     qd: np.ndarray  # joint velocities at the samples (N, 6)
     manipulability: np.ndarray  # sqrt(det(J J^T)) (N,)
     min_singular_value: np.ndarray  # smallest singular value of J: the distance to a singularity (N,)
-    branch: Tuple[int, int, int]  # (shoulder, elbow, wrist) signs kept along the path
+    branch: tuple[int, int, int]  # (shoulder, elbow, wrist) signs kept along the path
 
 
-def _shoulder_reference(robot: "rvc.robot.UR5", T: np.ndarray) -> np.ndarray:
+def _shoulder_reference(robot: rvc.robot.UR5, T: np.ndarray) -> np.ndarray:
     """atan2 of the wrist centre + pi/2 for poses (N, 4, 4): q1 lies on either side of it."""
     T06 = T @ np.linalg.inv(robot.tool)
     p05 = T06[:, :3, 3] - robot.dh[5, 2] * T06[:, :3, 2]
     return np.arctan2(p05[:, 1], p05[:, 0]) + np.pi / 2
 
 
-def _branch(q: np.ndarray, shoulder_ref: float) -> Tuple[int, int, int]:
+def _branch(q: np.ndarray, shoulder_ref: float) -> tuple[int, int, int]:
     """(shoulder, elbow, wrist) signs: which of the two q1 roots, sign(q3), sign(sin q5)."""
     shoulder = np.remainder(q[0] - shoulder_ref + np.pi, 2 * np.pi) - np.pi
     s5 = np.sin(q[4])
-    return (int(np.sign(shoulder)) or 1, int(np.sign(np.sin(q[2]))) or 1,
-            int(np.sign(s5)) if abs(s5) > _SINGULAR else 0)
+    return (
+        int(np.sign(shoulder)) or 1,
+        int(np.sign(np.sin(q[2]))) or 1,
+        int(np.sign(s5)) if abs(s5) > _SINGULAR else 0,
+    )
 
 
-def _same(a: Tuple[int, int, int], b: Tuple[int, int, int]) -> bool:
+def _same(a: tuple[int, int, int], b: tuple[int, int, int]) -> bool:
     return all(x == y or x == 0 or y == 0 for x, y in zip(a, b))
 
 
@@ -54,12 +57,12 @@ def _poses(sample) -> np.ndarray:
 
 
 def joint_trajectory(
-    robot: "rvc.robot.UR5",
-    cartesian: "traj.CartesianTrajectory",
+    robot: rvc.robot.UR5,
+    cartesian: traj.CartesianTrajectory,
     times: Sequence[float],
     q_start: Sequence[float],
     *,
-    qd_max: Optional[Sequence[float]] = None,
+    qd_max: Sequence[float] | None = None,
     max_step: float = np.pi / 4,
 ) -> JointTrajectoryResult:
     """IK at each sample time, on the branch nearest q_start at the first sample, never
@@ -75,7 +78,8 @@ def joint_trajectory(
         raise rvc.InvalidInputError("times must be a finite, strictly increasing array of at least 2 entries")
     if t[0] < cartesian.t0 - 1e-12 or t[-1] > cartesian.t1 + 1e-12:
         raise rvc.InvalidInputError(
-            f"times span [{t[0]:g}, {t[-1]:g}] outside the trajectory's [{cartesian.t0:g}, {cartesian.t1:g}]")
+            f"times span [{t[0]:g}, {t[-1]:g}] outside the trajectory's [{cartesian.t0:g}, {cartesian.t1:g}]"
+        )
     q_prev = np.asarray(q_start, dtype=float)
     if q_prev.shape != (6,) or not np.all(np.isfinite(q_prev)):
         raise rvc.InvalidInputError("q_start must be 6 finite joint angles")
@@ -106,7 +110,8 @@ def joint_trajectory(
             if jump[j] > max_step:
                 raise rvc.InfeasibleTrajectoryError(
                     f"at t={t[k]:g} joint {j} jumps by {jump[j]:.3g} rad (max_step={max_step:.3g}): "
-                    "continuity cannot be kept; sample more densely or avoid the singularity")
+                    "continuity cannot be kept; sample more densely or avoid the singularity"
+                )
         b = _branch(q, shoulder_ref[k])
         branch = b if branch is None else tuple(x or y for x, y in zip(branch, b))
         Q[k] = q
@@ -129,6 +134,7 @@ def joint_trajectory(
         if np.any(over):
             k, j = map(int, np.argwhere(over)[0])
             raise rvc.InfeasibleTrajectoryError(
-                f"at t={t[k]:g} joint {j} needs {abs(qd[k, j]):.3g} rad/s, above qd_max={lim[j]:g}")
+                f"at t={t[k]:g} joint {j} needs {abs(qd[k, j]):.3g} rad/s, above qd_max={lim[j]:g}"
+            )
     tr = traj.cubic_spline(t, Q, velocities=qd)
     return JointTrajectoryResult(tr, t, Q, qd, np.prod(sv, axis=1), sv[:, -1], tuple(branch))

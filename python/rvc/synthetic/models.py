@@ -8,8 +8,8 @@ lookup, Lambertian shading with a light at the camera, supersampling).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -18,8 +18,16 @@ from rvc.errors import InvalidInputError
 from rvc.geometry import look_at
 from rvc.progress import ProgressLike, track
 
-__all__ = ["TexturedMesh", "View", "textured_box", "with_floor", "chessboard_board", "render", "orbit_poses",
-           "render_views"]
+__all__ = [
+    "TexturedMesh",
+    "View",
+    "textured_box",
+    "with_floor",
+    "chessboard_board",
+    "render",
+    "orbit_poses",
+    "render_views",
+]
 
 BOX_PHOTOS = ("astronaut", "coffee", "chelsea", "rocket", "stereo_motorcycle", "immunohistochemistry")
 
@@ -65,7 +73,7 @@ def _photo(name: str, side: int) -> np.ndarray:
     img = img[..., :3]
     h, w = img.shape[:2]
     c = min(h, w)  # centre square crop
-    img = img[(h - c) // 2:(h - c) // 2 + c, (w - c) // 2:(w - c) // 2 + c]
+    img = img[(h - c) // 2 : (h - c) // 2 + c, (w - c) // 2 : (w - c) // 2 + c]
     return (resize(img, (side, side), anti_aliasing=True, preserve_range=True) + 0.5).astype(np.uint8)
 
 
@@ -91,8 +99,13 @@ def _assemble(parts, texture, name) -> TexturedMesh:
     return TexturedMesh(np.concatenate(V), np.concatenate(F).astype(np.int64), np.concatenate(UV), texture, name)
 
 
-def textured_box(size: Sequence[float] = (0.24, 0.18, 0.12), *, photos: Sequence[str] = BOX_PHOTOS,
-                 texture_side: int = 512, subdivisions: int = 8) -> TexturedMesh:
+def textured_box(
+    size: Sequence[float] = (0.24, 0.18, 0.12),
+    *,
+    photos: Sequence[str] = BOX_PHOTOS,
+    texture_side: int = 512,
+    subdivisions: int = 8,
+) -> TexturedMesh:
     """A box centred at the origin with a different photo from scikit-image on each face
     (atlas of 3 x 2 squares), each face an n x n grid of quads (so the vertices are also a
     dense set of model points). Seen from outside, the photos read upright on the four
@@ -107,18 +120,18 @@ def textured_box(size: Sequence[float] = (0.24, 0.18, 0.12), *, photos: Sequence
     cells = []
     for k, name in enumerate(photos):
         r, c = divmod(k, 3)
-        atlas[r * side:(r + 1) * side, c * side:(c + 1) * side] = _photo(name, side)
+        atlas[r * side : (r + 1) * side, c * side : (c + 1) * side] = _photo(name, side)
         inset = 0.5 / side
         cells.append(((c + inset) / 3, (r + inset) / 2, (c + 1 - inset) / 3, (r + 1 - inset) / 2))
     P = np.array
     # (origin, du: image right, dv: image down) for an observer outside each face.
     faces = [
-        (P([-sx, -sy, sz]), P([2 * sx, 0, 0]), P([0, 0, -2 * sz])),   # front, y = -sy
-        (P([sx, -sy, sz]), P([0, 2 * sy, 0]), P([0, 0, -2 * sz])),    # right, x = +sx
-        (P([sx, sy, sz]), P([-2 * sx, 0, 0]), P([0, 0, -2 * sz])),    # back, y = +sy
-        (P([-sx, sy, sz]), P([0, -2 * sy, 0]), P([0, 0, -2 * sz])),   # left, x = -sx
-        (P([-sx, sy, sz]), P([2 * sx, 0, 0]), P([0, -2 * sy, 0])),    # top, z = +sz
-        (P([-sx, -sy, -sz]), P([2 * sx, 0, 0]), P([0, 2 * sy, 0])),   # bottom, z = -sz
+        (P([-sx, -sy, sz]), P([2 * sx, 0, 0]), P([0, 0, -2 * sz])),  # front, y = -sy
+        (P([sx, -sy, sz]), P([0, 2 * sy, 0]), P([0, 0, -2 * sz])),  # right, x = +sx
+        (P([sx, sy, sz]), P([-2 * sx, 0, 0]), P([0, 0, -2 * sz])),  # back, y = +sy
+        (P([-sx, sy, sz]), P([0, -2 * sy, 0]), P([0, 0, -2 * sz])),  # left, x = -sx
+        (P([-sx, sy, sz]), P([2 * sx, 0, 0]), P([0, -2 * sy, 0])),  # top, z = +sz
+        (P([-sx, -sy, -sz]), P([2 * sx, 0, 0]), P([0, 2 * sy, 0])),  # bottom, z = -sz
     ]
     parts = []
     for (o, du, dv), (u0, v0, u1, v1) in zip(faces, cells):
@@ -129,8 +142,9 @@ def textured_box(size: Sequence[float] = (0.24, 0.18, 0.12), *, photos: Sequence
 FLOOR_PHOTOS = ("gravel", "grass", "moon", "camera")
 
 
-def with_floor(mesh: TexturedMesh, *, z: Optional[float] = None, half_size: float = 0.5,
-               photos: Sequence[str] = FLOOR_PHOTOS) -> TexturedMesh:
+def with_floor(
+    mesh: TexturedMesh, *, z: float | None = None, half_size: float = 0.5, photos: Sequence[str] = FLOOR_PHOTOS
+) -> TexturedMesh:
     """`mesh` standing on a square floor (side 2 half_size, at height z, by default the
     mesh's lowest point) covered by a 2 x 2 mosaic of four different scikit-image photos:
     a background rich in features and, unlike a tiled texture, without repeats that would
@@ -141,7 +155,7 @@ def with_floor(mesh: TexturedMesh, *, z: Optional[float] = None, half_size: floa
     floor = np.zeros((2 * side, 2 * side, 3), np.uint8)
     for k, name in enumerate(photos):
         r, c = divmod(k, 2)
-        floor[r * side:(r + 1) * side, c * side:(c + 1) * side] = _photo(name, side)
+        floor[r * side : (r + 1) * side, c * side : (c + 1) * side] = _photo(name, side)
     th, tw = mesh.texture.shape[:2]
     fh, fw = floor.shape[:2]
     W = max(tw, fw)
@@ -152,14 +166,26 @@ def with_floor(mesh: TexturedMesh, *, z: Optional[float] = None, half_size: floa
     z0 = float(mesh.vertices[:, 2].min()) if z is None else float(z)
     h = float(half_size)
     inset_u, inset_v = 0.5 / W, 0.5 / (th + fh)
-    fverts, fuv, ffaces = _grid_face(np.array([-h, h, z0]), np.array([2 * h, 0, 0]), np.array([0, -2 * h, 0]), 16,
-                                     (inset_u, th / (th + fh) + inset_v), (fw / W - inset_u, 1.0 - inset_v))
-    return TexturedMesh(np.vstack([mesh.vertices, fverts]), np.vstack([mesh.faces, ffaces + len(mesh.vertices)]),
-                        np.vstack([uv, fuv]), atlas, f"{mesh.name} on a floor")
+    fverts, fuv, ffaces = _grid_face(
+        np.array([-h, h, z0]),
+        np.array([2 * h, 0, 0]),
+        np.array([0, -2 * h, 0]),
+        16,
+        (inset_u, th / (th + fh) + inset_v),
+        (fw / W - inset_u, 1.0 - inset_v),
+    )
+    return TexturedMesh(
+        np.vstack([mesh.vertices, fverts]),
+        np.vstack([mesh.faces, ffaces + len(mesh.vertices)]),
+        np.vstack([uv, fuv]),
+        atlas,
+        f"{mesh.name} on a floor",
+    )
 
 
-def chessboard_board(cols: int = 9, rows: int = 6, square: float = 0.025, *, margin: int = 1,
-                     pixels_per_square: int = 40) -> TexturedMesh:
+def chessboard_board(
+    cols: int = 9, rows: int = 6, square: float = 0.025, *, margin: int = 1, pixels_per_square: int = 40
+) -> TexturedMesh:
     """A flat chessboard with `cols` x `rows` inner corners in the plane z = 0, inner corner
     (i, j) at (i * square, j * square, 0), surrounded by a white margin of `margin` squares."""
     n_x, n_y = cols + 1, rows + 1  # squares
@@ -169,26 +195,60 @@ def chessboard_board(cols: int = 9, rows: int = 6, square: float = 0.025, *, mar
     for j in range(n_y):
         for i in range(n_x):
             if (i + j) % 2 == 0:
-                tex[(j + margin) * p:(j + margin + 1) * p, (i + margin) * p:(i + margin + 1) * p] = 0
+                tex[(j + margin) * p : (j + margin + 1) * p, (i + margin) * p : (i + margin + 1) * p] = 0
     tex = np.stack([tex] * 3, axis=-1)
     x0 = -(1 + margin) * square
     y0 = -(1 + margin) * square
-    verts, uv, faces = _grid_face(np.array([x0, y0, 0.0]), np.array([tot_x * square, 0, 0]),
-                                  np.array([0, tot_y * square, 0]), 4, (0.0, 0.0), (1.0, 1.0))
+    verts, uv, faces = _grid_face(
+        np.array([x0, y0, 0.0]),
+        np.array([tot_x * square, 0, 0]),
+        np.array([0, tot_y * square, 0]),
+        4,
+        (0.0, 0.0),
+        (1.0, 1.0),
+    )
     return TexturedMesh(verts, faces.astype(np.int64), uv, tex, f"{cols} x {rows} chessboard")
 
 
-def render(mesh: TexturedMesh, K: Intrinsics, pose: Pose, width: int, height: int, *, supersample: int = 3,
-           ambient: float = 0.35, background: Tuple[int, int, int] = (0, 0, 0), name: str = "") -> View:
+def render(
+    mesh: TexturedMesh,
+    K: Intrinsics,
+    pose: Pose,
+    width: int,
+    height: int,
+    *,
+    supersample: int = 3,
+    ambient: float = 0.35,
+    background: tuple[int, int, int] = (0, 0, 0),
+    name: str = "",
+) -> View:
     """The view of `mesh` from `pose` (see :func:`rvc.camera.render_mesh`)."""
-    r = render_mesh(mesh.vertices, mesh.faces, K, pose, width=width, height=height, uv=mesh.uv,
-                    texture=mesh.texture, supersample=supersample, ambient=ambient, background=list(background))
+    r = render_mesh(
+        mesh.vertices,
+        mesh.faces,
+        K,
+        pose,
+        width=width,
+        height=height,
+        uv=mesh.uv,
+        texture=mesh.texture,
+        supersample=supersample,
+        ambient=ambient,
+        background=list(background),
+    )
     return View(r.image, r.depth, K, pose, name)
 
 
-def orbit_poses(count: int, *, distance: float, elevation_deg: Sequence[float] = (30.0,),
-                azimuth_range_deg: Tuple[float, float] = (0.0, 360.0), target=(0.0, 0.0, 0.0),
-                jitter_deg: float = 0.0, seed: int = 0) -> List[Pose]:
+def orbit_poses(
+    count: int,
+    *,
+    distance: float,
+    elevation_deg: Sequence[float] = (30.0,),
+    azimuth_range_deg: tuple[float, float] = (0.0, 360.0),
+    target=(0.0, 0.0, 0.0),
+    jitter_deg: float = 0.0,
+    seed: int = 0,
+) -> list[Pose]:
     """`count` cameras on a sphere of radius `distance` around `target`, looking at it, at
     evenly spaced azimuths (cycling through the elevations), optionally jittered."""
     rng = np.random.default_rng(seed)
@@ -207,8 +267,15 @@ def orbit_poses(count: int, *, distance: float, elevation_deg: Sequence[float] =
     return poses
 
 
-def render_views(mesh: TexturedMesh, K: Intrinsics, poses: Sequence[Pose], width: int, height: int,
-                 progress: ProgressLike = None, **kwargs) -> List[View]:
+def render_views(
+    mesh: TexturedMesh,
+    K: Intrinsics,
+    poses: Sequence[Pose],
+    width: int,
+    height: int,
+    progress: ProgressLike = None,
+    **kwargs,
+) -> list[View]:
     """Renders one view per pose (``progress`` as in :mod:`rvc.progress`)."""
     views = []
     with track(progress, len(poses), "rvc render") as bar:

@@ -42,8 +42,9 @@ The module depends on numpy and the standard library only.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Union
 
 import numpy as np
 
@@ -51,22 +52,45 @@ from rvc.errors import InvalidInputError
 from rvc.synthetic._polygons import separated
 
 __all__ = [
-    "BOLT_HEADS", "WASHERS_ISO7089", "Part", "PartSpec", "PartsImage", "calibration_set", "coins_and_usb",
-    "render_parts", "washers_and_bolts",
+    "BOLT_HEADS",
+    "WASHERS_ISO7089",
+    "Part",
+    "PartSpec",
+    "PartsImage",
+    "calibration_set",
+    "coins_and_usb",
+    "render_parts",
+    "washers_and_bolts",
 ]
 
-WASHERS_ISO7089: Dict[str, Tuple[float, float, float]] = {  # name -> (inner d1, outer d2, thickness h), mm
-    "M3": (3.2, 7.0, 0.5), "M4": (4.3, 9.0, 0.8), "M5": (5.3, 10.0, 1.0), "M6": (6.4, 12.0, 1.6),
-    "M8": (8.4, 16.0, 1.6), "M10": (10.5, 20.0, 2.0), "M12": (13.0, 24.0, 2.5), "M14": (15.0, 28.0, 2.5),
-    "M16": (17.0, 30.0, 3.0), "M20": (21.0, 37.0, 3.0),
+WASHERS_ISO7089: dict[str, tuple[float, float, float]] = {  # name -> (inner d1, outer d2, thickness h), mm
+    "M3": (3.2, 7.0, 0.5),
+    "M4": (4.3, 9.0, 0.8),
+    "M5": (5.3, 10.0, 1.0),
+    "M6": (6.4, 12.0, 1.6),
+    "M8": (8.4, 16.0, 1.6),
+    "M10": (10.5, 20.0, 2.0),
+    "M12": (13.0, 24.0, 2.5),
+    "M14": (15.0, 28.0, 2.5),
+    "M16": (17.0, 30.0, 3.0),
+    "M20": (21.0, 37.0, 3.0),
 }
-BOLT_HEADS: Dict[str, Tuple[float, float]] = {  # name -> (width across flats s, head height k), mm (ISO 4017)
-    "M3": (5.5, 2.0), "M4": (7.0, 2.8), "M5": (8.0, 3.5), "M6": (10.0, 4.0), "M8": (13.0, 5.3), "M10": (16.0, 6.4),
+BOLT_HEADS: dict[str, tuple[float, float]] = {  # name -> (width across flats s, head height k), mm (ISO 4017)
+    "M3": (5.5, 2.0),
+    "M4": (7.0, 2.8),
+    "M5": (8.0, 3.5),
+    "M6": (10.0, 4.0),
+    "M8": (13.0, 5.3),
+    "M10": (16.0, 6.4),
 }
 _COARSE_PITCH = {"M3": 0.5, "M4": 0.7, "M5": 0.8, "M6": 1.0, "M8": 1.25, "M10": 1.5}
 _CALIBRATION_BOLTS = {
-    "M3": (10, 16, 20), "M4": (10, 16, 20, 25), "M5": (16, 20, 25, 30), "M6": (16, 20, 25, 30, 40),
-    "M8": (20, 25, 30, 40), "M10": (25, 30, 40, 50),
+    "M3": (10, 16, 20),
+    "M4": (10, 16, 20, 25),
+    "M5": (16, 20, 25, 30),
+    "M6": (16, 20, 25, 30, 40),
+    "M8": (20, 25, 30, 40),
+    "M10": (25, 30, 40, 50),
 }
 _USB_DEFAULT = {"length": 52.0, "width": 14.0, "connector_length": 12.0, "connector_width": 12.0}
 _LEVELS = {"coin": (170.0, 210.0), "usb": (140.0, 160.0), "washer": (165.0, 195.0), "bolt": (160.0, 190.0)}
@@ -75,7 +99,7 @@ _SPOT_GAIN = 3.0  # the hot spot's peak gain is 1 + _SPOT_GAIN * illumination
 _MARGIN_PX = 10
 _ATTEMPTS = 300
 
-SizeLike = Union[None, str, Tuple[str, float], Mapping[str, float]]
+SizeLike = Union[None, str, tuple[str, float], Mapping[str, float]]
 
 
 @dataclass
@@ -102,9 +126,9 @@ class PartSpec:
 
     kind: str
     size: SizeLike = None
-    center: Optional[Tuple[float, float]] = None
-    angle_deg: Optional[float] = None
-    name: Optional[str] = None
+    center: tuple[float, float] | None = None
+    angle_deg: float | None = None
+    name: str | None = None
 
 
 @dataclass
@@ -117,9 +141,9 @@ class Part:
     """
 
     kind: str
-    center: Tuple[float, float]
+    center: tuple[float, float]
     angle_deg: float
-    size_mm: Dict[str, float]
+    size_mm: dict[str, float]
     label: int
     name: str
 
@@ -130,12 +154,12 @@ class PartsImage:
 
     image: np.ndarray
     labels: np.ndarray
-    parts: List[Part]
+    parts: list[Part]
     mm_per_px: float
     seed: int
 
 
-def _mm_dict(kind: str, size: Any, defaults: Dict[str, float]) -> Dict[str, float]:
+def _mm_dict(kind: str, size: Any, defaults: dict[str, float]) -> dict[str, float]:
     if size is None:
         size = {}
     if not isinstance(size, Mapping) or not set(size) <= set(defaults):
@@ -146,7 +170,7 @@ def _mm_dict(kind: str, size: Any, defaults: Dict[str, float]) -> Dict[str, floa
     return mm
 
 
-def _resolve(spec: PartSpec) -> Tuple[Dict[str, float], str]:
+def _resolve(spec: PartSpec) -> tuple[dict[str, float], str]:
     """Sizes in mm and the default name of a spec."""
     kind, size = spec.kind, spec.size
     if kind == "coin":
@@ -176,7 +200,7 @@ def _resolve(spec: PartSpec) -> Tuple[Dict[str, float], str]:
     raise InvalidInputError(f"unknown part kind {kind!r}; expected 'coin', 'usb', 'washer' or 'bolt'")
 
 
-def _outline(kind: str, mm: Dict[str, float]) -> np.ndarray:
+def _outline(kind: str, mm: dict[str, float]) -> np.ndarray:
     """A convex polygon (n, 2) in local ``(u, v)`` mm that contains the part."""
     if kind in ("coin", "washer"):
         r = mm.get("diameter", mm.get("outer_diameter", 0.0)) / 2 / math.cos(math.pi / 24)
@@ -189,13 +213,13 @@ def _outline(kind: str, mm: Dict[str, float]) -> np.ndarray:
     return np.array([[-a, -hs], [k - a, -hs], [a, -hd], [a, hd], [k - a, hs], [-a, hs]])
 
 
-def _to_px(center: Tuple[float, float], angle_deg: float, uv: np.ndarray, mpp: float) -> np.ndarray:
+def _to_px(center: tuple[float, float], angle_deg: float, uv: np.ndarray, mpp: float) -> np.ndarray:
     c, s = math.cos(math.radians(angle_deg)), math.sin(math.radians(angle_deg))
     u, v = uv[:, 0], uv[:, 1]
     return np.column_stack([center[0] + (u * c - v * s) / mpp, center[1] - (u * s + v * c) / mpp])
 
 
-def _fits(poly: np.ndarray, placed: List[np.ndarray], shape: Tuple[int, int], margin: float, gap: float) -> bool:
+def _fits(poly: np.ndarray, placed: list[np.ndarray], shape: tuple[int, int], margin: float, gap: float) -> bool:
     h, w = shape
     if poly.min() < margin or poly[:, 0].max() > w - 1 - margin or poly[:, 1].max() > h - 1 - margin:
         return False
@@ -207,12 +231,18 @@ def _fits(poly: np.ndarray, placed: List[np.ndarray], shape: Tuple[int, int], ma
     return True
 
 
-def _area(kind: str, mm: Dict[str, float]) -> float:
+def _area(kind: str, mm: dict[str, float]) -> float:
     return float(np.ptp(_outline(kind, mm), axis=0).prod())
 
 
-def _layout(rng: np.random.Generator, items: Sequence[Tuple[str, Dict[str, float], Optional[float]]],
-            placed: List[np.ndarray], shape: Tuple[int, int], mpp: float, gap_mm: float) -> Tuple[list, Optional[int]]:
+def _layout(
+    rng: np.random.Generator,
+    items: Sequence[tuple[str, dict[str, float], float | None]],
+    placed: list[np.ndarray],
+    shape: tuple[int, int],
+    mpp: float,
+    gap_mm: float,
+) -> tuple[list, int | None]:
     """Random collision-free poses ``(center, angle_deg)`` of ``(kind, size_mm, angle)`` items, largest first.
 
     Returns the poses and None, or the index of the first item that found no room after many attempts.
@@ -234,7 +264,7 @@ def _layout(rng: np.random.Generator, items: Sequence[Tuple[str, Dict[str, float
     return poses, None
 
 
-def _shade(part: Part, u: np.ndarray, v: np.ndarray, level: float) -> Tuple[np.ndarray, np.ndarray]:
+def _shade(part: Part, u: np.ndarray, v: np.ndarray, level: float) -> tuple[np.ndarray, np.ndarray]:
     """Inside mask and brightness of a part at local coordinates ``(u, v)`` mm."""
     mm = part.size_mm
     if part.kind in ("coin", "washer"):
@@ -267,7 +297,7 @@ def _shade(part: Part, u: np.ndarray, v: np.ndarray, level: float) -> Tuple[np.n
     return head | shank, albedo
 
 
-def _local(part: Part, x: np.ndarray, y: np.ndarray, mpp: float) -> Tuple[np.ndarray, np.ndarray]:
+def _local(part: Part, x: np.ndarray, y: np.ndarray, mpp: float) -> tuple[np.ndarray, np.ndarray]:
     c, s = math.cos(math.radians(part.angle_deg)), math.sin(math.radians(part.angle_deg))
     dx, dy = (x - part.center[0]) * mpp, (part.center[1] - y) * mpp
     return dx * c + dy * s, dy * c - dx * s
@@ -293,7 +323,7 @@ def _light(rng: np.random.Generator, h: int, w: int, amplitude: float) -> np.nda
     return (1 + amplitude * ramp / np.abs(ramp).max()) * (1 + _SPOT_GAIN * amplitude * spot)
 
 
-def _check_frame(shape: Sequence[int], mm_per_px: float) -> Tuple[Tuple[int, int], float]:
+def _check_frame(shape: Sequence[int], mm_per_px: float) -> tuple[tuple[int, int], float]:
     try:
         h, w = (int(n) if int(n) == n else 0 for n in shape)
     except (TypeError, ValueError):
@@ -305,7 +335,7 @@ def _check_frame(shape: Sequence[int], mm_per_px: float) -> Tuple[Tuple[int, int
     return (h, w), float(mm_per_px)
 
 
-def _as_spec(p: Union[PartSpec, Mapping[str, Any]]) -> PartSpec:
+def _as_spec(p: PartSpec | Mapping[str, Any]) -> PartSpec:
     if isinstance(p, PartSpec):
         return p
     try:
@@ -314,9 +344,18 @@ def _as_spec(p: Union[PartSpec, Mapping[str, Any]]) -> PartSpec:
         raise InvalidInputError(f"a part must be a PartSpec or a dict of its fields, got {p!r}: {e}") from None
 
 
-def render_parts(parts: Sequence[Union[PartSpec, Mapping[str, Any]]], *, shape: Tuple[int, int] = (480, 640),
-                 mm_per_px: float = 0.25, seed: int = 0, noise: float = 4.0, illumination: float = 0.35,
-                 blur: float = 0.7, supersample: int = 4, gap_mm: float = 3.0) -> PartsImage:
+def render_parts(
+    parts: Sequence[PartSpec | Mapping[str, Any]],
+    *,
+    shape: tuple[int, int] = (480, 640),
+    mm_per_px: float = 0.25,
+    seed: int = 0,
+    noise: float = 4.0,
+    illumination: float = 0.35,
+    blur: float = 0.7,
+    supersample: int = 4,
+    gap_mm: float = 3.0,
+) -> PartsImage:
     """Render parts on the table (see the module docstring for the model).
 
     Parameters
@@ -344,12 +383,14 @@ def render_parts(parts: Sequence[Union[PartSpec, Mapping[str, Any]]], *, shape: 
     """
     shape, mpp = _check_frame(shape, mm_per_px)
     if not (noise >= 0 and 0 <= illumination < 1 and blur >= 0 and int(supersample) == supersample >= 1):
-        raise InvalidInputError(f"need noise >= 0, 0 <= illumination < 1, blur >= 0 and an integer supersample "
-                                f">= 1, got {noise}, {illumination}, {blur}, {supersample}")
+        raise InvalidInputError(
+            f"need noise >= 0, 0 <= illumination < 1, blur >= 0 and an integer supersample "
+            f">= 1, got {noise}, {illumination}, {blur}, {supersample}"
+        )
     specs = [_as_spec(p) for p in parts]
     resolved = [_resolve(s) for s in specs]
     poses: list = [None] * len(specs)
-    placed: List[np.ndarray] = []
+    placed: list[np.ndarray] = []
     for i, (spec, (mm, _)) in enumerate(zip(specs, resolved)):
         if spec.center is not None:
             a = 0.0 if spec.kind in ("coin", "washer") else float(spec.angle_deg or 0.0)
@@ -360,11 +401,14 @@ def render_parts(parts: Sequence[Union[PartSpec, Mapping[str, Any]]], *, shape: 
             placed.append(poly)
     rng = np.random.default_rng(seed)
     free = [i for i, s in enumerate(specs) if s.center is None]
-    found, failed = _layout(rng, [(specs[i].kind, resolved[i][0], specs[i].angle_deg) for i in free], placed,
-                            shape, mpp, gap_mm)
+    found, failed = _layout(
+        rng, [(specs[i].kind, resolved[i][0], specs[i].angle_deg) for i in free], placed, shape, mpp, gap_mm
+    )
     if failed is not None:
-        raise InvalidInputError(f"could not place part {free[failed] + 1} ({resolved[free[failed]][1]}) without "
-                                f"overlap in a {shape[0]} x {shape[1]} image at {mpp} mm/px after {_ATTEMPTS} attempts")
+        raise InvalidInputError(
+            f"could not place part {free[failed] + 1} ({resolved[free[failed]][1]}) without "
+            f"overlap in a {shape[0]} x {shape[1]} image at {mpp} mm/px after {_ATTEMPTS} attempts"
+        )
     for i, pose in zip(free, found):
         poses[i] = pose
     out = [Part(s.kind, *poses[i], mm, i + 1, s.name or name) for i, (s, (mm, name)) in enumerate(zip(specs, resolved))]
@@ -393,7 +437,7 @@ def render_parts(parts: Sequence[Union[PartSpec, Mapping[str, Any]]], *, shape: 
     return PartsImage(np.clip(np.round(img), 0, 255).astype(np.uint8), labels, out, mpp, seed)
 
 
-def coins_and_usb(seed: int = 0, shape: Tuple[int, int] = (480, 640), **render_options: Any) -> PartsImage:
+def coins_and_usb(seed: int = 0, shape: tuple[int, int] = (480, 640), **render_options: Any) -> PartsImage:
     """Three small coins (one diameter in 18-20 mm), three large coins (25-28 mm) and a USB stick.
 
     The stick has a 38-42 x 13-15 mm body and an 11-13 x 11.5-12.5 mm connector and lies at a random angle.
@@ -402,24 +446,39 @@ def coins_and_usb(seed: int = 0, shape: Tuple[int, int] = (480, 640), **render_o
     rng = np.random.default_rng([int(seed), 1])
     small, large = round(rng.uniform(18, 20), 2), round(rng.uniform(25, 28), 2)
     body, width, cl = rng.uniform(38, 42), rng.uniform(13, 15), rng.uniform(11, 13)
-    usb = {"length": body + cl, "width": width, "connector_length": cl,
-           "connector_width": min(rng.uniform(11.5, 12.5), width - 1)}
+    usb = {
+        "length": body + cl,
+        "width": width,
+        "connector_length": cl,
+        "connector_width": min(rng.uniform(11.5, 12.5), width - 1),
+    }
     sizes = [(small, "small coin")] * 3 + [(large, "large coin")] * 3
     coins = [PartSpec("coin", {"diameter": d}, name=n) for d, n in sizes]
     return render_parts([*coins, PartSpec("usb", usb)], shape=shape, seed=seed, **render_options)
 
 
-def washers_and_bolts(seed: int = 0, shape: Tuple[int, int] = (480, 640),
-                      washers: Sequence[str] = ("M4", "M6", "M8", "M10"),
-                      bolts: Sequence[Tuple[str, float]] = (("M4", 20), ("M5", 25), ("M6", 30)),
-                      **render_options: Any) -> PartsImage:
+def washers_and_bolts(
+    seed: int = 0,
+    shape: tuple[int, int] = (480, 640),
+    washers: Sequence[str] = ("M4", "M6", "M8", "M10"),
+    bolts: Sequence[tuple[str, float]] = (("M4", 20), ("M5", 25), ("M6", 30)),
+    **render_options: Any,
+) -> PartsImage:
     """ISO 7089 washers (names) and ISO 4017-like bolts ``(thread, length)`` at random positions and angles."""
     specs = [PartSpec("washer", n) for n in washers] + [PartSpec("bolt", tuple(b)) for b in bolts]
     return render_parts(specs, shape=shape, seed=seed, **render_options)
 
 
-def calibration_set(kind: str, seed: int = 0, *, shape: Tuple[int, int] = (480, 640), mm_per_px: float = 0.25,
-                    repeats: int = 1, gap_mm: float = 3.0, **render_options: Any) -> List[PartsImage]:
+def calibration_set(
+    kind: str,
+    seed: int = 0,
+    *,
+    shape: tuple[int, int] = (480, 640),
+    mm_per_px: float = 0.25,
+    repeats: int = 1,
+    gap_mm: float = 3.0,
+    **render_options: Any,
+) -> list[PartsImage]:
     """Images of known parts for fitting size calibration polynomials.
 
     ``kind="washer"``: the 10 ISO 7089 sizes M3..M20. ``kind="bolt"``: 24 bolts, M3..M10 (6 diameters) with
@@ -440,16 +499,19 @@ def calibration_set(kind: str, seed: int = 0, *, shape: Tuple[int, int] = (480, 
     items = sorted(((s, _resolve(s)[0]) for s in specs * int(repeats)), key=lambda t: -_area(t[0].kind, t[1]))
     count = 1
     while True:
-        images: List[List[PartSpec]] = []
+        images: list[list[PartSpec]] = []
         for group in (items[i::count] for i in range(count)):
             poses, failed = _layout(rng, [(s.kind, mm, None) for s, mm in group], [], shape, mpp, gap_mm)
             if failed is not None:
                 if len(group) == 1:
-                    raise InvalidInputError(f"{_resolve(group[0][0])[1]} does not fit in a {shape[0]} x {shape[1]} "
-                                            f"image at {mpp} mm/px")
+                    raise InvalidInputError(
+                        f"{_resolve(group[0][0])[1]} does not fit in a {shape[0]} x {shape[1]} image at {mpp} mm/px"
+                    )
                 break
             images.append([PartSpec(s.kind, s.size, *pose) for (s, _), pose in zip(group, poses)])
         if len(images) == count:
-            return [render_parts(p, shape=shape, mm_per_px=mpp, seed=1000 * int(seed) + i, **render_options)
-                    for i, p in enumerate(images)]
+            return [
+                render_parts(p, shape=shape, mm_per_px=mpp, seed=1000 * int(seed) + i, **render_options)
+                for i, p in enumerate(images)
+            ]
         count += 1

@@ -13,7 +13,6 @@ from __future__ import annotations
 import io
 import os
 from dataclasses import dataclass, field
-from typing import Dict, List, Tuple
 
 import numpy as np
 
@@ -24,13 +23,13 @@ from rvc import vision
 # GPU). Set before mujoco is first imported; a caller's own choice wins.
 os.environ.setdefault("MUJOCO_GL", "egl")
 
-TOOL_LENGTH = 0.16        # m, flange to TCP (between the finger pads)
-FINGER_TRAVEL = 0.05      # m, each finger's slide range
+TOOL_LENGTH = 0.16  # m, flange to TCP (between the finger pads)
+FINGER_TRAVEL = 0.05  # m, each finger's slide range
 PAD_HALF = (0.012, 0.005, 0.022)  # finger pad half sizes (x, y across the gap, z)
-CUBE_SIZE = 0.045         # m
-CUBE_MASS = 0.08          # kg
+CUBE_SIZE = 0.045  # m
+CUBE_MASS = 0.08  # kg
 MARKER_SIDE_CUBE = 0.034  # m, printed marker (black border included) on each cube's top
-MARKER_SIDE_DEST = 0.05   # m, destination markers on the table
+MARKER_SIDE_DEST = 0.05  # m, destination markers on the table
 DICTIONARY = "4X4_50"
 CUBE_IDS = (0, 1, 2, 3)
 DEST_IDS = (10, 11, 12, 13)
@@ -45,18 +44,19 @@ class CellLayout:
     """Seeded initial poses: cube and destination (x, y, yaw) on the table."""
 
     seed: int
-    cubes: Dict[int, Tuple[float, float, float]]
-    destinations: Dict[int, Tuple[float, float, float]]
-    pairs: Dict[int, int]  # cube id -> destination id
-    extra: Dict[str, object] = field(default_factory=dict)
+    cubes: dict[int, tuple[float, float, float]]
+    destinations: dict[int, tuple[float, float, float]]
+    pairs: dict[int, int]  # cube id -> destination id
+    extra: dict[str, object] = field(default_factory=dict)
 
 
-def random_layout(seed: int, *, region=((0.28, 0.62), (-0.40, 0.40)), min_separation: float = 0.12,
-                  min_radius: float = 0.3) -> CellLayout:
+def random_layout(
+    seed: int, *, region=((0.28, 0.62), (-0.40, 0.40)), min_separation: float = 0.12, min_radius: float = 0.3
+) -> CellLayout:
     """Four cubes and four destinations at random, separated by `min_separation`, within
     `region` ((x range), (y range)) and at least `min_radius` from the robot base."""
     rng = np.random.default_rng(seed)
-    placed: List[np.ndarray] = []
+    placed: list[np.ndarray] = []
     poses = []
     while len(poses) < 8:
         p = np.array([rng.uniform(*region[0]), rng.uniform(*region[1])])
@@ -101,16 +101,21 @@ def _arm_xml(ur5) -> str:
     open_tags = []
     for k in range(6):
         a, alpha, d = dh[k]
-        geoms = [f'<geom type="cylinder" size="{radii[k]} 0.06" rgba="0.35 0.55 0.8 1" '
-                 f'contype="0" conaffinity="0" mass="{LINK_MASSES[k] * 0.3:.4g}"/>']
+        geoms = [
+            f'<geom type="cylinder" size="{radii[k]} 0.06" rgba="0.35 0.55 0.8 1" '
+            f'contype="0" conaffinity="0" mass="{LINK_MASSES[k] * 0.3:.4g}"/>'
+        ]
         if abs(a) > 1e-9 or abs(d) > 1e-9:
-            geoms.append(f'<geom type="capsule" fromto="0 0 0 {a:.12g} 0 {d:.12g}" size="{radii[k] * 0.8:.4g}" '
-                         f'rgba="0.75 0.78 0.8 1" contype="0" conaffinity="0" mass="{LINK_MASSES[k] * 0.7:.4g}"/>')
+            geoms.append(
+                f'<geom type="capsule" fromto="0 0 0 {a:.12g} 0 {d:.12g}" size="{radii[k] * 0.8:.4g}" '
+                f'rgba="0.75 0.78 0.8 1" contype="0" conaffinity="0" mass="{LINK_MASSES[k] * 0.7:.4g}"/>'
+            )
         open_tags.append(
             f'<body name="link{k + 1}" gravcomp="1">'
             f'<joint name="j{k + 1}" type="hinge" axis="0 0 1" range="-6.2832 6.2832" armature="0.05" damping="3"/>'
             + "".join(geoms)
-            + f'<body name="frame{k + 1}" pos="{a:.12g} 0 {d:.12g}" quat="{_quat_x(alpha)}" gravcomp="1">')
+            + f'<body name="frame{k + 1}" pos="{a:.12g} 0 {d:.12g}" quat="{_quat_x(alpha)}" gravcomp="1">'
+        )
     return "".join(open_tags), "</body></body>" * 6
 
 
@@ -148,7 +153,8 @@ def _gripper_xml() -> str:
         'friction="1.5 0.02 0.002" condim="4" solref="0.004 1"/>'
         '<geom type="box" pos="0 {yb:.6g} 0.03" size="{px} 0.006 0.035" rgba="0.3 0.3 0.3 1" mass="0.02" '
         'contype="0" conaffinity="0"/>'
-        '</body>')
+        "</body>"
+    )
     return (
         '<body name="gripper" gravcomp="1">'
         '<geom type="cylinder" pos="0 0 0.02" size="0.04 0.02" rgba="0.25 0.25 0.28 1" mass="0.3" '
@@ -160,17 +166,16 @@ def _gripper_xml() -> str:
         f'quat="{_wrist_camera_quat()}" fovy="{cam["fovy_deg"]}"/>'
         f'<geom type="box" pos="{cam["offset"][0]} {cam["offset"][1]} {cam["offset"][2] - 0.012}" '
         'size="0.018 0.018 0.012" rgba="0.1 0.1 0.1 1" mass="0.05" contype="0" conaffinity="0"/>'
-        + finger.format(s="left", y=gap0, z=TOOL_LENGTH, ax=-1, travel=FINGER_TRAVEL, px=px, py=py, pz=pz,
-                        yb=0.0)
-        + finger.format(s="right", y=-gap0, z=TOOL_LENGTH, ax=1, travel=FINGER_TRAVEL, px=px, py=py, pz=pz,
-                        yb=0.0)
-        + '</body>')
+        + finger.format(s="left", y=gap0, z=TOOL_LENGTH, ax=-1, travel=FINGER_TRAVEL, px=px, py=py, pz=pz, yb=0.0)
+        + finger.format(s="right", y=-gap0, z=TOOL_LENGTH, ax=1, travel=FINGER_TRAVEL, px=px, py=py, pz=pz, yb=0.0)
+        + "</body>"
+    )
 
 
-def build_model_xml(layout: CellLayout, ur5=None) -> Tuple[str, Dict[str, bytes]]:
+def build_model_xml(layout: CellLayout, ur5=None) -> tuple[str, dict[str, bytes]]:
     """The MJCF text and its texture assets for `layout`."""
     ur5 = ur5 or _robot.UR5()
-    assets: Dict[str, bytes] = {}
+    assets: dict[str, bytes] = {}
     materials = []
     cube_pad = int(round(120 * (0.98 * CUBE_SIZE / MARKER_SIDE_CUBE - 1) / 2))
     # The marker plate's half side, so that the printed marker is exactly MARKER_SIDE_CUBE.
@@ -181,32 +186,37 @@ def build_model_xml(layout: CellLayout, ur5=None) -> Tuple[str, Dict[str, bytes]
         assets[f"marker{i}.png"] = _png(marker_texture(i, 120, 0.25))
     for name in assets:
         stem = name[:-4]
-        materials.append(f'<texture name="{stem}" type="2d" file="{name}"/>'
-                         f'<material name="{stem}" texture="{stem}"/>')
+        materials.append(f'<texture name="{stem}" type="2d" file="{name}"/><material name="{stem}" texture="{stem}"/>')
     bodies = []
     colours = {0: "0.9 0.3 0.3 1", 1: "0.3 0.75 0.35 1", 2: "0.3 0.45 0.9 1", 3: "0.95 0.75 0.2 1"}
     h = CUBE_SIZE / 2
     for i, (x, y, yaw) in layout.cubes.items():
         bodies.append(
             f'<body name="cube{i}" pos="{x:.6g} {y:.6g} {h + 1e-4:.6g}" quat="{_quat_z(yaw)}">'
-            '<freejoint/>'
+            "<freejoint/>"
             f'<geom name="cube{i}" type="box" size="{h} {h} {h}" rgba="{colours[i]}" mass="{CUBE_MASS}" '
             'friction="1.2 0.02 0.002" condim="4"/>'
             f'<geom type="box" pos="0 0 {h + 2e-4:.6g}" size="{plate:.6g} {plate:.6g} 0.0002" '
             f'material="marker{i}" contype="0" conaffinity="0" mass="0.0001"/>'
-            '</body>')
+            "</body>"
+        )
     for i, (x, y, yaw) in layout.destinations.items():
         s = MARKER_SIDE_DEST * 1.5 / 2
-        bodies.append(f'<geom name="dest{i}" type="box" pos="{x:.6g} {y:.6g} 0.0002" quat="{_quat_z(yaw)}" '
-                      f'size="{s:.6g} {s:.6g} 0.0002" material="marker{i}" contype="0" conaffinity="0"/>')
+        bodies.append(
+            f'<geom name="dest{i}" type="box" pos="{x:.6g} {y:.6g} 0.0002" quat="{_quat_z(yaw)}" '
+            f'size="{s:.6g} {s:.6g} 0.0002" material="marker{i}" contype="0" conaffinity="0"/>'
+        )
     arm_open, arm_close = _arm_xml(ur5)
     actuators = "".join(
         f'<position name="a{k}" joint="j{k}" kp="4000" kv="80" ctrlrange="-6.2832 6.2832" forcerange="-300 300"/>'
-        for k in range(1, 7))
-    actuators += ('<position name="finger_left" joint="finger_left" kp="400" kv="10" ctrlrange="0 0.05" '
-                  'forcerange="-12 12"/>'
-                  '<position name="finger_right" joint="finger_right" kp="400" kv="10" ctrlrange="0 0.05" '
-                  'forcerange="-12 12"/>')
+        for k in range(1, 7)
+    )
+    actuators += (
+        '<position name="finger_left" joint="finger_left" kp="400" kv="10" ctrlrange="0 0.05" '
+        'forcerange="-12 12"/>'
+        '<position name="finger_right" joint="finger_right" kp="400" kv="10" ctrlrange="0 0.05" '
+        'forcerange="-12 12"/>'
+    )
     xml = f"""<mujoco model="rvc cell">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.002" integrator="implicitfast" cone="elliptic" impratio="5"/>
@@ -215,7 +225,7 @@ def build_model_xml(layout: CellLayout, ur5=None) -> Tuple[str, Dict[str, bytes]
     <texture name="grid" type="2d" builtin="checker" rgb1="0.82 0.8 0.76" rgb2="0.78 0.76 0.72" width="256"
              height="256"/>
     <material name="table" texture="grid" texrepeat="6 6"/>
-    {''.join(materials)}
+    {"".join(materials)}
   </asset>
   <worldbody>
     <light pos="0.4 -0.6 1.8" dir="-0.2 0.3 -1" diffuse="0.7 0.7 0.7"/>
@@ -224,7 +234,7 @@ def build_model_xml(layout: CellLayout, ur5=None) -> Tuple[str, Dict[str, bytes]
     <geom type="cylinder" pos="0 0 0.0" size="0.075 0.005" rgba="0.3 0.3 0.3 1" contype="0" conaffinity="0"/>
     <camera name="overview" pos="1.35 -1.05 0.95" xyaxes="0.62 0.78 0 -0.33 0.27 0.9" fovy="45"/>
     {arm_open}{_gripper_xml()}{arm_close}
-    {''.join(bodies)}
+    {"".join(bodies)}
   </worldbody>
   <contact><exclude body1="finger_left" body2="finger_right"/></contact>
   <actuator>{actuators}</actuator>

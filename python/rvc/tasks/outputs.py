@@ -7,7 +7,6 @@ from __future__ import annotations
 import csv
 import json
 import os
-from typing import Dict, List
 
 import numpy as np
 
@@ -66,7 +65,7 @@ def fig_scan_path(result: TaskResult):
     return fig
 
 
-def best_frames(result: TaskResult, count: int = 6) -> List[int]:
+def best_frames(result: TaskResult, count: int = 6) -> list[int]:
     """Frames spread over the scan that show the most markers."""
     n = len(result.frames)
     bins = np.array_split(np.arange(n), min(count, n))
@@ -149,12 +148,18 @@ def fig_end_effector(result: TaskResult):
     return fig
 
 
-DRAW = {"scan_path": fig_scan_path, "frames": fig_frames, "pick": lambda r: fig_snapshots(r, "pick"),
-        "home": lambda r: fig_snapshots(r, "home"), "place": lambda r: fig_snapshots(r, "place"),
-        "joints": fig_joints, "end_effector": fig_end_effector}
+DRAW = {
+    "scan_path": fig_scan_path,
+    "frames": fig_frames,
+    "pick": lambda r: fig_snapshots(r, "pick"),
+    "home": lambda r: fig_snapshots(r, "home"),
+    "place": lambda r: fig_snapshots(r, "place"),
+    "joints": fig_joints,
+    "end_effector": fig_end_effector,
+}
 
 
-def write(result: TaskResult, out_dir: str, *, animation: bool = True) -> Dict[str, str]:
+def write(result: TaskResult, out_dir: str, *, animation: bool = True) -> dict[str, str]:
     """Writes every output into out_dir; returns {name: path}."""
     import matplotlib
 
@@ -172,8 +177,12 @@ def write(result: TaskResult, out_dir: str, *, animation: bool = True) -> Dict[s
         w.writerow(["t"] + [f"q{j}" for j in range(1, 7)] + [f"q{j}_cmd" for j in range(1, 7)] + ["finger_cmd"])
         log = result.log
         for k in range(0, len(log["t"]), 5):  # every 10 ms
-            w.writerow([f"{log['t'][k]:.3f}"] + [f"{v:.6f}" for v in log["q"][k]]
-                       + [f"{v:.6f}" for v in log["q_cmd"][k]] + [f"{log['gripper'][k]:.4f}"])
+            w.writerow(
+                [f"{log['t'][k]:.3f}"]
+                + [f"{v:.6f}" for v in log["q"][k]]
+                + [f"{v:.6f}" for v in log["q_cmd"][k]]
+                + [f"{log['gripper'][k]:.4f}"]
+            )
     for name, draw in DRAW.items():
         fig = draw(result)
         paths[name] = os.path.join(out_dir, f"{name}.png")

@@ -11,8 +11,9 @@ because the fingers squeeze them.
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
-from typing import Callable, Dict, List, Optional, Sequence, Tuple
+from typing import Callable
 
 import numpy as np
 
@@ -31,22 +32,22 @@ MARKER_PLANES = {"cube": _cell.CUBE_SIZE + 4e-4, "destination": 4e-4}
 @dataclass
 class TaskConfig:
     seed: int = 0
-    home: Tuple[float, float, float] = (0.42, 0.0, 0.30)   # TCP position at home (m)
-    scan_height: float = 0.30                             # TCP height while scanning (m)
-    scan_lines_x: Tuple[float, float] = (0.36, 0.56)      # the camera's view centre passes over these x (m)
-    scan_y: Tuple[float, float] = (-0.36, 0.36)
-    scan_speed: float = 0.25                              # m/s along the scan path
-    speed: float = 0.4                                    # m/s cruise of the other moves
-    acceleration: float = 0.8                             # m/s^2
-    approach_height: float = 0.15                         # TCP above a cube or destination (m)
-    grasp_height: float = 0.030                           # TCP height when grasping (m)
-    release_clearance: float = 0.003                      # cube bottom above the table at release (m)
-    tilt_deg: float = 20.0                                # tilt of the "tilted" approach
-    frame_period: float = 0.2                             # s between wrist-camera frames while scanning
-    animation_period: float = 0.2                         # s between animation frames (0: none)
-    animation_size: Tuple[int, int] = (320, 240)
-    sample_period: float = 0.02                           # s between IK samples of a move
-    orientations: Tuple[str, ...] = ORIENTATIONS
+    home: tuple[float, float, float] = (0.42, 0.0, 0.30)  # TCP position at home (m)
+    scan_height: float = 0.30  # TCP height while scanning (m)
+    scan_lines_x: tuple[float, float] = (0.36, 0.56)  # the camera's view centre passes over these x (m)
+    scan_y: tuple[float, float] = (-0.36, 0.36)
+    scan_speed: float = 0.25  # m/s along the scan path
+    speed: float = 0.4  # m/s cruise of the other moves
+    acceleration: float = 0.8  # m/s^2
+    approach_height: float = 0.15  # TCP above a cube or destination (m)
+    grasp_height: float = 0.030  # TCP height when grasping (m)
+    release_clearance: float = 0.003  # cube bottom above the table at release (m)
+    tilt_deg: float = 20.0  # tilt of the "tilted" approach
+    frame_period: float = 0.2  # s between wrist-camera frames while scanning
+    animation_period: float = 0.2  # s between animation frames (0: none)
+    animation_size: tuple[int, int] = (320, 240)
+    sample_period: float = 0.02  # s between IK samples of a move
+    orientations: tuple[str, ...] = ORIENTATIONS
 
 
 @dataclass
@@ -70,13 +71,13 @@ class CubeResult:
     placed: bool
     reason: str
     orientation: str
-    estimated_pose: Optional[Dict[str, float]]
-    true_initial_pose: Dict[str, float]
-    destination: Optional[Dict[str, float]]
+    estimated_pose: dict[str, float] | None
+    true_initial_pose: dict[str, float]
+    destination: dict[str, float] | None
     destination_id: int
-    final_pose: Dict[str, float]
-    position_error_m: Optional[float]
-    yaw_error_deg: Optional[float]
+    final_pose: dict[str, float]
+    position_error_m: float | None
+    yaw_error_deg: float | None
 
 
 def wrap(angle: float) -> float:
@@ -84,7 +85,7 @@ def wrap(angle: float) -> float:
     return float(-(np.remainder(-angle + np.pi, 2 * np.pi) - np.pi))
 
 
-def _pose_dict(x, y, z, yaw) -> Dict[str, float]:
+def _pose_dict(x, y, z, yaw) -> dict[str, float]:
     return {"x": float(x), "y": float(y), "z": float(z), "yaw_deg": float(np.degrees(yaw))}
 
 
@@ -110,18 +111,19 @@ class Simulation:
         self.qadr = np.array([m.jnt_qposadr[j] for j in jid])
         self.vadr = np.array([m.jnt_dofadr[j] for j in jid])
         self.act = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"a{k}") for k in range(1, 7)])
-        self.fingers = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, n)
-                                 for n in ("finger_left", "finger_right")])
+        self.fingers = np.array(
+            [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, n) for n in ("finger_left", "finger_right")]
+        )
         # MuJoCo's position actuator: force = kp ctrl - kp q - kv qd (gainprm[0] = kp, biasprm = [0, -kp, -kv]).
         self.kv_over_kp = float(-m.actuator_biasprm[self.act[0], 2] / m.actuator_gainprm[self.act[0], 0])
         self.cube_body = {i: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"cube{i}") for i in _cell.CUBE_IDS}
         self.dt = m.opt.timestep
-        self.renderers: Dict[Tuple[int, int], object] = {}
-        self.log_t: List[float] = []
-        self.log_q: List[np.ndarray] = []
-        self.log_cmd: List[np.ndarray] = []
-        self.log_grip: List[float] = []
-        self.animation: List[np.ndarray] = []
+        self.renderers: dict[tuple[int, int], object] = {}
+        self.log_t: list[float] = []
+        self.log_q: list[np.ndarray] = []
+        self.log_cmd: list[np.ndarray] = []
+        self.log_grip: list[float] = []
+        self.animation: list[np.ndarray] = []
         self._next_frame = 0.0
         self.gripper = 0.0
 
@@ -162,7 +164,7 @@ class Simulation:
             self.animation.append(self.render("overview", *c.animation_size))
             self._next_frame += c.animation_period
 
-    def run(self, trajectory: "traj.Trajectory", on_step: Optional[Callable[[float], None]] = None) -> None:
+    def run(self, trajectory: traj.Trajectory, on_step: Callable[[float], None] | None = None) -> None:
         """Executes a joint trajectory from the current time."""
         t0 = self.t
         n = int(np.ceil(trajectory.duration / self.dt))
@@ -173,21 +175,21 @@ class Simulation:
             if on_step is not None:
                 on_step(self.t - t0)
 
-    def hold(self, duration: float, q: np.ndarray, gripper: Optional[float] = None) -> None:
+    def hold(self, duration: float, q: np.ndarray, gripper: float | None = None) -> None:
         if gripper is not None:
             self.gripper = gripper
         zero = np.zeros(6)
         for _ in range(int(np.ceil(duration / self.dt))):
             self._step(q, zero)
 
-    def cube_pose(self, i: int) -> Tuple[np.ndarray, float]:
+    def cube_pose(self, i: int) -> tuple[np.ndarray, float]:
         """True position and yaw of cube i (its marker's x axis, projected on the table)."""
         b = self.cube_body[i]
         R = self.data.xmat[b].reshape(3, 3)
         return self.data.xpos[b].copy(), float(np.arctan2(R[1, 0], R[0, 0]))
 
 
-def _line(ur5, T0, T1, q_start, config: TaskConfig, speed: Optional[float] = None):
+def _line(ur5, T0, T1, q_start, config: TaskConfig, speed: float | None = None):
     """Joint trajectory of a straight TCP line from T0 to T1, the orientation slerped."""
     p0, p1 = T0[:3, 3], T1[:3, 3]
     L = float(np.linalg.norm(p1 - p0))
@@ -200,7 +202,7 @@ def _line(ur5, T0, T1, q_start, config: TaskConfig, speed: Optional[float] = Non
     return _robot.joint_trajectory(ur5, ct, np.linspace(ct.t0, ct.t1, n), q_start)
 
 
-def scan_path(config: TaskConfig) -> "traj.Path":
+def scan_path(config: TaskConfig) -> traj.Path:
     """Two passes along y joined by a half circle, for the TCP; the camera, offset along
     the TCP's x, covers the table between and beyond them."""
     off = _cell.camera_in_tcp()  # the camera sits -off[2, 3] above the TCP when it points down
@@ -214,11 +216,16 @@ def scan_path(config: TaskConfig) -> "traj.Path":
     b = np.array([x0, y1, z])
     c = np.array([x1, y1, z])
     d = np.array([x1, y0, z])
-    return traj.compose([traj.line(a, b), traj.arc(center=(b + c) / 2, start=b, normal=[0, 0, -1.0], angle=np.pi),
-                         traj.line(c, d)]) if r > 0 else traj.line(a, b)
+    return (
+        traj.compose(
+            [traj.line(a, b), traj.arc(center=(b + c) / 2, start=b, normal=[0, 0, -1.0], angle=np.pi), traj.line(c, d)]
+        )
+        if r > 0
+        else traj.line(a, b)
+    )
 
 
-def detect(image: np.ndarray, T_world_cam: np.ndarray, K, t: float) -> List[Detection]:
+def detect(image: np.ndarray, T_world_cam: np.ndarray, K, t: float) -> list[Detection]:
     """Markers in a wrist frame, each located by Fiore + refinement from its corners and
     carried into the world by the camera pose from the robot's forward kinematics."""
     found = vision.detect_markers(image, dictionary=_cell.DICTIONARY)
@@ -246,12 +253,12 @@ def detect(image: np.ndarray, T_world_cam: np.ndarray, K, t: float) -> List[Dete
     return out
 
 
-def fuse(detections: Sequence[Detection], *, max_tilt_deg: float = 20.0) -> Dict[int, Dict[str, float]]:
+def fuse(detections: Sequence[Detection], *, max_tilt_deg: float = 20.0) -> dict[int, dict[str, float]]:
     """One pose per marker: detections whose normal is within `max_tilt_deg` of vertical
     (markers lie flat: a larger tilt is the planar pose ambiguity of a small marker), then
     the median position and the circular mean of the yaw, weighted by the marker's size in
     the image."""
-    by_id: Dict[int, List[Detection]] = {}
+    by_id: dict[int, list[Detection]] = {}
     for d in detections:
         if np.degrees(np.arccos(np.clip(d.normal[2], -1, 1))) <= max_tilt_deg:
             by_id.setdefault(d.marker_id, []).append(d)
@@ -265,7 +272,7 @@ def fuse(detections: Sequence[Detection], *, max_tilt_deg: float = 20.0) -> Dict
     return fused
 
 
-def grasp_yaws(mode: str, cube_yaw: float, dest_yaw: float) -> Tuple[float, float]:
+def grasp_yaws(mode: str, cube_yaw: float, dest_yaw: float) -> tuple[float, float]:
     """Gripper yaw at the pick and at the place. The fingers close along the TCP's y, so any
     yaw cube_yaw + k pi/2 grips two faces; "yaw" takes cube_yaw itself, "top" and "tilted"
     the one nearest the home yaw 0. The cube turns with the gripper by the difference
@@ -286,27 +293,32 @@ def tcp_rotation(mode: str, yaw: float, tilt_deg: float) -> np.ndarray:
 
 @dataclass
 class TaskResult:
-    cubes: List[CubeResult]
+    cubes: list[CubeResult]
     cubes_placed: int
     simulated_time_s: float
     wall_time_s: float
-    detections: List[Detection] = field(default_factory=list)
-    fused: Dict[int, Dict[str, float]] = field(default_factory=dict)
-    frames: List[Tuple[float, np.ndarray, List[Detection]]] = field(default_factory=list)
-    snapshots: Dict[str, List[Tuple[int, np.ndarray]]] = field(default_factory=dict)
-    scan: Optional[object] = None            # JointTrajectoryResult of the scan
-    scan_cartesian: Optional[object] = None  # its CartesianTrajectory
-    log: Dict[str, np.ndarray] = field(default_factory=dict)
-    animation: List[np.ndarray] = field(default_factory=list)
-    layout: Optional[_cell.CellLayout] = None
+    detections: list[Detection] = field(default_factory=list)
+    fused: dict[int, dict[str, float]] = field(default_factory=dict)
+    frames: list[tuple[float, np.ndarray, list[Detection]]] = field(default_factory=list)
+    snapshots: dict[str, list[tuple[int, np.ndarray]]] = field(default_factory=dict)
+    scan: object | None = None  # JointTrajectoryResult of the scan
+    scan_cartesian: object | None = None  # its CartesianTrajectory
+    log: dict[str, np.ndarray] = field(default_factory=dict)
+    animation: list[np.ndarray] = field(default_factory=list)
+    layout: _cell.CellLayout | None = None
 
     def to_json(self) -> dict:
-        return {"cubes": [asdict(c) for c in self.cubes], "cubes_placed": self.cubes_placed,
-                "simulated_time_s": self.simulated_time_s, "wall_time_s": self.wall_time_s}
+        return {
+            "cubes": [asdict(c) for c in self.cubes],
+            "cubes_placed": self.cubes_placed,
+            "simulated_time_s": self.simulated_time_s,
+            "wall_time_s": self.wall_time_s,
+        }
 
 
-def run(config: Optional[TaskConfig] = None, *, progress: ProgressLike = None,
-        layout: Optional[_cell.CellLayout] = None) -> TaskResult:
+def run(
+    config: TaskConfig | None = None, *, progress: ProgressLike = None, layout: _cell.CellLayout | None = None
+) -> TaskResult:
     """The whole task: scan, fuse, pick and place every cube it can, report.
 
     ``progress``: True for a line per stage on stderr, a callable ``(done, total, label)``,
@@ -337,7 +349,7 @@ def run(config: Optional[TaskConfig] = None, *, progress: ProgressLike = None,
     scan = _robot.joint_trajectory(ur5, ct, np.linspace(ct.t0, ct.t1, n), to_start.q[-1])
     K = _cell.wrist_intrinsics()
     T_tcp_cam = _cell.camera_in_tcp()
-    detections: List[Detection] = []
+    detections: list[Detection] = []
     frames = []
     next_frame = [0.0]
 
@@ -358,8 +370,8 @@ def run(config: Optional[TaskConfig] = None, *, progress: ProgressLike = None,
     sim.run(back.trajectory)
 
     # 2. Pick and place.
-    results: List[CubeResult] = []
-    snapshots: Dict[str, List[Tuple[int, np.ndarray]]] = {"pick": [], "home": [], "place": []}
+    results: list[CubeResult] = []
+    snapshots: dict[str, list[tuple[int, np.ndarray]]] = {"pick": [], "home": [], "place": []}
     q = back.q[-1]
     h = _cell.CUBE_SIZE / 2
     for k, cube_id in enumerate(_cell.CUBE_IDS):
@@ -402,8 +414,7 @@ def run(config: Optional[TaskConfig] = None, *, progress: ProgressLike = None,
                     if T is None:
                         plan.append((name, None, grip))
                         continue
-                    jt = _line(ur5, T_prev, T, q_prev, config,
-                               speed=config.speed / 3 if name == "descend" else None)
+                    jt = _line(ur5, T_prev, T, q_prev, config, speed=config.speed / 3 if name == "descend" else None)
                     plan.append((name, jt, None))
                     T_prev, q_prev = T, jt.q[-1]
             except (rvc.UnreachablePoseError, rvc.InfeasibleTrajectoryError) as e:
@@ -411,10 +422,21 @@ def run(config: Optional[TaskConfig] = None, *, progress: ProgressLike = None,
         if reason:
             say(f"cube {cube_id}: skipped, {reason}")
             pos, yaw_now = sim.cube_pose(cube_id)
-            results.append(CubeResult(cube_id, False, reason, mode, None if est is None else _pose_dict(
-                est["x"], est["y"], est["z"] - h, est["yaw"]), true_initial,
-                None if dest is None else _pose_dict(dest["x"], dest["y"], dest["z"], dest["yaw"]), dest_id,
-                _pose_dict(*pos, yaw_now), None, None))
+            results.append(
+                CubeResult(
+                    cube_id,
+                    False,
+                    reason,
+                    mode,
+                    None if est is None else _pose_dict(est["x"], est["y"], est["z"] - h, est["yaw"]),
+                    true_initial,
+                    None if dest is None else _pose_dict(dest["x"], dest["y"], dest["z"], dest["yaw"]),
+                    dest_id,
+                    _pose_dict(*pos, yaw_now),
+                    None,
+                    None,
+                )
+            )
             continue
         say(f"cube {cube_id}: {mode} grasp, to destination {dest_id}")
         shots = {3: "pick", 4: "home", 8: "place"}  # after the rise with the cube, at home, after release
@@ -432,12 +454,39 @@ def run(config: Optional[TaskConfig] = None, *, progress: ProgressLike = None,
         yaw_err = abs(np.degrees(wrap(yaw_now - dyaw)))
         on_table = abs(pos[2] - h) < 0.005
         placed = bool(on_table and err <= 0.01 and yaw_err <= 5.0)
-        results.append(CubeResult(
-            cube_id, placed, "" if placed else f"ended {err * 1000:.1f} mm and {yaw_err:.1f} deg from its destination",
-            mode, _pose_dict(est["x"], est["y"], est["z"] - h, est["yaw"]), true_initial,
-            _pose_dict(dest["x"], dest["y"], dest["z"], dest["yaw"]), dest_id, _pose_dict(*pos, yaw_now),
-            err, float(yaw_err)))
-    log = {"t": np.array(sim.log_t), "q": np.array(sim.log_q), "q_cmd": np.array(sim.log_cmd),
-           "gripper": np.array(sim.log_grip)}
-    return TaskResult(results, sum(r.placed for r in results), sim.t, time.perf_counter() - wall0, detections,
-                      fused, frames, snapshots, scan, ct, log, sim.animation, layout)
+        results.append(
+            CubeResult(
+                cube_id,
+                placed,
+                "" if placed else f"ended {err * 1000:.1f} mm and {yaw_err:.1f} deg from its destination",
+                mode,
+                _pose_dict(est["x"], est["y"], est["z"] - h, est["yaw"]),
+                true_initial,
+                _pose_dict(dest["x"], dest["y"], dest["z"], dest["yaw"]),
+                dest_id,
+                _pose_dict(*pos, yaw_now),
+                err,
+                float(yaw_err),
+            )
+        )
+    log = {
+        "t": np.array(sim.log_t),
+        "q": np.array(sim.log_q),
+        "q_cmd": np.array(sim.log_cmd),
+        "gripper": np.array(sim.log_grip),
+    }
+    return TaskResult(
+        results,
+        sum(r.placed for r in results),
+        sim.t,
+        time.perf_counter() - wall0,
+        detections,
+        fused,
+        frames,
+        snapshots,
+        scan,
+        ct,
+        log,
+        sim.animation,
+        layout,
+    )

@@ -9,6 +9,7 @@ Every planner returns a :class:`Trajectory` (a piecewise polynomial, 1..N dof):
 4.8333
 """
 
+from rvc._signature import checked
 from rvc._traj import (
     CartesianSample,
     CartesianTrajectory,
@@ -28,7 +29,6 @@ from rvc._traj import (
     sphere_path,
     trapezoidal,
 )
-from rvc._signature import checked
 from rvc.traj.plot import plot_trajectory
 
 # The planners, with Python's message for a misspelt keyword.

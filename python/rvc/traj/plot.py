@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Optional, Sequence
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -15,15 +16,15 @@ _ROWS = (("q", "position"), ("qd", "velocity"), ("qdd", "acceleration"), ("qddd"
 
 
 def plot_trajectory(
-    tr: "Trajectory",
+    tr: Trajectory,
     n: int = 1001,
     *,
-    fig: Optional["Figure"] = None,
-    label: Optional[str] = None,
-    labels: Optional[Sequence[str]] = None,
-    title: Optional[str] = None,
+    fig: Figure | None = None,
+    label: str | None = None,
+    labels: Sequence[str] | None = None,
+    title: str | None = None,
     breaks: bool = True,
-) -> "Figure":
+) -> Figure:
     """Plot q, qd, qdd, qddd of `tr` in four stacked axes and return the figure.
 
     Pass `fig` (from an earlier call) to overlay several trajectories; `label` names this
@@ -64,11 +65,11 @@ def plot_path(
     n: int = 800,
     *,
     frames: int = 0,
-    frame_length: Optional[float] = None,
+    frame_length: float | None = None,
     ax=None,
-    label: Optional[str] = None,
+    label: str | None = None,
     frame_fn=None,
-    title: Optional[str] = None,
+    title: str | None = None,
 ):
     """3-D plot of a Path; with `frames` > 0, that many frames drawn along it.
 
@@ -106,7 +107,7 @@ def plot_path(
     return ax.figure
 
 
-def plot_cartesian(ct, n: int = 1001, *, fig=None, label: Optional[str] = None, title: Optional[str] = None):
+def plot_cartesian(ct, n: int = 1001, *, fig=None, label: str | None = None, title: str | None = None):
     """Position, velocity, acceleration and jerk (x, y, z) of a CartesianTrajectory against time."""
     import matplotlib.pyplot as plt
 

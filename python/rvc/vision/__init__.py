@@ -25,10 +25,30 @@ from rvc.vision.mesh import Mesh, mesh_from_organized
 from rvc.vision.pca import Frame, canonical_frame, canonicalize
 
 __all__ = [
-    "OrganizedCloud", "cloud_from_depth", "Mesh", "mesh_from_organized", "Frame", "canonical_frame", "canonicalize",
-    "Plane", "Line", "fit_plane", "fit_planes", "fit_line", "intersect_lines", "Boundary", "fit_boundary",
-    "Cloud", "read_cloud", "write_cloud", "read_mesh", "write_mesh", "camera", "image",
-    *_camera_all, *_image_all,
+    "OrganizedCloud",
+    "cloud_from_depth",
+    "Mesh",
+    "mesh_from_organized",
+    "Frame",
+    "canonical_frame",
+    "canonicalize",
+    "Plane",
+    "Line",
+    "fit_plane",
+    "fit_planes",
+    "fit_line",
+    "intersect_lines",
+    "Boundary",
+    "fit_boundary",
+    "Cloud",
+    "read_cloud",
+    "write_cloud",
+    "read_mesh",
+    "write_mesh",
+    "camera",
+    "image",
+    *_camera_all,
+    *_image_all,
 ]
 
 
@@ -37,7 +57,15 @@ def __getattr__(name: str):
         import importlib
 
         return importlib.import_module("rvc.vision.pipeline")
-    if name in ("reconstruct", "load_reconstruction", "Reconstruction", "densify", "DenseOptions", "CameraView",
-                "ReferenceModel", "Localization"):
+    if name in (
+        "reconstruct",
+        "load_reconstruction",
+        "Reconstruction",
+        "densify",
+        "DenseOptions",
+        "CameraView",
+        "ReferenceModel",
+        "Localization",
+    ):
         return getattr(camera, name)  # loaded on first use
     raise AttributeError(f"module 'rvc.vision' has no attribute {name!r}")

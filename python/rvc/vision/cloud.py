@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Optional, Tuple
 
 import numpy as np
 
@@ -11,7 +10,7 @@ from rvc import _vision as _v
 from rvc.camera.intrinsics import Intrinsics, IntrinsicsLike, as_intrinsics
 from rvc.errors import InvalidInputError
 
-__all__ = ['OrganizedCloud', 'cloud_from_depth']
+__all__ = ["OrganizedCloud", "cloud_from_depth"]
 
 
 @dataclass
@@ -24,7 +23,7 @@ class OrganizedCloud:
 
     xyz: np.ndarray
     valid: np.ndarray
-    rgb: Optional[np.ndarray]
+    rgb: np.ndarray | None
     K: Intrinsics
     count: int
 
@@ -33,10 +32,10 @@ class OrganizedCloud:
         return f"OrganizedCloud(shape=({h}, {w}), valid={self.count}, rgb={'yes' if self.rgb is not None else 'no'})"
 
     @property
-    def shape(self) -> Tuple[int, int]:
+    def shape(self) -> tuple[int, int]:
         return self.valid.shape
 
-    def valid_points(self) -> Tuple[np.ndarray, np.ndarray]:
+    def valid_points(self) -> tuple[np.ndarray, np.ndarray]:
         """(points (N, 3) float64, pixel indices (N,) as v * W + u), in row-major pixel order."""
         return _v.gather_valid(self.xyz, self.valid)
 
@@ -46,7 +45,7 @@ class OrganizedCloud:
         return self.valid_points()[0]
 
     @property
-    def colors(self) -> Optional[np.ndarray]:
+    def colors(self) -> np.ndarray | None:
         """Colours of the valid points, (N, 3) uint8, or None."""
         return None if self.rgb is None else self.rgb[self.valid]
 
@@ -64,8 +63,8 @@ def cloud_from_depth(
     *,
     zmin: float = 0.0,
     zmax: float = np.inf,
-    rgb: Optional[np.ndarray] = None,
-    depth_scale: Optional[float] = None,
+    rgb: np.ndarray | None = None,
+    depth_scale: float | None = None,
 ) -> OrganizedCloud:
     """Back-project a depth image: x = (u - cx) z / fx, y = (v - cy) z / fy, z = depth * scale.
 

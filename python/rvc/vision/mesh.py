@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Optional
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -12,7 +12,7 @@ from rvc import _vision as _v
 if TYPE_CHECKING:
     from rvc.vision.cloud import OrganizedCloud
 
-__all__ = ['Mesh', 'mesh_from_organized']
+__all__ = ["Mesh", "mesh_from_organized"]
 
 
 @dataclass
@@ -22,8 +22,8 @@ class Mesh:
 
     vertices: np.ndarray
     faces: np.ndarray
-    colors: Optional[np.ndarray] = None
-    pixel: Optional[np.ndarray] = None
+    colors: np.ndarray | None = None
+    pixel: np.ndarray | None = None
 
     def __repr__(self) -> str:
         extras = "".join(f", {name}=yes" for name in ("colors", "pixel") if getattr(self, name) is not None)
@@ -37,9 +37,7 @@ class Mesh:
         return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
 
 
-def mesh_from_organized(
-    cloud: "OrganizedCloud", *, max_edge: Optional[float] = None, max_depth_jump: float = 0.05
-) -> Mesh:
+def mesh_from_organized(cloud: OrganizedCloud, *, max_edge: float | None = None, max_depth_jump: float = 0.05) -> Mesh:
     """Triangulate an organised cloud: each 2 x 2 pixel cell with four valid corners gives two
     triangles, with three valid corners one; no face touches an invalid pixel.
 
@@ -47,7 +45,8 @@ def mesh_from_organized(
     or its depth jump exceeds ``max_depth_jump`` times the nearer depth (an occlusion edge).
     Vertices are the valid pixels in row-major order.
     """
-    v, f, pix = _v.mesh_from_organized(cloud.xyz, cloud.valid, 0.0 if max_edge is None else float(max_edge),
-                                       float(max_depth_jump))
+    v, f, pix = _v.mesh_from_organized(
+        cloud.xyz, cloud.valid, 0.0 if max_edge is None else float(max_edge), float(max_depth_jump)
+    )
     colors = None if cloud.rgb is None else cloud.rgb.reshape(-1, 3)[pix]
     return Mesh(v, f, colors, pix)

@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-from typing import Tuple
-
 import numpy as np
 
 from rvc import _vision as _v
 from rvc._vision import Frame
 
-__all__ = ['Frame', 'canonical_frame', 'canonicalize']
+__all__ = ["Frame", "canonical_frame", "canonicalize"]
 
 
 def canonical_frame(points: np.ndarray) -> Frame:
@@ -24,7 +22,7 @@ def canonical_frame(points: np.ndarray) -> Frame:
     return _v.canonical_frame(points)
 
 
-def canonicalize(points: np.ndarray) -> Tuple[np.ndarray, Frame]:
+def canonicalize(points: np.ndarray) -> tuple[np.ndarray, Frame]:
     """Points in their canonical frame, (axes^T (p - centroid)), and the frame."""
     p = np.asarray(points, dtype=np.float64)
     f = _v.canonical_frame(p)

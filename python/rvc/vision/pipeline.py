@@ -7,7 +7,6 @@ Every step is a public rvc.vision call; this module only chains them with parame
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import List, Optional
 
 import numpy as np
 
@@ -33,13 +32,13 @@ class PipelineParams:
 
     zmin: float = 0.2
     zmax: float = 2.0
-    table_threshold: float = 0.006   # RANSAC inlier distance of the table plane
-    min_height: float = 0.012        # above the table: object
-    min_saturation: float = 0.0      # colour test on the RGB image (0: range only)
-    min_area: int = 400              # pixels of an object's mask
-    face_threshold: float = 0.004    # inlier distance of the top face plane
-    line_threshold: float = 0.003    # inlier distance of the boundary lines
-    epsilon: float = 0.03            # polygon tolerance (fraction of the contour length)
+    table_threshold: float = 0.006  # RANSAC inlier distance of the table plane
+    min_height: float = 0.012  # above the table: object
+    min_saturation: float = 0.0  # colour test on the RGB image (0: range only)
+    min_area: int = 400  # pixels of an object's mask
+    face_threshold: float = 0.004  # inlier distance of the top face plane
+    line_threshold: float = 0.003  # inlier distance of the boundary lines
+    epsilon: float = 0.03  # polygon tolerance (fraction of the contour length)
     seed: int = 0
 
 
@@ -48,14 +47,14 @@ class ObjectAnalysis:
     """One object: its 2D mask, cloud, top face and boundary, in camera coordinates."""
 
     label: int
-    mask: np.ndarray                  # (H, W) bool, the object's pixels
-    points: np.ndarray                # (N, 3) its valid points
-    face: Plane                       # plane of the top face (inliers index its points)
-    face_mask: np.ndarray             # (H, W) bool, the top face's pixels
-    frame: Frame                      # PCA of the top face's points
-    boundary: Boundary                # contour, side lines, corners of the top face
-    main_line: Optional[Line]         # the longest boundary side: main orientation by line fitting
-    height: float                     # top face above the table (at its centroid)
+    mask: np.ndarray  # (H, W) bool, the object's pixels
+    points: np.ndarray  # (N, 3) its valid points
+    face: Plane  # plane of the top face (inliers index its points)
+    face_mask: np.ndarray  # (H, W) bool, the top face's pixels
+    frame: Frame  # PCA of the top face's points
+    boundary: Boundary  # contour, side lines, corners of the top face
+    main_line: Line | None  # the longest boundary side: main orientation by line fitting
+    height: float  # top face above the table (at its centroid)
 
     @property
     def corners(self) -> np.ndarray:
@@ -66,7 +65,7 @@ class ObjectAnalysis:
         return self.frame.axes[:, 0]
 
     @property
-    def main_axis_line(self) -> Optional[np.ndarray]:
+    def main_axis_line(self) -> np.ndarray | None:
         return None if self.main_line is None else self.main_line.direction
 
 
@@ -74,10 +73,10 @@ class ObjectAnalysis:
 class SceneAnalysis:
     cloud: OrganizedCloud
     table: Plane
-    height: np.ndarray                # (H, W) signed height above the table (NaN where invalid)
-    mask: np.ndarray                  # (H, W) bool, every object pixel
-    labels: np.ndarray                # (H, W) int32 components of `mask` (0: background)
-    objects: List[ObjectAnalysis] = field(default_factory=list)
+    height: np.ndarray  # (H, W) signed height above the table (NaN where invalid)
+    mask: np.ndarray  # (H, W) bool, every object pixel
+    labels: np.ndarray  # (H, W) int32 components of `mask` (0: background)
+    objects: list[ObjectAnalysis] = field(default_factory=list)
 
 
 def saturation(rgb: np.ndarray) -> np.ndarray:
@@ -87,8 +86,9 @@ def saturation(rgb: np.ndarray) -> np.ndarray:
     return np.where(hi > 0, (hi - lo) / np.maximum(hi, 1), 0.0)
 
 
-def analyze(rgb: Optional[np.ndarray], depth: np.ndarray, K: IntrinsicsLike,
-            params: Optional[PipelineParams] = None) -> SceneAnalysis:
+def analyze(
+    rgb: np.ndarray | None, depth: np.ndarray, K: IntrinsicsLike, params: PipelineParams | None = None
+) -> SceneAnalysis:
     """Run the pipeline on one RGB-D frame (depth in metres, or uint16 millimetres)."""
     p = params or PipelineParams()
     cloud = cloud_from_depth(depth, K, zmin=p.zmin, zmax=p.zmax, rgb=rgb)
@@ -119,8 +119,15 @@ def analyze(rgb: Optional[np.ndarray], depth: np.ndarray, K: IntrinsicsLike,
     return result
 
 
-def top_faces(cloud: OrganizedCloud, mask: np.ndarray, table: Plane, params: Optional[PipelineParams] = None,
-              *, max_planes: int = 8, max_tilt_deg: float = 10.0) -> List[np.ndarray]:
+def top_faces(
+    cloud: OrganizedCloud,
+    mask: np.ndarray,
+    table: Plane,
+    params: PipelineParams | None = None,
+    *,
+    max_planes: int = 8,
+    max_tilt_deg: float = 10.0,
+) -> list[np.ndarray]:
     """Masks of the faces parallel to the table in ``mask`` (several touching objects give one
     component but one face each): planes are extracted one after another; those within
     ``max_tilt_deg`` of the table's orientation are split into connected parts of at least
@@ -150,8 +157,9 @@ def top_faces(cloud: OrganizedCloud, mask: np.ndarray, table: Plane, params: Opt
     return faces
 
 
-def analyze_face(cloud: OrganizedCloud, mask: np.ndarray, face_mask: np.ndarray, table: Plane,
-                 params: Optional[PipelineParams] = None) -> Optional[ObjectAnalysis]:
+def analyze_face(
+    cloud: OrganizedCloud, mask: np.ndarray, face_mask: np.ndarray, table: Plane, params: PipelineParams | None = None
+) -> ObjectAnalysis | None:
     """Plane, PCA, boundary lines and corners of one top face (``face_mask``) of the object in ``mask``."""
     p = params or PipelineParams()
     points = cloud.xyz[cloud.valid & mask].astype(np.float64)
@@ -160,15 +168,18 @@ def analyze_face(cloud: OrganizedCloud, mask: np.ndarray, face_mask: np.ndarray,
         return None
     face = fit_plane(face_points, threshold=p.face_threshold, seed=p.seed)
     frame = canonical_frame(face_points)
-    boundary = fit_boundary(cloud, face_mask, plane=face, line_threshold=p.line_threshold, epsilon=p.epsilon,
-                            seed=p.seed)
+    boundary = fit_boundary(
+        cloud, face_mask, plane=face, line_threshold=p.line_threshold, epsilon=p.epsilon, seed=p.seed
+    )
     main = max(boundary.lines, key=lambda ln: ln.s_max - ln.s_min) if boundary.lines else None
-    return ObjectAnalysis(0, mask, points, face, face_mask, frame, boundary, main,
-                          float(table.distance(frame.centroid[None])[0]))
+    return ObjectAnalysis(
+        0, mask, points, face, face_mask, frame, boundary, main, float(table.distance(frame.centroid[None])[0])
+    )
 
 
-def analyze_object(cloud: OrganizedCloud, mask: np.ndarray, table: Plane,
-                   params: Optional[PipelineParams] = None) -> Optional[ObjectAnalysis]:
+def analyze_object(
+    cloud: OrganizedCloud, mask: np.ndarray, table: Plane, params: PipelineParams | None = None
+) -> ObjectAnalysis | None:
     """The object in ``mask`` analysed through its largest top face; None if it has none."""
     faces = top_faces(cloud, mask, table, params)
     if not faces:

@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
-#include "rvc/error.hpp"
 #include "rvc/camera/pose.hpp"
+#include "rvc/error.hpp"
 
 namespace v = rvc::camera;
 
@@ -119,8 +119,10 @@ TEST(RefinePose, IsAStationaryPointOfTheReprojectionError) {
     for (double h : {-1e-5, 1e-5}) {
       v::Pose q = r.pose;
       Eigen::Vector3d d = Eigen::Vector3d::Unit(k % 3) * h;
-      if (k < 3) q.R = Eigen::AngleAxisd(h, Eigen::Vector3d::Unit(k)).toRotationMatrix() * q.R;
-      else q.t += d;
+      if (k < 3)
+        q.R = Eigen::AngleAxisd(h, Eigen::Vector3d::Unit(k)).toRotationMatrix() * q.R;
+      else
+        q.t += d;
       EXPECT_GE(cost(q), c0 - 1e-9) << "direction " << k << " step " << h;
     }
 }

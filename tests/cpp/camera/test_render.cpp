@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "rvc/error.hpp"
 #include "rvc/camera/render.hpp"
+#include "rvc/error.hpp"
 
 namespace v = rvc::camera;
 

@@ -98,4 +98,3 @@ TEST(Otsu, SeparatesTwoLevels) {
   EXPECT_LT(t, 200);
   EXPECT_EQ(otsu_threshold(img.data(), 1), 40.0);  // constant image
 }
-

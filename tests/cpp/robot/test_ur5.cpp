@@ -23,7 +23,8 @@ double angle_distance(const Vector6d& a, const Vector6d& b) {
 
 TEST(UR5, ClosedFormFkMatchesKdl) {
   Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
-  tool.translate(Eigen::Vector3d(0.01, -0.02, 0.15)).rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
+  tool.translate(Eigen::Vector3d(0.01, -0.02, 0.15))
+      .rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
   const UR5 robot(tool);
   std::mt19937 rng(1);
   for (int n = 0; n < 1000; ++n) {

@@ -76,10 +76,8 @@ TEST(CubicSpline, RejectsBadWaypoints) {
   EXPECT_THROW(cubic_spline_velocities(vec({0, 0}), col(vec({1, 2})), one(0), one(0)), rvc::InvalidInput);
   EXPECT_THROW(cubic_spline_velocities(vec({0, NAN}), col(vec({1, 2})), one(0), one(0)), rvc::InvalidInput);
   EXPECT_THROW(cubic_spline_periodic(vec({0, 1, 2}), col(vec({1, 2, 3}))), rvc::InvalidInput);
-  EXPECT_THROW(smoothing_spline(vec({0, 1}), col(vec({1, 2})), 0.0, vec({1, 1}), one(0), one(0)),
-               rvc::InvalidInput);
-  EXPECT_THROW(smoothing_spline(vec({0, 1}), col(vec({1, 2})), 0.5, vec({1, -1}), one(0), one(0)),
-               rvc::InvalidInput);
+  EXPECT_THROW(smoothing_spline(vec({0, 1}), col(vec({1, 2})), 0.0, vec({1, 1}), one(0), one(0)), rvc::InvalidInput);
+  EXPECT_THROW(smoothing_spline(vec({0, 1}), col(vec({1, 2})), 0.5, vec({1, -1}), one(0), one(0)), rvc::InvalidInput);
 }
 
 TEST(SmoothingSpline, InterpolatesAtMuOneAndHonoursInfiniteWeights) {

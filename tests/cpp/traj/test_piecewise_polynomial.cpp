@@ -11,9 +11,7 @@ using rvc::traj::PiecewisePolynomial;
 namespace {
 
 // q(t) = 1 + 2 (t - 0) + 3 (t - 0)^2 on [0, 1]; q(t) = 6 + 8 (t - 1) - (t - 1)^3 on [1, 3].
-PiecewisePolynomial two_pieces() {
-  return PiecewisePolynomial({0.0, 1.0, 3.0}, 1, 3, {1, 2, 3, 0, 6, 8, 0, -1});
-}
+PiecewisePolynomial two_pieces() { return PiecewisePolynomial({0.0, 1.0, 3.0}, 1, 3, {1, 2, 3, 0, 6, 8, 0, -1}); }
 
 double direct(double t, int k) {  // independent evaluation of two_pieces()
   if (t < 0.0) return k == 0 ? 1.0 : 0.0;

@@ -12,9 +12,7 @@ namespace {
 
 Eigen::VectorXd vec(double x) { return Eigen::VectorXd::Constant(1, x); }
 
-PiecewisePolynomial plan(double q0, double q1, TrapezoidalRequest r) {
-  return trapezoidal(vec(q0), vec(q1), r);
-}
+PiecewisePolynomial plan(double q0, double q1, TrapezoidalRequest r) { return trapezoidal(vec(q0), vec(q1), r); }
 
 // Every trapezoid: ends as requested, |qdd| constant per piece, continuous q and qd.
 void check_ends(const PiecewisePolynomial& p, double q0, double q1, double v0, double v1_) {
@@ -27,8 +25,7 @@ void check_ends(const PiecewisePolynomial& p, double q0, double q1, double v0, d
     for (int d = 0; d <= 1; ++d) {
       // value of the left piece at its end vs the right piece at its start
       const double T = b - p.breaks()[k - 1];
-      const double c0 = p.coefficient(k - 1, 0, 0), c1 = p.coefficient(k - 1, 0, 1),
-                   c2 = p.coefficient(k - 1, 0, 2);
+      const double c0 = p.coefficient(k - 1, 0, 0), c1 = p.coefficient(k - 1, 0, 1), c2 = p.coefficient(k - 1, 0, 2);
       const double from_left = d == 0 ? c0 + c1 * T + c2 * T * T : c1 + 2 * c2 * T;
       EXPECT_NEAR(from_left, p.coefficient(k, 0, d), 1e-11) << "break " << k << " derivative " << d;
     }
@@ -137,8 +134,8 @@ TEST(Trapezoidal, SeededCampaignRespectsLimits) {
 TEST(MultipointTrapezoidal, PassesWaypointsSynchronised) {
   Eigen::MatrixXd q(4, 2);
   q << 0, 0, 3, -1, 8, 2, 6, 2;
-  const auto p = multipoint_trapezoidal(q, Eigen::Vector2d(2, 1), Eigen::Vector2d(2, 1.5),
-                                        Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), true);
+  const auto p = multipoint_trapezoidal(q, Eigen::Vector2d(2, 1), Eigen::Vector2d(2, 1.5), Eigen::Vector2d::Zero(),
+                                        Eigen::Vector2d::Zero(), true);
   EXPECT_EQ(p.dof(), 2);
   // Each waypoint is reached by both axes at the same break time.
   int found = 0;

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "rvc/error.hpp"
+#include "rvc/vision/boundary.hpp"
 #include "rvc/vision/cloud.hpp"
 #include "rvc/vision/fitting.hpp"
-#include "rvc/vision/boundary.hpp"
 
 using namespace rvc::vision;
 
@@ -41,8 +41,8 @@ TEST(Boundary, SquareMaskCorners) {
   ASSERT_EQ(b.corners.size(), 4u);
   for (const Eigen::Vector3d& c : b.corners) {
     const double u = c.x() * kK.fx / c.z() + kK.cx, v = c.y() * kK.fy / c.z() + kK.cy;
-    EXPECT_TRUE((std::fabs(u - 20) < 1e-6 || std::fabs(u - 60) < 1e-6) && (std::fabs(v - 10) < 1e-6 || std::fabs(v - 40) < 1e-6))
+    EXPECT_TRUE((std::fabs(u - 20) < 1e-6 || std::fabs(u - 60) < 1e-6) &&
+                (std::fabs(v - 10) < 1e-6 || std::fabs(v - 40) < 1e-6))
         << u << ", " << v;
   }
 }
-

@@ -47,7 +47,8 @@ TEST(BackProject, ClosedFormAndRange) {
   EXPECT_FALSE(valid[5] || valid[7] || valid[9]);
   // Millimetres as uint16 give the same cloud.
   std::vector<std::uint16_t> mm(d.size());
-  for (std::size_t i = 0; i < d.size(); ++i) mm[i] = std::isfinite(d[i]) ? static_cast<std::uint16_t>(std::lround(d[i] * 1000)) : 0;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    mm[i] = std::isfinite(d[i]) ? static_cast<std::uint16_t>(std::lround(d[i] * 1000)) : 0;
   std::vector<float> xyz2(xyz.size());
   std::vector<std::uint8_t> valid2(d.size());
   back_project(mm.data(), H, W, W, kK, {0.5, 2.0, 0.001}, xyz2.data(), valid2.data());
@@ -58,8 +59,8 @@ TEST(BackProject, ClosedFormAndRange) {
 TEST(BackProject, BadInputThrows) {
   std::vector<float> d(4, 1.0f), xyz(12);
   std::vector<std::uint8_t> valid(4);
-  EXPECT_THROW(back_project(d.data(), 2, 2, 2, Intrinsics{0, 1, 0, 0}, {}, xyz.data(), valid.data()), rvc::InvalidInput);
+  EXPECT_THROW(back_project(d.data(), 2, 2, 2, Intrinsics{0, 1, 0, 0}, {}, xyz.data(), valid.data()),
+               rvc::InvalidInput);
   EXPECT_THROW(back_project(d.data(), 2, 2, 2, kK, {2.0, 1.0, 1.0}, xyz.data(), valid.data()), rvc::InvalidInput);
   EXPECT_THROW(back_project(d.data(), 0, 2, 2, kK, {}, xyz.data(), valid.data()), rvc::InvalidInput);
 }
-

@@ -23,7 +23,7 @@ TEST(Ransac, PlaneWithOutliersAndLine) {
   o.threshold = 0.004;
   const Plane pl = fit_plane(p.data(), p.size() / 3, o);
   EXPECT_LT(std::acos(std::min(1.0, std::fabs(pl.normal.z()))) * 180 / M_PI, 0.01);
-  EXPECT_NEAR(pl.d, 0.5, 1e-3);       // normal (0, 0, -1) faces the origin: -z + 0.5 = 0
+  EXPECT_NEAR(pl.d, 0.5, 1e-3);  // normal (0, 0, -1) faces the origin: -z + 0.5 = 0
   EXPECT_LT(pl.normal.z(), 0);
   EXPECT_GE(pl.inliers.size(), 6900u);
   const Plane again = fit_plane(p.data(), p.size() / 3, o);
@@ -43,4 +43,3 @@ TEST(Ransac, PlaneWithOutliersAndLine) {
   o.threshold = -1;
   EXPECT_THROW(fit_plane(p.data(), 100, o), rvc::InvalidInput);
 }
-

@@ -40,4 +40,3 @@ TEST(Mesh, TwoTrianglesPerCellAndNoneOnHoles) {
   EXPECT_EQ(h.face_count(), m.face_count() - 4);
   for (std::size_t f = 0; f < h.faces.size(); ++f) EXPECT_NE(h.pixel[h.faces[f]], 10 * W + 10);
 }
-

@@ -42,4 +42,3 @@ TEST(Pca, MatchesTwoPassCovarianceAndSignRule) {
   EXPECT_GT(f.skewness[1], 0);
   EXPECT_GT(f.axes(0, 0), 0.99);  // the heavier tail of x is +x
 }
-

@@ -35,8 +35,11 @@ def test_chessboard_calibration_recovers_the_intrinsics():
     views = []
     centre = np.array([0.1, 0.0625, 0.0])
     for _ in range(8):
-        eye = centre + np.array([rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15), 0.0]) \
+        eye = (
+            centre
+            + np.array([rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15), 0.0])
             + np.array([0, 0, rng.uniform(0.35, 0.5)])
+        )
         pose = vision.Pose.from_matrix(look_at(eye, centre + rng.uniform(-0.02, 0.02, 3), up=(0, -1, 0)))
         views.append(models.render(board, truth, pose, 640, 480, background=(128, 128, 128)).image)
     views.append(np.full((480, 640, 3), 90, np.uint8))  # a view without the board

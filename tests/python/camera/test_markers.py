@@ -41,8 +41,9 @@ def test_marker_pose_from_a_rendered_view(marker_id, tilt_deg, yaw_deg):
     eye = 0.35 * np.array([np.sin(t) * np.cos(y), np.sin(t) * np.sin(y), np.cos(t)])
     up = (np.cos(y + 0.5), np.sin(y + 0.5), 0.0) if tilt_deg == 0 else (0, 0, 1)
     cam = vision.Pose.from_matrix(look_at(eye, [0.01, -0.005, 0.0], up=up))
-    found = vision.render_mesh(V, F, K, cam, width=640, height=480, uv=uv, texture=tex,
-                                background=(90, 90, 90), ambient=1.0)
+    found = vision.render_mesh(
+        V, F, K, cam, width=640, height=480, uv=uv, texture=tex, background=(90, 90, 90), ambient=1.0
+    )
     img, _ = found.image, found.depth
     found = vision.detect_markers(img)
     ids, corners = found.ids, found.corners

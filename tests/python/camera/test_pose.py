@@ -92,7 +92,7 @@ def test_refinement_reaches_the_same_minimum_as_opencv():
     assert vision.rotation_error_deg(r.R, Ri) < 1e-5
     np.testing.assert_allclose(r.t, ti, atol=1e-6 * np.linalg.norm(ti))
     e = vision.reprojection_error(X, x, K, r.pose)
-    assert r.rms_px == pytest.approx(np.sqrt(np.mean(e ** 2)), rel=1e-9)
+    assert r.rms_px == pytest.approx(np.sqrt(np.mean(e**2)), rel=1e-9)
 
 
 def test_refinement_from_a_distant_start():
@@ -168,14 +168,17 @@ def test_align_similarity():
     assert rigid.scale == 1.0
 
 
-@pytest.mark.parametrize("args, match", [
-    ((np.zeros((3, 3)), np.zeros((3, 2))), "at least 4"),
-    ((np.random.default_rng(0).normal(size=(5, 3)), np.zeros((5, 2))), "not coplanar"),
-    ((np.outer(np.arange(8.0), [1, 2, 3]), np.zeros((8, 2))), "collinear"),
-    ((np.ones((6, 3)) * [[1], [2], [3], [4], [5], [np.nan]], np.zeros((6, 2))), "not finite"),
-    ((np.zeros((6, 2)), np.zeros((6, 2))), r"shape \(N, 3\)"),
-    ((np.zeros((6, 3)), np.zeros((7, 2))), "rows"),
-])
+@pytest.mark.parametrize(
+    "args, match",
+    [
+        ((np.zeros((3, 3)), np.zeros((3, 2))), "at least 4"),
+        ((np.random.default_rng(0).normal(size=(5, 3)), np.zeros((5, 2))), "not coplanar"),
+        ((np.outer(np.arange(8.0), [1, 2, 3]), np.zeros((8, 2))), "collinear"),
+        ((np.ones((6, 3)) * [[1], [2], [3], [4], [5], [np.nan]], np.zeros((6, 2))), "not finite"),
+        ((np.zeros((6, 2)), np.zeros((6, 2))), r"shape \(N, 3\)"),
+        ((np.zeros((6, 3)), np.zeros((7, 2))), "rows"),
+    ],
+)
 def test_fiore_bad_input(args, match):
     with pytest.raises(rvc.InvalidInputError, match=match):
         vision.pnp_fiore(*args, K)

@@ -63,6 +63,7 @@ def alignment(result, views):
     return vision.align_similarity(est, real)
 
 
+@pytest.mark.slow
 def test_every_view_registers_and_the_cameras_match_the_truth(result, views, alignment):
     _, truth = views
     assert result.registered == sorted(truth)
@@ -75,6 +76,7 @@ def test_every_view_registers_and_the_cameras_match_the_truth(result, views, ali
     np.testing.assert_allclose(result.cameras[names[0]].K, [[K.fx, 0, K.cx], [0, K.fy, K.cy], [0, 0, 1]])
 
 
+@pytest.mark.slow
 def test_visibility_reprojects_within_a_pixel(result):
     loaded = rc.load_reconstruction(result.out_dir)  # through the exported files only
     assert loaded.registered == result.registered and len(loaded.points) == len(result.points)
@@ -88,6 +90,7 @@ def test_visibility_reprojects_within_a_pixel(result):
     assert len(e) == len(loaded.visibility["u"])
 
 
+@pytest.mark.slow
 def test_dense_cloud_lies_on_the_true_surface(result, alignment):
     P = alignment.apply(result.dense_points)
     d = surface_distance(P)
@@ -113,6 +116,7 @@ def test_dense_cloud_lies_on_the_true_surface(result, alignment):
     assert os.path.getsize(os.path.join(result.out_dir, "dense.ply")) > 100_000
 
 
+@pytest.mark.slow
 def test_mesh_follows_the_surface_with_the_photos_colours(result, alignment):
     V, F, C = result.mesh.vertices, result.mesh.faces, result.mesh.colors
     assert len(F) > 1000 and C.shape == (len(V), 3)
@@ -131,7 +135,7 @@ def test_mesh_follows_the_surface_with_the_photos_colours(result, alignment):
     # Shading differs (the photos had a headlight); compare the normalised colours.
     a = C[top].astype(float) + 1
     b = truth + 1
-    ratio = (a / a.sum(axis=1, keepdims=True) - b / b.sum(axis=1, keepdims=True))
+    ratio = a / a.sum(axis=1, keepdims=True) - b / b.sum(axis=1, keepdims=True)
     assert np.median(np.abs(ratio)) < 0.05
 
 
@@ -178,7 +182,7 @@ def test_undistortion_matches_opencv():
     import cv2
 
     rng = np.random.default_rng(3)
-    img = (rng.integers(0, 255, (60, 80, 3)).astype(float))
+    img = rng.integers(0, 255, (60, 80, 3)).astype(float)
     img = np.round(cv2.GaussianBlur(img, (0, 0), 3)).astype(np.uint8)  # smooth, so interpolation agrees
     Kmat = np.array([[90.0, 0, 39.5], [0, 90.0, 29.5], [0, 0, 1]])
     dist = np.array([-0.2, 0.05, 0.001, -0.002, 0.0])

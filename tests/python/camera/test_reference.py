@@ -1,6 +1,6 @@
 """The reference-model pipeline on views of the textured box rendered at known poses."""
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import pytest
@@ -14,21 +14,22 @@ K = vision.intrinsics_from_35mm(40.0, W, H)
 BG = (40, 40, 40)
 
 
-@lru_cache(maxsize=None)
+@cache
 def box():
     return models.textured_box(subdivisions=4)
 
 
-@lru_cache(maxsize=None)
+@cache
 def reference_view():
     pose = models.orbit_poses(1, distance=0.5, elevation_deg=(30,), azimuth_range_deg=(-60, -60))[0]
     return models.render(box(), K, pose, W, H, background=BG)
 
 
-@lru_cache(maxsize=None)
+@cache
 def new_views():
-    poses = models.orbit_poses(5, distance=0.45, elevation_deg=(15, 35, 50), azimuth_range_deg=(-95, -30),
-                               jitter_deg=4, seed=2)
+    poses = models.orbit_poses(
+        5, distance=0.45, elevation_deg=(15, 35, 50), azimuth_range_deg=(-95, -30), jitter_deg=4, seed=2
+    )
     return [models.render(box(), K, p, W, H, background=BG) for p in poses]
 
 

@@ -23,8 +23,12 @@ def direct(image, radius, op):
     """Min or max over the exact disk, ignoring pixels outside the image."""
     H, W = image.shape
     out = np.empty_like(image)
-    offsets = [(dy, dx) for dy in range(-radius, radius + 1) for dx in range(-radius, radius + 1)
-               if dx * dx + dy * dy <= radius * radius]
+    offsets = [
+        (dy, dx)
+        for dy in range(-radius, radius + 1)
+        for dx in range(-radius, radius + 1)
+        if dx * dx + dy * dy <= radius * radius
+    ]
     for y in range(H):
         for x in range(W):
             vals = [image[y + dy, x + dx] for dy, dx in offsets if 0 <= y + dy < H and 0 <= x + dx < W]
@@ -49,7 +53,7 @@ def nested_rings(n, size=101):
 
 def ellipse(shape, cx, cy, a, b, angle_deg):
     """Pixels whose centres lie in the ellipse, angle counter-clockwise with y up."""
-    yy, xx = np.mgrid[0:shape[0], 0:shape[1]]
+    yy, xx = np.mgrid[0 : shape[0], 0 : shape[1]]
     t = math.radians(angle_deg)
     dx, dy = xx - cx, -(yy - cy)
     u = dx * math.cos(t) + dy * math.sin(t)
@@ -109,8 +113,8 @@ def test_morphology_properties():
 def test_tophat_flattens_uneven_background():
     yy, xx = np.mgrid[0:200, 0:200]
     background = 40 + 0.5 * xx + 0.2 * yy
-    spots = 80.0 * ((xx - 60) ** 2 + (yy - 60) ** 2 <= 10 ** 2)
-    spots += 80.0 * ((xx - 150) ** 2 + (yy - 140) ** 2 <= 8 ** 2)
+    spots = 80.0 * ((xx - 60) ** 2 + (yy - 60) ** 2 <= 10**2)
+    spots += 80.0 * ((xx - 150) ** 2 + (yy - 140) ** 2 <= 8**2)
     th = image.tophat(background + spots, 20)
     assert np.abs(th[spots == 0]).max() < 12  # the ramp is gone, within a disk's slope
     assert th[spots > 0].min() > 60
@@ -130,10 +134,20 @@ def test_otsu_maximises_between_class_variance():
 
 # ---- region properties ---------------------------------------------------------------------
 
-@pytest.mark.parametrize("call", [
-    lambda im: image.erode(im, 2), lambda im: image.tophat(im, 2), image.fill_holes,
-    lambda im: image.area_open(im, 3), image.otsu_threshold, image.binarize, regionprops, image.label,
-])
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda im: image.erode(im, 2),
+        lambda im: image.tophat(im, 2),
+        image.fill_holes,
+        lambda im: image.area_open(im, 3),
+        image.otsu_threshold,
+        image.binarize,
+        regionprops,
+        image.label,
+    ],
+)
 def test_bad_images_raise(call):
     with pytest.raises(rvc.InvalidInputError, match="empty"):
         call(np.zeros((0, 5), np.uint8))
@@ -171,10 +185,14 @@ def test_bad_parameters_raise():
 
 
 @settings(max_examples=60, deadline=None)
-@given(hnp.arrays(st.sampled_from([np.uint8, np.uint16, np.float32]), hnp.array_shapes(min_dims=2, max_dims=2,
-                                                                                       max_side=12),
-                  elements=st.integers(0, 255)),
-       st.integers(1, 6))
+@given(
+    hnp.arrays(
+        st.sampled_from([np.uint8, np.uint16, np.float32]),
+        hnp.array_shapes(min_dims=2, max_dims=2, max_side=12),
+        elements=st.integers(0, 255),
+    ),
+    st.integers(1, 6),
+)
 def test_fuzz_morphology_against_direct(im, radius):
     np.testing.assert_array_equal(image.erode(im, radius), direct(im, radius, min))
     np.testing.assert_array_equal(image.close(im, radius), direct(direct(im, radius, max), radius, min))

@@ -23,8 +23,12 @@ def direct(image, radius, op):
     """Min or max over the exact disk, ignoring pixels outside the image."""
     H, W = image.shape
     out = np.empty_like(image)
-    offsets = [(dy, dx) for dy in range(-radius, radius + 1) for dx in range(-radius, radius + 1)
-               if dx * dx + dy * dy <= radius * radius]
+    offsets = [
+        (dy, dx)
+        for dy in range(-radius, radius + 1)
+        for dx in range(-radius, radius + 1)
+        if dx * dx + dy * dy <= radius * radius
+    ]
     for y in range(H):
         for x in range(W):
             vals = [image[y + dy, x + dx] for dy, dx in offsets if 0 <= y + dy < H and 0 <= x + dx < W]
@@ -49,7 +53,7 @@ def nested_rings(n, size=101):
 
 def ellipse(shape, cx, cy, a, b, angle_deg):
     """Pixels whose centres lie in the ellipse, angle counter-clockwise with y up."""
-    yy, xx = np.mgrid[0:shape[0], 0:shape[1]]
+    yy, xx = np.mgrid[0 : shape[0], 0 : shape[1]]
     t = math.radians(angle_deg)
     dx, dy = xx - cx, -(yy - cy)
     u = dx * math.cos(t) + dy * math.sin(t)
@@ -145,7 +149,7 @@ def test_ellipse_closed_forms(angle):
 def test_disk_closed_forms(radius):
     mask = ellipse((2 * radius + 11, 2 * radius + 11), radius + 5, radius + 5, radius, radius, 0)
     p = regionprops(mask)
-    assert p["Area"][0] == pytest.approx(math.pi * radius ** 2, rel=0.25 / radius)  # digitisation: O(r) pixels
+    assert p["Area"][0] == pytest.approx(math.pi * radius**2, rel=0.25 / radius)  # digitisation: O(r) pixels
     assert p["Eccentricity"][0] < 0.05
     assert p["EquivDiameter"][0] == pytest.approx(2 * radius, rel=0.15 / radius)
     # The traced boundary runs through pixel centres with length-corrected steps: about 2 pi r.
@@ -158,7 +162,7 @@ def test_disk_closed_forms(radius):
 @pytest.mark.parametrize("w,h", [(1, 1), (3, 1), (20, 7), (40, 40), (81, 30)])
 def test_rectangle_closed_forms(w, h):
     labels = np.zeros((100, 120), np.int32)
-    labels[10:10 + h, 5:5 + w] = 3
+    labels[10 : 10 + h, 5 : 5 + w] = 3
     p = regionprops(labels)
     assert len(p["Area"]) == 3 and p["Area"][0] == 0 and np.isnan(p["Centroid"][0]).all()  # absent labels
     k = 2

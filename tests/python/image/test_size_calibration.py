@@ -15,8 +15,12 @@ def direct(image, radius, op):
     """Min or max over the exact disk, ignoring pixels outside the image."""
     H, W = image.shape
     out = np.empty_like(image)
-    offsets = [(dy, dx) for dy in range(-radius, radius + 1) for dx in range(-radius, radius + 1)
-               if dx * dx + dy * dy <= radius * radius]
+    offsets = [
+        (dy, dx)
+        for dy in range(-radius, radius + 1)
+        for dx in range(-radius, radius + 1)
+        if dx * dx + dy * dy <= radius * radius
+    ]
     for y in range(H):
         for x in range(W):
             vals = [image[y + dy, x + dx] for dy, dx in offsets if 0 <= y + dy < H and 0 <= x + dx < W]
@@ -41,7 +45,7 @@ def nested_rings(n, size=101):
 
 def ellipse(shape, cx, cy, a, b, angle_deg):
     """Pixels whose centres lie in the ellipse, angle counter-clockwise with y up."""
-    yy, xx = np.mgrid[0:shape[0], 0:shape[1]]
+    yy, xx = np.mgrid[0 : shape[0], 0 : shape[1]]
     t = math.radians(angle_deg)
     dx, dy = xx - cx, -(yy - cy)
     u = dx * math.cos(t) + dy * math.sin(t)

@@ -14,11 +14,16 @@ def test_report_has_every_trajectory_figure(tmp_path):
     with open(path, encoding="utf-8") as fh:
         page = fh.read()
     numbers = re.findall(r"<b>Figure ([0-9A-Z]\.\d+)\.</b>", page)
-    assert numbers == ([f"1.{i}" for i in range(1, 28)] + ["K.1", "K.2", "K.3"]
-                       + ["1.28", "1.29", "1.30", "1.31", "1.32", "T.1", "T.2", "T.3"] + ["2.1", "R.1", "R.2", "R.3"]
-                       + ["V.1", "V.2", "V.3"]
-                       + ["2.2", "2.3", "2.4", "I.1", "2.5", "I.2"] + [f"2.{i}" for i in range(6, 20)]
-                       + ["2.20", "2.21", "2.22", "P.1", "P.2"])
+    assert numbers == (
+        [f"1.{i}" for i in range(1, 28)]
+        + ["K.1", "K.2", "K.3"]
+        + ["1.28", "1.29", "1.30", "1.31", "1.32", "T.1", "T.2", "T.3"]
+        + ["2.1", "R.1", "R.2", "R.3"]
+        + ["V.1", "V.2", "V.3"]
+        + ["2.2", "2.3", "2.4", "I.1", "2.5", "I.2"]
+        + [f"2.{i}" for i in range(6, 20)]
+        + ["2.20", "2.21", "2.22", "P.1", "P.2"]
+    )
     for n in numbers:
         png = tmp_path / "figures" / f"fig_{n.replace('.', '_')}.png"
         assert png.stat().st_size > 10_000, png

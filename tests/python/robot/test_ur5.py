@@ -5,8 +5,14 @@ import pytest
 import rvc
 from rvc import robot, traj
 
-DH = [(0.0, np.pi / 2, 0.089159), (-0.425, 0.0, 0.0), (-0.39225, 0.0, 0.0),
-      (0.0, np.pi / 2, 0.10915), (0.0, -np.pi / 2, 0.09465), (0.0, 0.0, 0.0823)]
+DH = [
+    (0.0, np.pi / 2, 0.089159),
+    (-0.425, 0.0, 0.0),
+    (-0.39225, 0.0, 0.0),
+    (0.0, np.pi / 2, 0.10915),
+    (0.0, -np.pi / 2, 0.09465),
+    (0.0, 0.0, 0.0823),
+]
 
 
 def dh_fk(q, tool=None):
@@ -19,8 +25,9 @@ def dh_fk(q, tool=None):
         Tz[2, 3] = d
         Tx = np.eye(4)
         Tx[0, 3] = a
-        Rx = np.array([[1, 0, 0, 0], [0, np.cos(alpha), -np.sin(alpha), 0], [0, np.sin(alpha), np.cos(alpha), 0],
-                       [0, 0, 0, 1]])
+        Rx = np.array(
+            [[1, 0, 0, 0], [0, np.cos(alpha), -np.sin(alpha), 0], [0, np.sin(alpha), np.cos(alpha), 0], [0, 0, 0, 1]]
+        )
         T = T @ Rz @ Tz @ Tx @ Rx
     return T @ tool
 
@@ -114,9 +121,14 @@ def test_jacobian_matches_finite_differences():
     assert r.manipulability(q) == pytest.approx(np.sqrt(np.linalg.det(J @ J.T)), rel=1e-9)
 
 
-@pytest.mark.parametrize("q", [[0.3, -1.0, 0.0, 0.5, 0.0, 0.7],   # elbow straight, wrist singular
-                               [0.0, -np.pi / 2, 0.0, -np.pi / 2, 0.0, 0.0],  # upright
-                               [1.0, -0.5, 2.0, 0.3, 0.0, -1.0]])  # wrist singular
+@pytest.mark.parametrize(
+    "q",
+    [
+        [0.3, -1.0, 0.0, 0.5, 0.0, 0.7],  # elbow straight, wrist singular
+        [0.0, -np.pi / 2, 0.0, -np.pi / 2, 0.0, 0.0],  # upright
+        [1.0, -0.5, 2.0, 0.3, 0.0, -1.0],
+    ],
+)  # wrist singular
 def test_singular_configurations_give_finite_correct_output(q):
     r = robot.UR5()
     T = r.fk(q)
@@ -158,12 +170,18 @@ DOWN = np.diag([1.0, -1.0, -1.0])
 
 def test_joint_trajectory_keeps_one_branch_on_a_line_and_an_arc():
     r = robot.UR5()
-    path = traj.compose([traj.line([0.45, -0.15, 0.3], [0.45, 0.15, 0.3]),
-                         traj.arc(center=[0.45, 0.15, 0.2], start=[0.45, 0.15, 0.3], normal=[1, 0, 0], angle=1.0)])
+    path = traj.compose(
+        [
+            traj.line([0.45, -0.15, 0.3], [0.45, 0.15, 0.3]),
+            traj.arc(center=[0.45, 0.15, 0.2], start=[0.45, 0.15, 0.3], normal=[1, 0, 0], angle=1.0),
+        ]
+    )
     ct = traj.cartesian(path, traj.trapezoidal(0.0, path.length, amax=0.5, vmax=0.1), orientation=DOWN)
     t = np.linspace(ct.t0, ct.t1, 200)
-    q_start = r.ik_nearest(np.block([[DOWN, np.array([[0.45], [-0.15], [0.3]])], [np.zeros((1, 3)), 1]]),
-                           np.array([0.0, -1.5, 1.5, -1.5, -1.5, 0.0]))
+    q_start = r.ik_nearest(
+        np.block([[DOWN, np.array([[0.45], [-0.15], [0.3]])], [np.zeros((1, 3)), 1]]),
+        np.array([0.0, -1.5, 1.5, -1.5, -1.5, 0.0]),
+    )
     res = robot.joint_trajectory(r, ct, t, q_start)
     s = ct.sample(t)
     F = r.fk(res.trajectory(t))

@@ -2,7 +2,7 @@
 to end on a seeded layout."""
 
 import json
-from functools import lru_cache
+from functools import cache
 
 import mujoco
 import numpy as np
@@ -13,7 +13,7 @@ from rvc.tasks import cell, outputs
 from rvc.tasks import pick_and_place as pp
 
 
-@lru_cache(maxsize=None)
+@cache
 def sim():
     return pp.Simulation(cell.random_layout(0), pp.TaskConfig(animation_period=0))
 
@@ -88,19 +88,24 @@ def test_fuse_rejects_tilted_detections_and_averages_the_rest():
         t = np.radians(tilt_deg)
         return pp.Detection(i, 0.0, np.array(p, float), np.array([np.sin(t), 0, np.cos(t)]), yaw, px, np.array(p))
 
-    ds = [det(1, [0.5, 0.1, 0.045], 0.10), det(1, [0.502, 0.1, 0.045], 0.12),
-          det(1, [0.7, 0.3, 0.045], 2.0, tilt_deg=40), det(2, [0.3, -0.2, 0.0], np.pi - 0.01),
-          det(2, [0.3, -0.2, 0.0], -np.pi + 0.03)]
+    ds = [
+        det(1, [0.5, 0.1, 0.045], 0.10),
+        det(1, [0.502, 0.1, 0.045], 0.12),
+        det(1, [0.7, 0.3, 0.045], 2.0, tilt_deg=40),
+        det(2, [0.3, -0.2, 0.0], np.pi - 0.01),
+        det(2, [0.3, -0.2, 0.0], -np.pi + 0.03),
+    ]
     f = pp.fuse(ds)
     assert f[1]["count"] == 2 and f[1]["x"] == pytest.approx(0.501) and f[1]["yaw"] == pytest.approx(0.11)
     assert abs(pp.wrap(f[2]["yaw"] - (np.pi + 0.01))) < 1e-9  # circular mean across +-pi
 
 
-@lru_cache(maxsize=None)
+@cache
 def task(seed=0):
     return pp.run(pp.TaskConfig(seed=seed, animation_period=0.0))
 
 
+@pytest.mark.slow
 def test_task_places_every_cube_end_to_end(tmp_path):
     r = task()
     assert r.cubes_placed == 4
@@ -118,8 +123,15 @@ def test_task_places_every_cube_end_to_end(tmp_path):
     with open(paths["result"], encoding="utf-8") as fh:
         data = json.load(fh)
     assert set(data) == {"cubes", "cubes_placed", "simulated_time_s", "wall_time_s"}
-    assert set(data["cubes"][0]) >= {"id", "placed", "estimated_pose", "true_initial_pose", "destination",
-                                     "position_error_m", "yaw_error_deg"}
+    assert set(data["cubes"][0]) >= {
+        "id",
+        "placed",
+        "estimated_pose",
+        "true_initial_pose",
+        "destination",
+        "position_error_m",
+        "yaw_error_deg",
+    }
     assert data["cubes_placed"] == 4
     rows = (tmp_path / "joint_trajectory.csv").read_text().splitlines()
     assert rows[0].startswith("t,q1") and len(rows) > 1000
@@ -130,6 +142,7 @@ def test_task_places_every_cube_end_to_end(tmp_path):
     assert 1e-6 < err < np.radians(3)
 
 
+@pytest.mark.slow
 def test_a_cube_out_of_reach_is_reported_and_skipped():
     layout = cell.random_layout(1)
     layout.cubes[3] = (0.86, -0.42, 0.3)  # on the table, beyond the arm's reach with the tool down

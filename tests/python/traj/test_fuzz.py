@@ -20,22 +20,39 @@ def check(fn):
     return tr
 
 
-@given(q0=anything, q1=anything, t0=anything, T=anything, d=st.lists(anything, min_size=6, max_size=6),
-       order=st.sampled_from([1, 3, 5, 7, 9]))
+@given(
+    q0=anything,
+    q1=anything,
+    t0=anything,
+    T=anything,
+    d=st.lists(anything, min_size=6, max_size=6),
+    order=st.sampled_from([1, 3, 5, 7, 9]),
+)
 def test_polynomial(q0, q1, t0, T, d, order):
     names = ["v0", "v1", "a0", "a1", "j0", "j1"][: max(0, order - 1)]
     check(lambda: traj.polynomial(q0, q1, t0=t0, duration=T, order=order, **dict(zip(names, d))))
 
 
-@given(q=st.lists(st.lists(anything, min_size=2, max_size=2), min_size=0, max_size=6),
-       amax=anything, vmax=anything, v0=anything, heuristic=st.booleans())
+@given(
+    q=st.lists(st.lists(anything, min_size=2, max_size=2), min_size=0, max_size=6),
+    amax=anything,
+    vmax=anything,
+    v0=anything,
+    heuristic=st.booleans(),
+)
 def test_multipoint(q, amax, vmax, v0, heuristic):
-    check(lambda: traj.multipoint_trapezoidal(np.array(q).reshape(len(q), 2), amax=amax, vmax=vmax,
-                                              v0=v0, heuristic=heuristic))
+    check(
+        lambda: traj.multipoint_trapezoidal(
+            np.array(q).reshape(len(q), 2), amax=amax, vmax=vmax, v0=v0, heuristic=heuristic
+        )
+    )
 
 
-@given(breaks=st.lists(anything, min_size=0, max_size=5), c=st.lists(anything, min_size=0, max_size=12),
-       t=st.lists(anything, min_size=1, max_size=8))
+@given(
+    breaks=st.lists(anything, min_size=0, max_size=5),
+    c=st.lists(anything, min_size=0, max_size=12),
+    t=st.lists(anything, min_size=1, max_size=8),
+)
 def test_trajectory_from_arrays_and_evaluation(breaks, c, t):
     pieces = max(len(breaks) - 1, 1)
     width = max(len(c) // pieces, 1)
@@ -53,9 +70,14 @@ def test_trajectory_from_arrays_and_evaluation(breaks, c, t):
             assert "not finite" in str(e)
 
 
-@given(t=st.lists(anything, min_size=0, max_size=6), q=st.lists(anything, min_size=0, max_size=6),
-       v0=anything, bc=st.sampled_from([None, "natural", "periodic"]),
-       method=st.sampled_from(["velocities", "accelerations"]), heuristic=st.booleans())
+@given(
+    t=st.lists(anything, min_size=0, max_size=6),
+    q=st.lists(anything, min_size=0, max_size=6),
+    v0=anything,
+    bc=st.sampled_from([None, "natural", "periodic"]),
+    method=st.sampled_from(["velocities", "accelerations"]),
+    heuristic=st.booleans(),
+)
 def test_cubic_spline(t, q, v0, bc, method, heuristic):
     if heuristic:
         check(lambda: traj.cubic_spline(t, q, velocities="heuristic", v0=v0))
@@ -65,8 +87,13 @@ def test_cubic_spline(t, q, v0, bc, method, heuristic):
         check(lambda: traj.cubic_spline(t, q, bc=bc))
 
 
-@given(t=st.lists(anything, min_size=0, max_size=6), q=st.lists(anything, min_size=0, max_size=6),
-       w=st.lists(anything, min_size=0, max_size=6), mu=anything, v0=anything)
+@given(
+    t=st.lists(anything, min_size=0, max_size=6),
+    q=st.lists(anything, min_size=0, max_size=6),
+    w=st.lists(anything, min_size=0, max_size=6),
+    mu=anything,
+    v0=anything,
+)
 def test_smoothing_spline(t, q, w, mu, v0):
     check(lambda: traj.smoothing_spline(t, q, mu=mu, weights=w if len(w) == len(t) else None, v0=v0))
 
@@ -74,8 +101,14 @@ def test_smoothing_spline(t, q, w, mu, v0):
 point = st.lists(anything, min_size=3, max_size=3)
 
 
-@given(a=point, b=point, c=point, angle=anything, radius=anything,
-       kind=st.sampled_from(["line", "arc", "through", "sphere"]))
+@given(
+    a=point,
+    b=point,
+    c=point,
+    angle=anything,
+    radius=anything,
+    kind=st.sampled_from(["line", "arc", "through", "sphere"]),
+)
 def test_paths(a, b, c, angle, radius, kind):
     def build():
         if kind == "line":

@@ -37,8 +37,7 @@ def test_report_figures_pass_waypoints_with_expected_velocities(case):
     np.testing.assert_allclose(tr(tw, derivative=1), expected, atol=1e-12)
     # each segment is the minimum-time trapezoid between its waypoints
     for k in range(len(q) - 1):
-        seg = traj.trapezoidal(q[k], q[k + 1], amax=kw["amax"], vmax=kw["vmax"],
-                               v0=expected[k], v1=expected[k + 1])
+        seg = traj.trapezoidal(q[k], q[k + 1], amax=kw["amax"], vmax=kw["vmax"], v0=expected[k], v1=expected[k + 1])
         assert tw[k + 1] - tw[k] == pytest.approx(seg.duration, rel=1e-12)
     s = tr.sample(n=5001)
     assert np.all(np.abs(s.qd) <= kw["vmax"] * (1 + 1e-9))
@@ -63,8 +62,12 @@ def test_several_dof_reach_each_waypoint_together():
     assert np.all(np.abs(s.qd) <= vmax * (1 + 1e-9)) and np.all(np.abs(s.qdd) <= amax * (1 + 1e-9))
     # the segment time is set by the slowest axis
     for k in range(len(q) - 1):
-        own = [traj.trapezoidal(q[k, i], q[k + 1, i], amax=amax[i], vmax=vmax[i],
-                                v0=tr(tw[k], 1)[i], v1=tr(tw[k + 1], 1)[i]).duration for i in range(3)]
+        own = [
+            traj.trapezoidal(
+                q[k, i], q[k + 1, i], amax=amax[i], vmax=vmax[i], v0=tr(tw[k], 1)[i], v1=tr(tw[k + 1], 1)[i]
+            ).duration
+            for i in range(3)
+        ]
         assert tw[k + 1] - tw[k] == pytest.approx(max(own), rel=1e-9)
 
 
@@ -102,8 +105,7 @@ def test_infeasible_end_velocity_names_the_segment():
 
 @given(data=st.data(), n=st.integers(2, 8), dof=st.integers(1, 4), heuristic=st.booleans())
 def test_property_waypoints_and_limits(data, n, dof, heuristic):
-    q = np.array(data.draw(st.lists(st.lists(st.floats(-10, 10), min_size=dof, max_size=dof),
-                                    min_size=n, max_size=n)))
+    q = np.array(data.draw(st.lists(st.lists(st.floats(-10, 10), min_size=dof, max_size=dof), min_size=n, max_size=n)))
     amax = np.array(data.draw(st.lists(st.floats(0.1, 10), min_size=dof, max_size=dof)))
     vmax = np.array(data.draw(st.lists(st.floats(0.1, 10), min_size=dof, max_size=dof)))
     tr = traj.multipoint_trapezoidal(q, amax=amax, vmax=vmax, heuristic=heuristic)

@@ -15,8 +15,14 @@ def unit(v):
 
 
 def sample_paths():
-    rect = traj.compose([traj.line([0, 0, 0], [0.4, 0, 0]), traj.line([0.4, 0, 0], [0.4, 0.3, 0]),
-                         traj.line([0.4, 0.3, 0], [0, 0.3, 0.1])], blend_radius=0.05)
+    rect = traj.compose(
+        [
+            traj.line([0, 0, 0], [0.4, 0, 0]),
+            traj.line([0.4, 0, 0], [0.4, 0.3, 0]),
+            traj.line([0.4, 0.3, 0], [0, 0.3, 0.1]),
+        ],
+        blend_radius=0.05,
+    )
     return {
         "line": traj.line([0, 1, 2], [3, -1, 0.5]),
         "arc": traj.arc(center=[1, 0, 0], start=[1, 2, 0], normal=[1, 0, 0], angle=2.5),
@@ -127,8 +133,9 @@ def test_sphere_geodesics():
     np.testing.assert_allclose(z, inward, atol=1e-12)  # z along the normal, towards the centre
     np.testing.assert_allclose(np.linalg.det(s.R), 1.0, atol=1e-12)
     moving = np.linalg.norm(s.v, axis=1) > 1e-9
-    np.testing.assert_allclose(s.R[moving, :, 0], s.v[moving] / np.linalg.norm(s.v[moving], axis=1, keepdims=True),
-                               atol=1e-9)  # x along the velocity
+    np.testing.assert_allclose(
+        s.R[moving, :, 0], s.v[moving] / np.linalg.norm(s.v[moving], axis=1, keepdims=True), atol=1e-9
+    )  # x along the velocity
     # waypoints are passed in order
     for k, pk in enumerate(pts):
         assert np.min(np.linalg.norm(path.evaluate(path.starts[[k]], up_to=0)[0] - pk, axis=1)) < 1e-12
@@ -188,12 +195,22 @@ def test_orientations():
         (lambda: traj.arc(center=[0, 0, 0], start=[1, 0, 0], normal=[1, 1, 0], angle=1.0), "not perpendicular"),
         (lambda: traj.arc(center=[0, 0, 0], start=[1, 0, 0], normal=[0, 0, 1], angle=0.0), "nonzero"),
         (lambda: traj.arc_through([0, 0, 0], [1, 1, 1], [2, 2, 2]), "collinear"),
-        (lambda: traj.cartesian(PATHS["line"], traj.trapezoidal(0, 1, duration=1, tc=0.2)),
-         "path needs 0 to its length"),
-        (lambda: traj.cartesian(PATHS["line"], traj.trapezoidal(0, PATHS["line"].length, duration=1, tc=0.2),
-                                orientation="tool"), "orientation='tool'"),
-        (lambda: traj.cartesian(PATHS["line"], traj.trapezoidal(0, PATHS["line"].length, duration=1, tc=0.2),
-                                orientation=2 * np.eye(3)), "not a rotation"),
+        (
+            lambda: traj.cartesian(PATHS["line"], traj.trapezoidal(0, 1, duration=1, tc=0.2)),
+            "path needs 0 to its length",
+        ),
+        (
+            lambda: traj.cartesian(
+                PATHS["line"], traj.trapezoidal(0, PATHS["line"].length, duration=1, tc=0.2), orientation="tool"
+            ),
+            "orientation='tool'",
+        ),
+        (
+            lambda: traj.cartesian(
+                PATHS["line"], traj.trapezoidal(0, PATHS["line"].length, duration=1, tc=0.2), orientation=2 * np.eye(3)
+            ),
+            "not a rotation",
+        ),
         (lambda: traj.compose([]), "at least one segment"),
     ],
 )

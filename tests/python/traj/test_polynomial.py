@@ -73,8 +73,11 @@ def test_bad_input_raises_invalid_input(kwargs, match):
 
 
 @given(
-    q0=st.floats(-100, 100), q1=st.floats(-100, 100), T=st.floats(0.01, 50),
-    t0=st.floats(-10, 10), d=st.lists(st.floats(-10, 10), min_size=6, max_size=6),
+    q0=st.floats(-100, 100),
+    q1=st.floats(-100, 100),
+    T=st.floats(0.01, 50),
+    t0=st.floats(-10, 10),
+    d=st.lists(st.floats(-10, 10), min_size=6, max_size=6),
     order=st.sampled_from(POLY_ORDERS),
 )
 def test_property_boundary_conditions(q0, q1, T, t0, d, order):

@@ -27,9 +27,11 @@ def assert_c2(tr, tol=1e-9):
         return
     b, c = tr.breaks, tr.coefficients  # (pieces, dof, 4)
     L = np.diff(b)[:-1, None]
-    left = [c[:-1, :, 0] + c[:-1, :, 1] * L + c[:-1, :, 2] * L**2 + c[:-1, :, 3] * L**3,
-            c[:-1, :, 1] + 2 * c[:-1, :, 2] * L + 3 * c[:-1, :, 3] * L**2,
-            2 * c[:-1, :, 2] + 6 * c[:-1, :, 3] * L]
+    left = [
+        c[:-1, :, 0] + c[:-1, :, 1] * L + c[:-1, :, 2] * L**2 + c[:-1, :, 3] * L**3,
+        c[:-1, :, 1] + 2 * c[:-1, :, 2] * L + 3 * c[:-1, :, 3] * L**2,
+        2 * c[:-1, :, 2] + 6 * c[:-1, :, 3] * L,
+    ]
     right = [c[1:, :, 0], c[1:, :, 1], 2 * c[1:, :, 2]]
     for d in range(3):
         scale = 1.0 + np.abs(right[d]).max()
@@ -37,6 +39,7 @@ def assert_c2(tr, tol=1e-9):
 
 
 # --- interpolating splines vs scipy -------------------------------------------------------
+
 
 @pytest.mark.parametrize("method", ["velocities", "accelerations"])
 @pytest.mark.parametrize("dof", [None, 3])
@@ -55,8 +58,9 @@ def test_natural_and_periodic_match_scipy():
     rng = np.random.default_rng(4)
     t, q = random_waypoints(rng, 9, 2)
     x = fine(t)
-    np.testing.assert_allclose(traj.cubic_spline(t, q, bc="natural")(x), CubicSpline(t, q, bc_type="natural")(x),
-                               rtol=1e-10, atol=1e-10)
+    np.testing.assert_allclose(
+        traj.cubic_spline(t, q, bc="natural")(x), CubicSpline(t, q, bc_type="natural")(x), rtol=1e-10, atol=1e-10
+    )
     q[-1] = q[0]
     tr, ref = traj.cubic_spline(t, q, bc="periodic"), CubicSpline(t, q, bc_type="periodic")
     for d in range(3):
@@ -64,8 +68,11 @@ def test_natural_and_periodic_match_scipy():
     for n in (2, 3, 4):  # the smallest periodic systems (no neighbours, one, a cycle of 3)
         tt, qq = random_waypoints(rng, n)
         qq[-1] = qq[0]
-        np.testing.assert_allclose(traj.cubic_spline(tt, qq, bc="periodic")(fine(tt)),
-                                   CubicSpline(tt, qq, bc_type="periodic")(fine(tt)), atol=1e-10)
+        np.testing.assert_allclose(
+            traj.cubic_spline(tt, qq, bc="periodic")(fine(tt)),
+            CubicSpline(tt, qq, bc_type="periodic")(fine(tt)),
+            atol=1e-10,
+        )
 
 
 def test_natural_with_given_end_accelerations_matches_scipy():
@@ -119,6 +126,7 @@ def test_velocities_and_accelerations_at_both_ends(n):
 
 
 # --- smoothing spline vs an independent dense minimiser ------------------------------------
+
 
 def dense_smoothing(t, q, mu, w, v0, vn):
     """Minimise mu sum w (q - s)^2 + (1 - mu) int s''^2 over cubic B-splines with knots t,
@@ -205,6 +213,7 @@ def test_smoothing_several_dof_equals_per_axis():
 
 # --- input checks --------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize(
     "t,q,kwargs,match",
     [
@@ -249,12 +258,19 @@ def test_smoothing_bad_input(kwargs, match):
 # --- property campaigns --------------------------------------------------------------------
 
 waypoints = st.integers(2, 12).flatmap(
-    lambda n: st.tuples(st.lists(st.floats(0.05, 5.0), min_size=n - 1, max_size=n - 1),
-                        st.lists(st.floats(-50, 50), min_size=n, max_size=n)))
+    lambda n: st.tuples(
+        st.lists(st.floats(0.05, 5.0), min_size=n - 1, max_size=n - 1),
+        st.lists(st.floats(-50, 50), min_size=n, max_size=n),
+    )
+)
 
 
-@given(wp=waypoints, v0=st.floats(-10, 10), vn=st.floats(-10, 10),
-       kind=st.sampled_from(["velocities", "accelerations", "natural", "heuristic", "va"]))
+@given(
+    wp=waypoints,
+    v0=st.floats(-10, 10),
+    vn=st.floats(-10, 10),
+    kind=st.sampled_from(["velocities", "accelerations", "natural", "heuristic", "va"]),
+)
 def test_property_interpolation(wp, v0, vn, kind):
     dt, q = wp
     t = np.r_[0.0, np.cumsum(dt)]

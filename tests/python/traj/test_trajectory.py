@@ -31,7 +31,7 @@ def test_matches_numpy_polynomial_at_unsorted_times(derivative):
     rng = np.random.default_rng(1)
     tr, b, c = random_trajectory(rng)
     t = rng.uniform(b[0] - 1, b[-1] + 1, 2000)
-    t[:len(b)] = b  # exactly on the breaks too
+    t[: len(b)] = b  # exactly on the breaks too
     got = tr(t, derivative=derivative)
     np.testing.assert_allclose(got, oracle(b, c, t, derivative), rtol=1e-12, atol=1e-12)
 

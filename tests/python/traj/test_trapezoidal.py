@@ -102,8 +102,10 @@ def test_derivatives_agree_with_finite_differences():
 def test_several_dof_with_limits_are_synchronised():
     q0, q1 = np.array([0.0, 1.0, 2.0]), np.array([4.0, -1.0, 2.0])
     tr = traj.trapezoidal(q0, q1, amax=[1.0, 2.0, 1.0], vmax=[1.0, 0.5, 1.0])
-    own = [traj.trapezoidal(a, b, amax=am, vmax=vm).duration
-           for a, b, am, vm in zip(q0, q1, [1.0, 2.0, 1.0], [1.0, 0.5, 1.0])]
+    own = [
+        traj.trapezoidal(a, b, amax=am, vmax=vm).duration
+        for a, b, am, vm in zip(q0, q1, [1.0, 2.0, 1.0], [1.0, 0.5, 1.0])
+    ]
     assert tr.duration == pytest.approx(max(own), rel=1e-12)
     np.testing.assert_allclose(tr(tr.t1), q1, atol=1e-12)
     s = tr.sample(n=4001)
@@ -155,8 +157,15 @@ def test_no_motion_holds_position():
 finite = dict(allow_nan=False, allow_infinity=False)
 
 
-@given(q0=st.floats(-50, 50), q1=st.floats(-50, 50), a=st.floats(0.01, 20), vm=st.floats(0.01, 20),
-       f0=st.floats(-1, 1), f1=st.floats(-1, 1), t0=st.floats(-5, 5))
+@given(
+    q0=st.floats(-50, 50),
+    q1=st.floats(-50, 50),
+    a=st.floats(0.01, 20),
+    vm=st.floats(0.01, 20),
+    f0=st.floats(-1, 1),
+    f1=st.floats(-1, 1),
+    t0=st.floats(-5, 5),
+)
 def test_property_min_time_respects_limits(q0, q1, a, vm, f0, f1, t0):
     v0, v1 = f0 * vm, f1 * vm
     h = abs(q1 - q0)
@@ -171,8 +180,14 @@ def test_property_min_time_respects_limits(q0, q1, a, vm, f0, f1, t0):
     assert np.all(np.isfinite(s.qddd))
 
 
-@given(q0=st.floats(-50, 50), q1=st.floats(-50, 50), a=st.floats(0.01, 20), T=st.floats(0.05, 30),
-       v0=st.floats(-5, 5), v1=st.floats(-5, 5))
+@given(
+    q0=st.floats(-50, 50),
+    q1=st.floats(-50, 50),
+    a=st.floats(0.01, 20),
+    T=st.floats(0.05, 30),
+    v0=st.floats(-5, 5),
+    v1=st.floats(-5, 5),
+)
 def test_property_duration_and_acceleration(q0, q1, a, T, v0, v1):
     try:
         tr = traj.trapezoidal(q0, q1, duration=T, amax=a, v0=v0, v1=v1)
@@ -199,9 +214,19 @@ def test_property_several_dof_zero_velocities(data, dof):
     assert np.all(np.abs(s.qd) <= vm * (1 + 1e-9)) and np.all(np.abs(s.qdd) <= a * (1 + 1e-9))
 
 
-@given(args=st.lists(st.floats(allow_nan=True, allow_infinity=True), min_size=6, max_size=6),
-       combo=st.sampled_from([("duration", "tc"), ("duration", "amax"), ("duration", "vmax"),
-                              ("amax", "vmax"), ("amax",), ("duration", "amax", "vmax")]))
+@given(
+    args=st.lists(st.floats(allow_nan=True, allow_infinity=True), min_size=6, max_size=6),
+    combo=st.sampled_from(
+        [
+            ("duration", "tc"),
+            ("duration", "amax"),
+            ("duration", "vmax"),
+            ("amax", "vmax"),
+            ("amax",),
+            ("duration", "amax", "vmax"),
+        ]
+    ),
+)
 def test_fuzz_never_crashes(args, combo):
     kw = dict(zip(combo, args[2:]))
     try:

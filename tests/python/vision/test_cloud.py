@@ -101,8 +101,13 @@ def test_all_invalid_depth_gives_an_empty_cloud():
     assert m.vertices.shape == (0, 3) and m.faces.shape == (0, 3)
 
 
-@given(hnp.arrays(np.float32, hnp.array_shapes(min_dims=2, max_dims=2, max_side=12),
-                  elements=st.one_of(st.floats(-1e3, 1e3, width=32), st.sampled_from([np.nan, np.inf, -np.inf]))))
+@given(
+    hnp.arrays(
+        np.float32,
+        hnp.array_shapes(min_dims=2, max_dims=2, max_side=12),
+        elements=st.one_of(st.floats(-1e3, 1e3, width=32), st.sampled_from([np.nan, np.inf, -np.inf])),
+    )
+)
 def test_fuzz_back_projection_and_mesh(depth):
     c = vision.cloud_from_depth(depth, K, zmin=0.1, zmax=100)
     _, ok = closed_form(depth, K, 0.1, 100)

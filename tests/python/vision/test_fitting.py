@@ -160,12 +160,20 @@ def test_plane_bad_points():
         vision.fit_line(np.zeros((1, 3)), threshold=0.01)
 
 
-@given(hnp.arrays(np.float64, st.tuples(st.integers(0, 30), st.just(3)),
-                  elements=st.one_of(finite, st.sampled_from([np.nan, np.inf]))), st.integers(0, 2**63))
+@given(
+    hnp.arrays(
+        np.float64,
+        st.tuples(st.integers(0, 30), st.just(3)),
+        elements=st.one_of(finite, st.sampled_from([np.nan, np.inf])),
+    ),
+    st.integers(0, 2**63),
+)
 def test_fuzz_fitting_raises_cleanly_or_returns_valid_models(points, seed):
-    for fit in (lambda: vision.fit_plane(points, threshold=0.1, seed=seed),
-                lambda: vision.fit_line(points, threshold=0.1, seed=seed),
-                lambda: vision.canonical_frame(points)):
+    for fit in (
+        lambda: vision.fit_plane(points, threshold=0.1, seed=seed),
+        lambda: vision.fit_line(points, threshold=0.1, seed=seed),
+        lambda: vision.canonical_frame(points),
+    ):
         try:
             r = fit()
         except rvc.InvalidInputError:

@@ -32,7 +32,7 @@ struct ChessboardCalibration {
 /// Board corners at (i * square, j * square, 0), i along cols. `fix_distortion` estimates
 /// no distortion (a pinhole camera); otherwise k1, k2, p1, p2 (k3 fixed at 0). Throws
 /// InvalidInput when fewer than 3 images show the board or the sizes are bad.
-ChessboardCalibration calibrate_chessboard(const std::vector<GreyImage>& images, int cols, int rows,
-                                           double square, bool fix_distortion = false);
+ChessboardCalibration calibrate_chessboard(const std::vector<GreyImage>& images, int cols, int rows, double square,
+                                           bool fix_distortion = false);
 
 }  // namespace rvc::camera

@@ -9,7 +9,7 @@
 namespace rvc::camera {
 
 struct SiftOptions {
-  int max_features = 0;             ///< keep the strongest this many (0: all)
+  int max_features = 0;              ///< keep the strongest this many (0: all)
   double contrast_threshold = 0.04;  ///< OpenCV's default; lower finds more in flat texture
   double edge_threshold = 10.0;
   double sigma = 1.6;
@@ -17,10 +17,10 @@ struct SiftOptions {
 };
 
 struct Features {
-  std::vector<double> keypoints;    ///< n x 2 pixel coordinates (x right, y down, OpenCV convention)
-  std::vector<float> sizes;         ///< n keypoint diameters in pixels
-  std::vector<float> angles;        ///< n orientations in degrees
-  std::vector<float> descriptors;   ///< n x 128
+  std::vector<double> keypoints;   ///< n x 2 pixel coordinates (x right, y down, OpenCV convention)
+  std::vector<float> sizes;        ///< n keypoint diameters in pixels
+  std::vector<float> angles;       ///< n orientations in degrees
+  std::vector<float> descriptors;  ///< n x 128
   std::size_t size() const { return sizes.size(); }
 };
 

@@ -93,9 +93,9 @@ struct PnpRansacResult {
 /// RANSAC with Fiore hypotheses on random minimal samples, scored by MSAC (truncated
 /// squared reprojection error); each new best is re-estimated by Fiore from its inliers
 /// while that improves the score (LO-RANSAC), and the adaptive number of iterations follows
-/// its inlier ratio. The final inliers are refined by Levenberg-Marquardt and re-selected. Throws InvalidInput for bad options,
-/// non-finite input or too few points; when fewer points than a sample agree with any
-/// hypothesis the best one is still returned with its few inliers.
+/// its inlier ratio. The final inliers are refined by Levenberg-Marquardt and re-selected. Throws InvalidInput for bad
+/// options, non-finite input or too few points; when fewer points than a sample agree with any hypothesis the best one
+/// is still returned with its few inliers.
 PnpRansacResult pnp_ransac(const double* points3d, const double* points2d, std::size_t n, const Intrinsics& K,
                            const PnpRansacOptions& options = {});
 

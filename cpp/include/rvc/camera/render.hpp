@@ -12,9 +12,9 @@ namespace rvc::camera {
 
 struct RenderOptions {
   int width = 640, height = 480;
-  int supersample = 3;        ///< s x s samples per pixel, averaged (anti-aliasing); 1 to 8
-  double ambient = 0.35;      ///< shade = ambient + (1 - ambient) |cos| of the face to the viewing ray
-  double near = 1e-3;         ///< triangles with a vertex closer than this (camera z) are skipped
+  int supersample = 3;    ///< s x s samples per pixel, averaged (anti-aliasing); 1 to 8
+  double ambient = 0.35;  ///< shade = ambient + (1 - ambient) |cos| of the face to the viewing ray
+  double near = 1e-3;     ///< triangles with a vertex closer than this (camera z) are skipped
   std::uint8_t background[3] = {0, 0, 0};
   void validate() const;
 };

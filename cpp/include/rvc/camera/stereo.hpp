@@ -21,9 +21,9 @@ struct StereoView {
 
 struct StereoOptions {
   double zmin = 0.0, zmax = 0.0;  ///< depth range of the surface in the first view (> 0, zmin < zmax)
-  int block_size = 5;              ///< SGBM matching window (odd, 3..11)
-  int uniqueness = 10;             ///< SGBM uniqueness ratio (percent)
-  int max_disparities = 512;       ///< refuse a pair whose depth range needs more
+  int block_size = 5;             ///< SGBM matching window (odd, 3..11)
+  int uniqueness = 10;            ///< SGBM uniqueness ratio (percent)
+  int max_disparities = 512;      ///< refuse a pair whose depth range needs more
   void validate() const;
 };
 

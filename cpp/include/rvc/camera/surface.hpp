@@ -15,9 +15,9 @@ struct PoissonOptions {
 };
 
 struct ColoredMesh {
-  std::vector<double> vertices;       ///< n x 3
-  std::vector<std::int64_t> faces;    ///< m x 3
-  std::vector<std::uint8_t> colors;   ///< n x 3, from the nearest input point (empty without colours)
+  std::vector<double> vertices;      ///< n x 3
+  std::vector<std::int64_t> faces;   ///< m x 3
+  std::vector<std::uint8_t> colors;  ///< n x 3, from the nearest input point (empty without colours)
 };
 
 /// Poisson surface of `count` points (count x 3) with outward normals (count x 3) and

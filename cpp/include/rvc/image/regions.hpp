@@ -31,14 +31,14 @@ struct RegionProps {
   std::vector<std::array<double, 4>> bounding_box;  ///< (x0, y0, w, h), x0 and y0 at the pixel edge (min - 0.5)
   std::vector<double> major_axis, minor_axis;       ///< of the ellipse with the same normalised second moments
   std::vector<double> eccentricity;
-  std::vector<double> orientation;                  ///< degrees in (-90, 90], counter-clockwise, y up
-  std::vector<double> perimeter;                    ///< of the traced outer boundary (MATLAB's weights)
-  std::vector<double> circularity;                  ///< 4 pi A / P^2 with MATLAB's perimeter correction
-  std::vector<double> equiv_diameter;               ///< sqrt(4 A / pi)
-  std::vector<double> convex_area;                  ///< pixel centres inside the convex hull
-  std::vector<double> solidity;                     ///< area / convex area
-  std::vector<double> filled_area;                  ///< area with the region's holes filled
-  std::vector<double> extent;                       ///< area / bounding-box area
+  std::vector<double> orientation;     ///< degrees in (-90, 90], counter-clockwise, y up
+  std::vector<double> perimeter;       ///< of the traced outer boundary (MATLAB's weights)
+  std::vector<double> circularity;     ///< 4 pi A / P^2 with MATLAB's perimeter correction
+  std::vector<double> equiv_diameter;  ///< sqrt(4 A / pi)
+  std::vector<double> convex_area;     ///< pixel centres inside the convex hull
+  std::vector<double> solidity;        ///< area / convex area
+  std::vector<double> filled_area;     ///< area with the region's holes filled
+  std::vector<double> extent;          ///< area / bounding-box area
   // With an intensity image:
   std::vector<double> mean_intensity, min_intensity, max_intensity;
   std::vector<std::array<double, 2>> weighted_centroid;

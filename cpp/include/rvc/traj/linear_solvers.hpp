@@ -12,14 +12,13 @@ namespace rvc::traj {
 /// `rhs` is row-major (n, nrhs) and is overwritten by the solution; `diag` is used as
 /// workspace and overwritten (by the reciprocal pivots). No pivoting: meant for diagonally dominant systems (every
 /// spline system is). Throws rvc::InvalidInput on a zero pivot.
-void thomas(const double* sub, double* diag, const double* sup, double* rhs, std::size_t n,
-            std::size_t nrhs = 1);
+void thomas(const double* sub, double* diag, const double* sup, double* rhs, std::size_t n, std::size_t nrhs = 1);
 
 /// Solves the cyclic tridiagonal system of `thomas` with the corner entries
 /// A[0][n-1] = sub[0] and A[n-1][0] = sup[n-1], by Sherman-Morrison on top of two Thomas
 /// solves (still O(n)). Requires n >= 3. Inputs are not modified.
-void cyclic_thomas(const double* sub, const double* diag, const double* sup, double* rhs,
-                   std::size_t n, std::size_t nrhs = 1);
+void cyclic_thomas(const double* sub, const double* diag, const double* sup, double* rhs, std::size_t n,
+                   std::size_t nrhs = 1);
 
 /// A general band matrix with kl sub- and ku super-diagonals, solved by LU with partial
 /// pivoting (the LINPACK dgbfa/dgbsl scheme): O(n kl (kl + ku)).
@@ -35,8 +34,8 @@ class BandMatrix {
 
  private:
   std::size_t n_;
-  int kl_, ku_, ld_;          // ld_ = 2 kl + ku + 1 stored diagonals (room for fill-in)
-  std::vector<double> ab_;    // row i holds columns i - kl .. i + ku + kl
+  int kl_, ku_, ld_;        // ld_ = 2 kl + ku + 1 stored diagonals (room for fill-in)
+  std::vector<double> ab_;  // row i holds columns i - kl .. i + ku + kl
 };
 
 }  // namespace rvc::traj

@@ -16,8 +16,8 @@ namespace rvc::traj {
 struct Segment {
   enum class Kind { Line, Arc };
   Kind kind = Kind::Line;
-  Eigen::Vector3d a = Eigen::Vector3d::Zero(), e1 = Eigen::Vector3d::UnitX(),
-                  e2 = Eigen::Vector3d::UnitY(), n = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), e1 = Eigen::Vector3d::UnitX(), e2 = Eigen::Vector3d::UnitY(),
+                  n = Eigen::Vector3d::UnitZ();
   double radius = 0.0, length = 0.0;
 
   /// p and its first three derivatives with respect to arc length at local s.
@@ -30,8 +30,7 @@ struct Segment {
 Segment line(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1);
 /// The arc about `center` from `start`, turning by `angle` (radians, sign by the right-hand
 /// rule about `normal`); `normal` must be perpendicular to start - center.
-Segment arc(const Eigen::Vector3d& center, const Eigen::Vector3d& start, const Eigen::Vector3d& normal,
-            double angle);
+Segment arc(const Eigen::Vector3d& center, const Eigen::Vector3d& start, const Eigen::Vector3d& normal, double angle);
 /// The arc from p0 through p_mid to p1 (not collinear).
 Segment arc_through(const Eigen::Vector3d& p0, const Eigen::Vector3d& p_mid, const Eigen::Vector3d& p1);
 
@@ -91,8 +90,8 @@ class CartesianTrajectory {
 
   /// At n times: s (n), p, v, a, j (n, 3), R and the Frenet frame (n, 3, 3), all row-major;
   /// any output may be null. v = p' s', a = p'' s'^2 + p' s'', j = p''' s'^3 + 3 p'' s' s'' + p' s'''.
-  void sample(const double* t, std::size_t n, double* s, double* p, double* v, double* a, double* j,
-              double* R, double* frame) const;
+  void sample(const double* t, std::size_t n, double* s, double* p, double* v, double* a, double* j, double* R,
+              double* frame) const;
 
  private:
   Path path_;

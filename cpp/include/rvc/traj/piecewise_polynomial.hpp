@@ -23,8 +23,7 @@ class PiecewisePolynomial {
   static constexpr int kMaxDerivative = 4;
 
   /// Validates and adopts the data; throws rvc::InvalidInput naming the bad value.
-  PiecewisePolynomial(std::vector<double> breaks, int dof, int degree,
-                      std::vector<double> coefficients);
+  PiecewisePolynomial(std::vector<double> breaks, int dof, int degree, std::vector<double> coefficients);
 
   /// Adopts data without the O(n) validation, for planners that guarantee it themselves:
   /// breaks finite and strictly increasing, sizes consistent, coefficients finite and not
@@ -68,8 +67,7 @@ class PiecewisePolynomial {
 
  private:
   struct Unchecked {};
-  PiecewisePolynomial(Unchecked, std::vector<double> breaks, int dof, int degree,
-                      std::vector<double> coefficients);
+  PiecewisePolynomial(Unchecked, std::vector<double> breaks, int dof, int degree, std::vector<double> coefficients);
 
   std::vector<double> breaks_;
   std::vector<double> coeffs_;

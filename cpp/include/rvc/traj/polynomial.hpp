@@ -17,7 +17,7 @@ struct PolynomialEnd {
 /// the velocities (order 3), velocities and accelerations (order 5), or velocities,
 /// accelerations and jerks (order 7) at both ends. Derivatives that the order cannot
 /// impose must be zero; otherwise rvc::InvalidInput names them.
-PiecewisePolynomial polynomial(const PolynomialEnd& start, const PolynomialEnd& end, double t0,
-                               double t1, int order = 5);
+PiecewisePolynomial polynomial(const PolynomialEnd& start, const PolynomialEnd& end, double t0, double t1,
+                               int order = 5);
 
 }  // namespace rvc::traj

@@ -60,8 +60,8 @@ struct TrapezoidalRequest {
   Eigen::VectorXd v0, v1;  // empty means zero
 };
 
-PiecewisePolynomial trapezoidal(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
-                                const TrapezoidalRequest& request, double t0 = 0.0);
+PiecewisePolynomial trapezoidal(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, const TrapezoidalRequest& request,
+                                double t0 = 0.0);
 
 /// Through waypoints q (rows) segment by segment under per-axis amax, vmax. Waypoint
 /// velocities are zero, or with `heuristic` sign(dq_k) vmax where the motion keeps its
@@ -70,7 +70,6 @@ PiecewisePolynomial trapezoidal(const Eigen::VectorXd& q0, const Eigen::VectorXd
 /// infeasible it is halved until feasible (down to zero).
 PiecewisePolynomial multipoint_trapezoidal(const Eigen::MatrixXd& q, const Eigen::VectorXd& amax,
                                            const Eigen::VectorXd& vmax, const Eigen::VectorXd& v0,
-                                           const Eigen::VectorXd& vn, bool heuristic,
-                                           double t0 = 0.0);
+                                           const Eigen::VectorXd& vn, bool heuristic, double t0 = 0.0);
 
 }  // namespace rvc::traj

@@ -23,11 +23,11 @@ struct BoundaryOptions {
 };
 
 struct Boundary {
-  std::vector<int> contour;             ///< (M, 2) pixels (u, v) of the outer contour, in order
-  std::vector<double> points;           ///< (K, 3) 3D points of its valid pixels (on the plane if given)
-  std::vector<int> polygon;             ///< contour indices of the simplified polygon's vertices
-  std::vector<Line> lines;              ///< one per kept side, in contour order
-  std::vector<Eigen::Vector3d> corners; ///< corner i: where lines i and i + 1 (cyclically) meet
+  std::vector<int> contour;              ///< (M, 2) pixels (u, v) of the outer contour, in order
+  std::vector<double> points;            ///< (K, 3) 3D points of its valid pixels (on the plane if given)
+  std::vector<int> polygon;              ///< contour indices of the simplified polygon's vertices
+  std::vector<Line> lines;               ///< one per kept side, in contour order
+  std::vector<Eigen::Vector3d> corners;  ///< corner i: where lines i and i + 1 (cyclically) meet
 };
 
 /// Traces the largest outer contour of `mask` (H x W bytes, nonzero = object) and fits it.

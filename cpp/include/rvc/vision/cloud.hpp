@@ -24,10 +24,10 @@ struct DepthRange {
 /// 0): x = (u - cx) z / fx, y = (v - cy) z / fy. Returns the number of valid pixels.
 /// Zero, negative, NaN and out-of-range depths are invalid. Overloads for float metres,
 /// double and uint16 (millimetres with depth_scale = 0.001).
-std::size_t back_project(const float* depth, int height, int width, std::ptrdiff_t row_stride,
-                         const Intrinsics& K, const DepthRange& range, float* xyz, std::uint8_t* valid);
-std::size_t back_project(const double* depth, int height, int width, std::ptrdiff_t row_stride,
-                         const Intrinsics& K, const DepthRange& range, float* xyz, std::uint8_t* valid);
+std::size_t back_project(const float* depth, int height, int width, std::ptrdiff_t row_stride, const Intrinsics& K,
+                         const DepthRange& range, float* xyz, std::uint8_t* valid);
+std::size_t back_project(const double* depth, int height, int width, std::ptrdiff_t row_stride, const Intrinsics& K,
+                         const DepthRange& range, float* xyz, std::uint8_t* valid);
 std::size_t back_project(const std::uint16_t* depth, int height, int width, std::ptrdiff_t row_stride,
                          const Intrinsics& K, const DepthRange& range, float* xyz, std::uint8_t* valid);
 

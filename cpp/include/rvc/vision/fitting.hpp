@@ -10,11 +10,11 @@
 namespace rvc::vision {
 
 struct RansacOptions {
-  double threshold = 0.0;        ///< inlier distance (same unit as the points), > 0
-  int max_iterations = 1000;     ///< hard cap on hypotheses
-  std::uint64_t seed = 0;        ///< same seed, same points: same result, on every platform
-  double probability = 0.999;    ///< stop once an all-inlier sample is this likely to have been drawn
-  int refine_iterations = 5;     ///< least-squares fit / inlier re-selection rounds
+  double threshold = 0.0;      ///< inlier distance (same unit as the points), > 0
+  int max_iterations = 1000;   ///< hard cap on hypotheses
+  std::uint64_t seed = 0;      ///< same seed, same points: same result, on every platform
+  double probability = 0.999;  ///< stop once an all-inlier sample is this likely to have been drawn
+  int refine_iterations = 5;   ///< least-squares fit / inlier re-selection rounds
   void validate() const;
 };
 

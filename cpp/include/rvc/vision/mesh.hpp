@@ -19,7 +19,7 @@ struct MeshOptions {
 /// (v * W + u) of vertex i; faces: vertex indices, counter-clockwise seen from the camera
 /// (normals towards it).
 struct Mesh {
-  std::vector<float> vertices;  // 3 per vertex
+  std::vector<float> vertices;      // 3 per vertex
   std::vector<std::int32_t> faces;  // 3 per face
   std::vector<std::int64_t> pixel;
   std::size_t vertex_count() const { return pixel.size(); }
@@ -40,7 +40,6 @@ struct MeshCounts {
 /// The same into caller buffers: `vertices` holds up to H * W * 3 floats, `pixel` H * W
 /// indices and `faces` up to 6 * (H - 1) * (W - 1) indices (the most a grid can have).
 MeshCounts mesh_from_organized(const float* xyz, const std::uint8_t* valid, int height, int width,
-                               const MeshOptions& options, float* vertices, std::int64_t* pixel,
-                               std::int32_t* faces);
+                               const MeshOptions& options, float* vertices, std::int64_t* pixel, std::int32_t* faces);
 
 }  // namespace rvc::vision
