@@ -70,7 +70,7 @@ CXX_SOURCES = $(shell git ls-files '*.cpp' '*.hpp')
 lint: venv
 	$(VENV)/bin/ruff check python tests bench tools
 	$(VENV)/bin/ruff format --check python tests bench tools
-	$(VENV)/bin/clang-format --dry-run -Werror $(CXX_SOURCES)
+	@$(VENV)/bin/clang-format --dry-run -Werror $(CXX_SOURCES) && echo "clang-format: $(words $(CXX_SOURCES)) files formatted"
 	$(VENV)/bin/codespell python cpp tests bench tools apps README.md
 
 # Rewrite the sources in the project's style.

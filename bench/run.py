@@ -237,6 +237,9 @@ def main() -> int:
     splines(rtb)
     cartesian_bench()
     robot_bench(rtb)
+    from imports import imports_bench
+
+    imports_bench()
     from vision import vision_bench
 
     vision_bench(best, row)
