@@ -98,6 +98,9 @@ rvc_add_module(camera
     cpp/src/camera/markers.cpp
     cpp/src/camera/stereo.cpp
     cpp/src/camera/surface.cpp
+    cpp/src/camera/distortion.cpp
+    cpp/src/camera/fusion.cpp
+    cpp/src/camera/vertex_colors.cpp
   LINK Eigen3::Eigen Threads::Threads opencv_core opencv_imgproc opencv_features2d opencv_calib3d opencv_aruco
        pcl_common pcl_surface pcl_kdtree)
 target_include_directories(rvc_camera PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})

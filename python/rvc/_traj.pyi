@@ -1,39 +1,19 @@
 """
 rvc C++ core: joint-space trajectories (piecewise polynomials), paths and Cartesian trajectories.
 """
-
 from __future__ import annotations
 import collections.abc
 import matplotlib.figure
 import numpy
 import numpy.typing
 import typing
-
-__all__: list[str] = [
-    "CartesianSample",
-    "CartesianTrajectory",
-    "Path",
-    "Sample",
-    "Trajectory",
-    "arc",
-    "arc_through",
-    "cartesian",
-    "compose",
-    "concatenate",
-    "cubic_spline",
-    "line",
-    "multipoint_trapezoidal",
-    "polynomial",
-    "smoothing_spline",
-    "sphere_path",
-    "trapezoidal",
-]
-
+__all__: list[str] = ['CartesianSample', 'CartesianTrajectory', 'Path', 'Sample', 'Trajectory', 'arc', 'arc_through', 'cartesian', 'compose', 'concatenate', 'cubic_spline', 'line', 'multipoint_trapezoidal', 'polynomial', 'smoothing_spline', 'sphere_path', 'trapezoidal']
 class CartesianSample:
     """
     Samples of a Cartesian trajectory.
     """
-    def __repr__(self) -> str: ...
+    def __repr__(self) -> str:
+        ...
     @property
     def R(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -74,52 +54,54 @@ class CartesianSample:
         """
         Velocity, (N, 3).
         """
-
 class CartesianTrajectory:
     """
     A path followed with a timing law s(t).
     """
-    def __repr__(self) -> str: ...
+    def __repr__(self) -> str:
+        ...
     def plot(self, *args, **kwargs) -> matplotlib.figure.Figure:
         """
         Position, velocity, acceleration and jerk per axis against time (rvc.traj.plot.plot_cartesian).
         """
-    def sample(
-        self, t: numpy.typing.ArrayLike | None = None, *, n: typing.SupportsInt | typing.SupportsIndex = 501
-    ) -> CartesianSample:
+    def sample(self, t: numpy.typing.ArrayLike | None = None, *, n: typing.SupportsInt | typing.SupportsIndex = 501) -> CartesianSample:
         """
         p, v, a, j, R and the Frenet frame at times t (default: n times on [t0, t1]).
         """
     @property
-    def duration(self) -> float: ...
+    def duration(self) -> float:
+        ...
     @property
-    def path(self) -> Path: ...
+    def path(self) -> Path:
+        ...
     @property
-    def t0(self) -> float: ...
+    def t0(self) -> float:
+        ...
     @property
-    def t1(self) -> float: ...
+    def t1(self) -> float:
+        ...
     @property
-    def timing(self) -> Trajectory: ...
-
+    def timing(self) -> Trajectory:
+        ...
 class Path:
     """
-
+    
     A 3-D path of lines and circular arcs parametrised by arc length s in [0, length].
-
+    
     Frenet frame: t = p', n = p''/|p''|, b = t x n. On a straight segment n is undefined: rvc
     takes the normal of the nearest arc before it (else after it) made perpendicular to t; on
     a path without arcs, the unit vector perpendicular to t closest to +z (+x when t is almost
     vertical).
     """
-    def __len__(self) -> int: ...
-    def __repr__(self) -> str: ...
+    def __len__(self) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
     def blended(self, radius: typing.SupportsFloat | typing.SupportsIndex) -> Path:
         """
         Corners between lines rounded by tangent arcs.
         """
-    def evaluate(
-        self, s: numpy.typing.ArrayLike, *, up_to: typing.SupportsInt | typing.SupportsIndex = 3
-    ) -> tuple[numpy.typing.NDArray[numpy.float64], ...]:
+    def evaluate(self, s: numpy.typing.ArrayLike, *, up_to: typing.SupportsInt | typing.SupportsIndex = 3) -> tuple[numpy.typing.NDArray[numpy.float64], ...]:
         """
         The point and its first up_to derivatives in arc length at s, each of shape s.shape + (3,).
         """
@@ -137,7 +119,8 @@ class Path:
         'line' or 'arc' per segment.
         """
     @property
-    def length(self) -> float: ...
+    def length(self) -> float:
+        ...
     @property
     def segments(self) -> list[dict[str, typing.Any]]:
         """
@@ -149,12 +132,12 @@ class Path:
         """
         Arc length at which each segment starts, then the length.
         """
-
 class Sample:
     """
     Samples of a trajectory: times and q, qd, qdd, qddd.
     """
-    def __repr__(self) -> str: ...
+    def __repr__(self) -> str:
+        ...
     @property
     def q(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -180,12 +163,11 @@ class Sample:
         """
         Times, shape (N,).
         """
-
 class Trajectory:
     """
-
+    
     A piecewise polynomial joint-space trajectory (1..N dof, degree <= 7).
-
+    
     Piece k covers [breaks[k], breaks[k+1]] with q(t) = sum_j coefficients[k, axis, j] (t - breaks[k])^j.
     Outside [t0, t1] the trajectory holds its end position with zero derivatives.
     """
@@ -199,9 +181,7 @@ class Trajectory:
         """
         Stacks trajectories on the same interval into one with the sum of their dofs.
         """
-    def __call__(
-        self, t: numpy.typing.ArrayLike, derivative: typing.SupportsInt | typing.SupportsIndex = 0
-    ) -> float | numpy.typing.NDArray[numpy.float64]:
+    def __call__(self, t: numpy.typing.ArrayLike, derivative: typing.SupportsInt | typing.SupportsIndex = 0) -> float | numpy.typing.NDArray[numpy.float64]:
         """
         Derivative `derivative` (0 position .. 4 snap) at t (a number or an array of any shape).
         """
@@ -209,14 +189,9 @@ class Trajectory:
         """
         From breaks (n+1,) and coefficients (n, dof, degree+1) or (n, degree+1), ascending powers.
         """
-    def __repr__(self) -> str: ...
-    def evaluate(
-        self,
-        t: numpy.typing.ArrayLike,
-        *,
-        up_to: typing.SupportsInt | typing.SupportsIndex = 2,
-        out: collections.abc.Sequence[numpy.typing.NDArray[numpy.float64]] | None = None,
-    ) -> tuple[numpy.typing.NDArray[numpy.float64], ...]:
+    def __repr__(self) -> str:
+        ...
+    def evaluate(self, t: numpy.typing.ArrayLike, *, up_to: typing.SupportsInt | typing.SupportsIndex = 2, out: collections.abc.Sequence[numpy.typing.NDArray[numpy.float64]] | None = None) -> tuple[numpy.typing.NDArray[numpy.float64], ...]:
         """
         Derivatives 0..up_to at times t in one pass, as a tuple (q, qd, ...); with out=, written
         into those arrays (float64, C-contiguous, of the output shape) and returned.
@@ -226,9 +201,7 @@ class Trajectory:
         Plots q, qd, qdd, qddd in four stacked axes (matplotlib) and returns the figure;
         arguments as rvc.traj.plot.plot_trajectory (n, fig=, label=, labels=, title=, breaks=).
         """
-    def sample(
-        self, t: numpy.typing.ArrayLike | None = None, *, n: typing.SupportsInt | typing.SupportsIndex = 501
-    ) -> Sample:
+    def sample(self, t: numpy.typing.ArrayLike | None = None, *, n: typing.SupportsInt | typing.SupportsIndex = 501) -> Sample:
         """
         q, qd, qdd, qddd at times t (default: n times evenly spaced on [t0, t1]).
         """
@@ -247,74 +220,52 @@ class Trajectory:
         Coefficients, shape (pieces, dof, degree+1), ascending powers of (t - breaks[k]).
         """
     @property
-    def degree(self) -> int: ...
+    def degree(self) -> int:
+        ...
     @property
-    def dof(self) -> int: ...
+    def dof(self) -> int:
+        ...
     @property
-    def duration(self) -> float: ...
+    def duration(self) -> float:
+        ...
     @property
-    def pieces(self) -> int: ...
+    def pieces(self) -> int:
+        ...
     @property
-    def t0(self) -> float: ...
+    def t0(self) -> float:
+        ...
     @property
-    def t1(self) -> float: ...
-
-def arc(
-    *,
-    center: numpy.typing.ArrayLike,
-    start: numpy.typing.ArrayLike,
-    normal: numpy.typing.ArrayLike,
-    angle: typing.SupportsFloat | typing.SupportsIndex,
-) -> Path:
+    def t1(self) -> float:
+        ...
+def arc(*, center: numpy.typing.ArrayLike, start: numpy.typing.ArrayLike, normal: numpy.typing.ArrayLike, angle: typing.SupportsFloat | typing.SupportsIndex) -> Path:
     """
     The circular arc about center from start, turning by angle (radians, right-hand rule about normal).
     """
-
 def arc_through(p0: numpy.typing.ArrayLike, p_mid: numpy.typing.ArrayLike, p1: numpy.typing.ArrayLike) -> Path:
     """
     The circular arc from p0 through p_mid to p1.
     """
-
-def cartesian(path: Path, timing: Trajectory, *, orientation: numpy.typing.ArrayLike = "frenet") -> CartesianTrajectory:
+def cartesian(path: Path, timing: Trajectory, *, orientation: numpy.typing.ArrayLike = 'frenet') -> CartesianTrajectory:
     """
     A Cartesian trajectory: `path` followed with the timing law `timing` (a 1-dof Trajectory
     from s = 0 to s = path.length, for example traj.trapezoidal(0, path.length, ...)).
-
+    
     orientation: "frenet" (R = [t n b]), "normal" (x along t, z along n), a 3x3 rotation
     (constant), or a pair (R0, R1): slerp from R0 to R1 with the fraction s / length.
     """
-
-def compose(
-    parts: collections.abc.Sequence[Path],
-    *,
-    blend_radius: float | None = None,
-    tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09,
-) -> Path:
+def compose(parts: collections.abc.Sequence[Path], *, blend_radius: float | None = None, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09) -> Path:
     """
     Joins paths end to start; a gap above tolerance raises rvc.InvalidInputError naming the segment.
     blend_radius rounds every corner between two lines with a tangent arc of that radius.
     """
-
 def concatenate(parts: collections.abc.Sequence[Trajectory]) -> Trajectory:
     """
     Joins trajectories end to end, shifting each to start where the previous ends.
     """
-
-def cubic_spline(
-    t: numpy.typing.ArrayLike,
-    q: numpy.typing.ArrayLike,
-    *,
-    velocities: numpy.typing.ArrayLike | None = None,
-    v0: numpy.typing.ArrayLike = 0.0,
-    vn: numpy.typing.ArrayLike = 0.0,
-    method: typing.Literal["velocities", "accelerations"] = "velocities",
-    a0: numpy.typing.ArrayLike | None = None,
-    an: numpy.typing.ArrayLike | None = None,
-    bc: typing.Literal["clamped", "natural", "periodic"] | None = None,
-) -> Trajectory:
+def cubic_spline(t: numpy.typing.ArrayLike, q: numpy.typing.ArrayLike, *, velocities: numpy.typing.ArrayLike | None = None, v0: numpy.typing.ArrayLike = 0.0, vn: numpy.typing.ArrayLike = 0.0, method: typing.Literal['velocities', 'accelerations'] = 'velocities', a0: numpy.typing.ArrayLike | None = None, an: numpy.typing.ArrayLike | None = None, bc: typing.Literal['clamped', 'natural', 'periodic'] | None = None) -> Trajectory:
     """
     Cubic spline through the waypoints (t, q), q of shape (n,) or (n, dof).
-
+    
     - velocities=array: the given waypoint velocities (Hermite pieces);
     - velocities="heuristic": the Euler-approximation velocities, v0 and vn at the ends;
     - default (bc="clamped"): continuous accelerations with end velocities v0, vn, solved on
@@ -324,101 +275,47 @@ def cubic_spline(
     - bc="natural": end accelerations a0, an (default 0);
     - bc="periodic": q[0] == q[-1], velocity and acceleration wrap around.
     """
-
 def line(p0: numpy.typing.ArrayLike, p1: numpy.typing.ArrayLike) -> Path:
     """
     The straight path from p0 to p1.
     """
-
-def multipoint_trapezoidal(
-    q: numpy.typing.ArrayLike,
-    *,
-    amax: numpy.typing.ArrayLike,
-    vmax: numpy.typing.ArrayLike,
-    v0: numpy.typing.ArrayLike = 0.0,
-    vn: numpy.typing.ArrayLike = 0.0,
-    heuristic: bool = True,
-    t0: typing.SupportsFloat | typing.SupportsIndex = 0.0,
-) -> Trajectory:
+def multipoint_trapezoidal(q: numpy.typing.ArrayLike, *, amax: numpy.typing.ArrayLike, vmax: numpy.typing.ArrayLike, v0: numpy.typing.ArrayLike = 0.0, vn: numpy.typing.ArrayLike = 0.0, heuristic: bool = True, t0: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Trajectory:
     """
     Trapezoidal segments through the waypoints q, shape (n,) or (n, dof).
-
+    
     Waypoint velocities are zero, or with heuristic=True sign(dq) * vmax where the motion keeps
     its direction and zero where it reverses; v0, vn are imposed at the ends. Each segment is
     the minimum-time profile under amax, vmax, synchronised across axes. A heuristic velocity
     that would make a segment infeasible is halved until it is feasible (down to zero).
     """
-
-def polynomial(
-    q0: numpy.typing.ArrayLike,
-    q1: numpy.typing.ArrayLike,
-    *,
-    t0: typing.SupportsFloat | typing.SupportsIndex = 0.0,
-    t1: float | None = None,
-    duration: float | None = None,
-    order: typing.SupportsInt | typing.SupportsIndex = 5,
-    v0: numpy.typing.ArrayLike = 0.0,
-    v1: numpy.typing.ArrayLike = 0.0,
-    a0: numpy.typing.ArrayLike = 0.0,
-    a1: numpy.typing.ArrayLike = 0.0,
-    j0: numpy.typing.ArrayLike = 0.0,
-    j1: numpy.typing.ArrayLike = 0.0,
-) -> Trajectory:
+def polynomial(q0: numpy.typing.ArrayLike, q1: numpy.typing.ArrayLike, *, t0: typing.SupportsFloat | typing.SupportsIndex = 0.0, t1: float | None = None, duration: float | None = None, order: typing.SupportsInt | typing.SupportsIndex = 5, v0: numpy.typing.ArrayLike = 0.0, v1: numpy.typing.ArrayLike = 0.0, a0: numpy.typing.ArrayLike = 0.0, a1: numpy.typing.ArrayLike = 0.0, j0: numpy.typing.ArrayLike = 0.0, j1: numpy.typing.ArrayLike = 0.0) -> Trajectory:
     """
     Point-to-point polynomial of order 3, 5 or 7 on [t0, t1] (or [t0, t0 + duration]).
-
+    
     Order 3 meets positions and velocities, 5 also accelerations, 7 also jerks (B&M 2.1).
     q0, q1 are numbers or arrays (one entry per dof); the derivatives are numbers or arrays.
     """
-
-def smoothing_spline(
-    t: numpy.typing.ArrayLike,
-    q: numpy.typing.ArrayLike,
-    *,
-    mu: typing.SupportsFloat | typing.SupportsIndex,
-    weights: numpy.typing.ArrayLike | None = None,
-    v0: numpy.typing.ArrayLike = 0.0,
-    vn: numpy.typing.ArrayLike = 0.0,
-) -> Trajectory:
+def smoothing_spline(t: numpy.typing.ArrayLike, q: numpy.typing.ArrayLike, *, mu: typing.SupportsFloat | typing.SupportsIndex, weights: numpy.typing.ArrayLike | None = None, v0: numpy.typing.ArrayLike = 0.0, vn: numpy.typing.ArrayLike = 0.0) -> Trajectory:
     """
     Smoothing cubic spline (B&M 4.4.5): minimises mu * sum w_k (q_k - s(t_k))^2 +
     (1 - mu) * integral s''(t)^2 dt with s'(t_0) = v0, s'(t_n) = vn imposed.
-
+    
     A larger weight fits its point more closely; inf makes the spline pass through it, 0
     ignores it. mu in (0, 1]: mu = 1 interpolates. O(n): one banded system.
     """
-
-def sphere_path(
-    center: numpy.typing.ArrayLike,
-    radius: typing.SupportsFloat | typing.SupportsIndex,
-    points: numpy.typing.ArrayLike,
-    *,
-    tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09,
-) -> Path:
+def sphere_path(center: numpy.typing.ArrayLike, radius: typing.SupportsFloat | typing.SupportsIndex, points: numpy.typing.ArrayLike, *, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09) -> Path:
     """
     Geodesics (great-circle arcs) through points on the sphere, in order.
-
+    
     With orientation="normal" in rvc.traj.cartesian the end effector's z axis is the path's
     principal normal, which on a great circle points to the centre (n = d^2 gamma / ds^2).
     Points off the sphere (relative tolerance), coincident or antipodal neighbours raise
     rvc.InvalidInputError with the reason.
     """
-
-def trapezoidal(
-    q0: numpy.typing.ArrayLike,
-    q1: numpy.typing.ArrayLike,
-    *,
-    t0: typing.SupportsFloat | typing.SupportsIndex = 0.0,
-    duration: float | None = None,
-    tc: float | None = None,
-    amax: numpy.typing.ArrayLike | None = None,
-    vmax: numpy.typing.ArrayLike | None = None,
-    v0: numpy.typing.ArrayLike = 0.0,
-    v1: numpy.typing.ArrayLike = 0.0,
-) -> Trajectory:
+def trapezoidal(q0: numpy.typing.ArrayLike, q1: numpy.typing.ArrayLike, *, t0: typing.SupportsFloat | typing.SupportsIndex = 0.0, duration: float | None = None, tc: float | None = None, amax: numpy.typing.ArrayLike | None = None, vmax: numpy.typing.ArrayLike | None = None, v0: numpy.typing.ArrayLike = 0.0, v1: numpy.typing.ArrayLike = 0.0) -> Trajectory:
     """
     Trapezoidal velocity profile from q0 to q1 starting at t0 (B&M 3.2).
-
+    
     Give exactly one of (duration, tc), (duration, amax), (duration, vmax), (amax, vmax);
     v0, v1 are the end velocities. tc is the acceleration time; with duration, amax and vmax
     are the acceleration and cruise velocity the profile uses; with (amax, vmax) it is the

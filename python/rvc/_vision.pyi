@@ -1,33 +1,12 @@
 """
 rvc C++ core: RGB-D clouds, organised meshes, PCA frames, RANSAC fitting, boundaries, cloud/mesh files.
 """
-
 from __future__ import annotations
 import numpy
 import numpy.typing
 import rvc._camera
 import typing
-
-__all__: list[str] = [
-    "Boundary",
-    "Frame",
-    "Line",
-    "Plane",
-    "back_project",
-    "canonical_frame",
-    "fit_boundary",
-    "fit_line",
-    "fit_plane",
-    "fit_planes",
-    "gather_valid",
-    "intersect_lines",
-    "mesh_from_organized",
-    "read_cloud",
-    "read_mesh",
-    "write_cloud",
-    "write_mesh",
-]
-
+__all__: list[str] = ['Boundary', 'Frame', 'Line', 'Plane', 'back_project', 'canonical_frame', 'fit_boundary', 'fit_line', 'fit_plane', 'fit_planes', 'gather_valid', 'intersect_lines', 'mesh_from_organized', 'organized_normals', 'read_cloud', 'read_mesh', 'write_cloud', 'write_mesh']
 class Boundary:
     """
     Outer contour of a mask, its 3D points, side lines and corners.
@@ -57,21 +36,23 @@ class Boundary:
         """
         Contour indices of the simplified polygon's vertices.
         """
-
 class Frame:
     """
     Canonical frame of a point set (PCA of its covariance).
     """
-    def __repr__(self) -> str: ...
+    def __repr__(self) -> str:
+        ...
     @property
     def axes(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
         """
         Principal axes as columns, by decreasing variance; right-handed.
         """
     @property
-    def centroid(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]: ...
+    def centroid(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
     @property
-    def covariance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]: ...
+    def covariance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
+        ...
     @property
     def eigenvalues(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
@@ -87,46 +68,53 @@ class Frame:
         """
         4 x 4 world-from-canonical [axes centroid; 0 1].
         """
-
 class Line:
     """
     3D line point + s direction; point is the inliers' centroid.
     """
-    def __repr__(self) -> str: ...
+    def __repr__(self) -> str:
+        ...
     @property
-    def direction(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]: ...
+    def direction(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
     @property
     def endpoints(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 3]"]:
         """
         (2, 3): the segment the inliers span.
         """
     @property
-    def inliers(self) -> numpy.typing.NDArray[numpy.int64]: ...
+    def inliers(self) -> numpy.typing.NDArray[numpy.int64]:
+        ...
     @property
-    def iterations(self) -> int: ...
+    def iterations(self) -> int:
+        ...
     @property
-    def point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]: ...
+    def point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
     @property
-    def rms(self) -> float: ...
+    def rms(self) -> float:
+        ...
     @property
-    def s_max(self) -> float: ...
+    def s_max(self) -> float:
+        ...
     @property
     def s_min(self) -> float:
         """
         Extent of the inliers along the direction.
         """
-
 class Plane:
     """
     Plane n . p + d = 0, |n| = 1, n towards the origin (d >= 0).
     """
-    def __repr__(self) -> str: ...
+    def __repr__(self) -> str:
+        ...
     def distance(self, points: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """
         Signed distances (N,) of points (N, 3); positive on the normal's side.
         """
     @property
-    def d(self) -> float: ...
+    def d(self) -> float:
+        ...
     @property
     def inliers(self) -> numpy.typing.NDArray[numpy.int64]:
         """
@@ -138,109 +126,51 @@ class Plane:
         RANSAC hypotheses drawn (-1: not reported by PCL).
         """
     @property
-    def normal(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]: ...
+    def normal(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
     @property
     def rms(self) -> float:
         """
         RMS distance of the inliers.
         """
-
-def back_project(
-    depth: numpy.typing.ArrayLike,
-    K: rvc._camera.Intrinsics,
-    zmin: typing.SupportsFloat | typing.SupportsIndex,
-    zmax: typing.SupportsFloat | typing.SupportsIndex,
-    depth_scale: typing.SupportsFloat | typing.SupportsIndex,
-) -> tuple[numpy.typing.NDArray[numpy.float32], numpy.typing.NDArray[numpy.bool], int]:
+def back_project(depth: numpy.typing.ArrayLike, K: rvc._camera.Intrinsics, zmin: typing.SupportsFloat | typing.SupportsIndex, zmax: typing.SupportsFloat | typing.SupportsIndex, depth_scale: typing.SupportsFloat | typing.SupportsIndex) -> tuple[numpy.typing.NDArray[numpy.float32], numpy.typing.NDArray[numpy.bool], int]:
     """
     Organised back-projection: (xyz (H, W, 3) float32 with NaN where invalid, valid (H, W) bool, count).
     """
-
 def canonical_frame(points: numpy.typing.ArrayLike) -> Frame:
     """
     PCA in double precision; axes signed by the third moment (heavier tail positive), right-handed.
     """
-
-def fit_boundary(
-    xyz: numpy.typing.ArrayLike,
-    valid: numpy.typing.ArrayLike,
-    mask: numpy.typing.ArrayLike,
-    plane: rvc._vision.Plane | None,
-    line_threshold: typing.SupportsFloat | typing.SupportsIndex,
-    epsilon: typing.SupportsFloat | typing.SupportsIndex,
-    trim: typing.SupportsFloat | typing.SupportsIndex,
-    min_points: typing.SupportsInt | typing.SupportsIndex,
-    close_radius: typing.SupportsInt | typing.SupportsIndex,
-    max_parallel_deg: typing.SupportsFloat | typing.SupportsIndex,
-    seed: typing.SupportsInt | typing.SupportsIndex,
-) -> Boundary: ...
-def fit_line(
-    points: numpy.typing.ArrayLike,
-    *,
-    threshold: typing.SupportsFloat | typing.SupportsIndex,
-    max_iterations: typing.SupportsInt | typing.SupportsIndex = 1000,
-    seed: typing.SupportsInt | typing.SupportsIndex = 0,
-    probability: typing.SupportsFloat | typing.SupportsIndex = 0.999,
-    refine_iterations: typing.SupportsInt | typing.SupportsIndex = 5,
-) -> Line: ...
-def fit_plane(
-    points: numpy.typing.ArrayLike,
-    *,
-    threshold: typing.SupportsFloat | typing.SupportsIndex,
-    max_iterations: typing.SupportsInt | typing.SupportsIndex = 1000,
-    seed: typing.SupportsInt | typing.SupportsIndex = 0,
-    probability: typing.SupportsFloat | typing.SupportsIndex = 0.999,
-    refine_iterations: typing.SupportsInt | typing.SupportsIndex = 5,
-    backend: typing.Literal["rvc", "pcl"] = "rvc",
-) -> Plane: ...
-def fit_planes(
-    points: numpy.typing.ArrayLike,
-    count: typing.SupportsInt | typing.SupportsIndex,
-    *,
-    threshold: typing.SupportsFloat | typing.SupportsIndex,
-    min_inliers: typing.SupportsInt | typing.SupportsIndex = 100,
-    max_iterations: typing.SupportsInt | typing.SupportsIndex = 1000,
-    seed: typing.SupportsInt | typing.SupportsIndex = 0,
-    probability: typing.SupportsFloat | typing.SupportsIndex = 0.999,
-    refine_iterations: typing.SupportsInt | typing.SupportsIndex = 5,
-) -> list[Plane]: ...
-def gather_valid(
-    xyz: numpy.typing.ArrayLike, valid: numpy.typing.ArrayLike
-) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.int64]]:
+def fit_boundary(xyz: numpy.typing.ArrayLike, valid: numpy.typing.ArrayLike, mask: numpy.typing.ArrayLike, plane: rvc._vision.Plane | None, line_threshold: typing.SupportsFloat | typing.SupportsIndex, epsilon: typing.SupportsFloat | typing.SupportsIndex, trim: typing.SupportsFloat | typing.SupportsIndex, min_points: typing.SupportsInt | typing.SupportsIndex, close_radius: typing.SupportsInt | typing.SupportsIndex, max_parallel_deg: typing.SupportsFloat | typing.SupportsIndex, seed: typing.SupportsInt | typing.SupportsIndex) -> Boundary:
+    ...
+def fit_line(points: numpy.typing.ArrayLike, *, threshold: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex = 1000, seed: typing.SupportsInt | typing.SupportsIndex = 0, probability: typing.SupportsFloat | typing.SupportsIndex = 0.999, refine_iterations: typing.SupportsInt | typing.SupportsIndex = 5) -> Line:
+    ...
+def fit_plane(points: numpy.typing.ArrayLike, *, threshold: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex = 1000, seed: typing.SupportsInt | typing.SupportsIndex = 0, probability: typing.SupportsFloat | typing.SupportsIndex = 0.999, refine_iterations: typing.SupportsInt | typing.SupportsIndex = 5, backend: typing.Literal['rvc', 'pcl'] = 'rvc') -> Plane:
+    ...
+def fit_planes(points: numpy.typing.ArrayLike, count: typing.SupportsInt | typing.SupportsIndex, *, threshold: typing.SupportsFloat | typing.SupportsIndex, min_inliers: typing.SupportsInt | typing.SupportsIndex = 100, max_iterations: typing.SupportsInt | typing.SupportsIndex = 1000, seed: typing.SupportsInt | typing.SupportsIndex = 0, probability: typing.SupportsFloat | typing.SupportsIndex = 0.999, refine_iterations: typing.SupportsInt | typing.SupportsIndex = 5) -> list[Plane]:
+    ...
+def gather_valid(xyz: numpy.typing.ArrayLike, valid: numpy.typing.ArrayLike) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.int64]]:
     """
     The valid points (N, 3) float64 and their pixel indices v * W + u.
     """
-
-def intersect_lines(
-    a: Line, b: Line, max_parallel_deg: typing.SupportsFloat | typing.SupportsIndex = 20.0
-) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] | None:
+def intersect_lines(a: Line, b: Line, max_parallel_deg: typing.SupportsFloat | typing.SupportsIndex = 20.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"] | None:
     """
     The midpoint of the common perpendicular of two lines; None when nearly parallel.
     """
-
-def mesh_from_organized(
-    xyz: numpy.typing.ArrayLike,
-    valid: numpy.typing.ArrayLike,
-    max_edge: typing.SupportsFloat | typing.SupportsIndex,
-    max_depth_jump: typing.SupportsFloat | typing.SupportsIndex,
-) -> tuple[numpy.typing.NDArray[numpy.float32], numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int64]]:
+def mesh_from_organized(xyz: numpy.typing.ArrayLike, valid: numpy.typing.ArrayLike, max_edge: typing.SupportsFloat | typing.SupportsIndex, max_depth_jump: typing.SupportsFloat | typing.SupportsIndex) -> tuple[numpy.typing.NDArray[numpy.float32], numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int64]]:
     """
     Organised triangulation: (vertices (N, 3) float32, faces (M, 3) int32, pixel (N,) int64).
     """
-
-def read_cloud(path: str) -> tuple[numpy.typing.NDArray[numpy.float32], numpy.typing.NDArray[numpy.uint8] | None]: ...
-def read_mesh(
-    path: str,
-) -> tuple[
-    numpy.typing.NDArray[numpy.float32], numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.uint8] | None
-]: ...
-def write_cloud(
-    path: str, points: numpy.typing.ArrayLike, colors: numpy.typing.ArrayLike | None = None, binary: bool = True
-) -> None: ...
-def write_mesh(
-    path: str,
-    vertices: numpy.typing.ArrayLike,
-    faces: numpy.typing.ArrayLike,
-    colors: numpy.typing.ArrayLike | None = None,
-    binary: bool = True,
-) -> None: ...
+def organized_normals(xyz: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Unit normals (H, W, 3) of an organised cloud by central differences, towards the camera; NaN on the
+    border and where a neighbour is missing.
+    """
+def read_cloud(path: str) -> tuple[numpy.typing.NDArray[numpy.float32], numpy.typing.NDArray[numpy.uint8] | None]:
+    ...
+def read_mesh(path: str) -> tuple[numpy.typing.NDArray[numpy.float32], numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.uint8] | None]:
+    ...
+def write_cloud(path: str, points: numpy.typing.ArrayLike, colors: numpy.typing.ArrayLike | None = None, binary: bool = True) -> None:
+    ...
+def write_mesh(path: str, vertices: numpy.typing.ArrayLike, faces: numpy.typing.ArrayLike, colors: numpy.typing.ArrayLike | None = None, binary: bool = True) -> None:
+    ...

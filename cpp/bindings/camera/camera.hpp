@@ -81,6 +81,9 @@ void bind_calibration(py::module_& m);
 void bind_markers(py::module_& m);
 void bind_stereo(py::module_& m);
 void bind_surface(py::module_& m);
+void bind_distortion(py::module_& m);
+void bind_fusion(py::module_& m);
+void bind_vertex_colors(py::module_& m);
 
 }  // namespace rvc::bindings
 

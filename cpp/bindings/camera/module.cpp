@@ -16,4 +16,7 @@ PYBIND11_MODULE(_camera, m) {
   rvc::bindings::bind_markers(m);
   rvc::bindings::bind_stereo(m);
   rvc::bindings::bind_surface(m);
+  rvc::bindings::bind_distortion(m);
+  rvc::bindings::bind_fusion(m);
+  rvc::bindings::bind_vertex_colors(m);
 }

@@ -61,6 +61,24 @@ void bind_cloud(py::module_& m) {
         return std::make_tuple(points, pixels);
       },
       py::arg("xyz"), py::arg("valid"), "The valid points (N, 3) float64 and their pixel indices v * W + u.");
+  m.def(
+      "organized_normals",
+      [](const ArrayLike& xyz_obj) {
+        const py::array a = as_numeric(xyz_obj, "xyz");
+        if (a.ndim() != 3 || a.shape(2) != 3)
+          throw InvalidInput(str("xyz must have shape (H, W, 3), got ", shape_of(a)));
+        const FloatArray xyz = FloatArray::ensure(a);
+        py::array_t<double> n({a.shape(0), a.shape(1), py::ssize_t{3}});
+        double* out = n.mutable_data();
+        {
+          py::gil_scoped_release release;
+          v::organized_normals(xyz.data(), static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), out);
+        }
+        return n;
+      },
+      py::arg("xyz"),
+      "Unit normals (H, W, 3) of an organised cloud by central differences, towards the camera; NaN on the\n"
+      "border and where a neighbour is missing.");
 }
 
 }  // namespace rvc::bindings

@@ -98,4 +98,28 @@ void gather_valid(const float* xyz, const std::uint8_t* valid, std::size_t pixel
   }
 }
 
+void organized_normals(const float* xyz, int height, int width, double* normals) {
+  if (height <= 0 || width <= 0) throw InvalidInput(str("cloud is empty (", height, " x ", width, ")"));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::ptrdiff_t W = width;
+  for (std::ptrdiff_t v = 0; v < height; ++v)
+    for (std::ptrdiff_t u = 0; u < W; ++u) {
+      double* n = normals + 3 * (v * W + u);
+      n[0] = n[1] = n[2] = nan;
+      const float* p = xyz + 3 * (v * W + u);
+      if (u == 0 || v == 0 || u == W - 1 || v == height - 1 || !std::isfinite(p[0] + p[1] + p[2])) continue;
+      const float* l = xyz + 3 * (v * W + u - 1);
+      const float* r = xyz + 3 * (v * W + u + 1);
+      const float* t = xyz + 3 * ((v - 1) * W + u);
+      const float* b = xyz + 3 * ((v + 1) * W + u);
+      const double du[3] = {double(r[0]) - l[0], double(r[1]) - l[1], double(r[2]) - l[2]};
+      const double dv[3] = {double(b[0]) - t[0], double(b[1]) - t[1], double(b[2]) - t[2]};
+      double c[3] = {du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2], du[0] * dv[1] - du[1] * dv[0]};
+      const double len = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+      if (!(len > 0) || !std::isfinite(len)) continue;  // a missing neighbour is NaN
+      const double s = (c[0] * p[0] + c[1] * p[1] + c[2] * p[2]) > 0 ? -1.0 / len : 1.0 / len;
+      for (int k = 0; k < 3; ++k) n[k] = c[k] * s;
+    }
+}
+
 }  // namespace rvc::vision

@@ -14,6 +14,7 @@ functions take their arguments in the order ``(..., K, pose)``; ``K`` is an
 from rvc._camera import (
     ChessboardCalibration,
     Features,
+    FusedCloud,
     Markers,
     Matches,
     PnpRansacResult,
@@ -22,11 +23,13 @@ from rvc._camera import (
     Rendering,
     Similarity,
     align_similarity,
+    best_view_colors,
     calibrate_chessboard,
     consistent_depth,
     coplanar,
     detect_sift,
     find_chessboard,
+    fuse_voxels,
     match_descriptors,
     pair_depth,
     pnp_fiore,
@@ -35,6 +38,8 @@ from rvc._camera import (
     refine_pose,
     render_mesh,
     reprojection_error,
+    undistort_image,
+    undistort_points,
 )
 from rvc.camera.intrinsics import Intrinsics, IntrinsicsLike, as_intrinsics, intrinsics_from_35mm
 from rvc.camera.markers import detect_markers, marker_corners, marker_image, marker_pose
@@ -77,6 +82,11 @@ __all__ = [
     "pair_depth",
     "consistent_depth",
     "poisson_mesh",
+    "undistort_points",
+    "undistort_image",
+    "FusedCloud",
+    "fuse_voxels",
+    "best_view_colors",
     "reconstruct",
     "load_reconstruction",
     "Reconstruction",

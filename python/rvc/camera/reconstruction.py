@@ -27,7 +27,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from rvc._camera import Intrinsics, Pose
+from rvc._camera import Intrinsics, Pose, fuse_voxels, undistort_image
+from rvc._camera import best_view_colors as _best_view_colors
+from rvc._camera import undistort_points as _undistort_points
+from rvc._vision import organized_normals
 from rvc.errors import InvalidInputError
 from rvc.progress import ProgressLike, track
 from rvc.vision.mesh import Mesh
@@ -430,60 +433,20 @@ def _partners(rec: Reconstruction, name: str, o: DenseOptions) -> list[str]:
 
 
 def _undistorted(image: np.ndarray, cam: CameraView) -> np.ndarray:
-    """The image as a pinhole camera with the same K would see it."""
+    """The image as a pinhole camera with the same K would see it (the image itself when
+    the camera has no distortion)."""
     if not len(cam.distortion) or not np.any(cam.distortion):
         return image
-    from skimage.transform import warp
-
-    k1, k2, p1, p2, k3 = cam.distortion
-    h, w = image.shape[:2]
-    v, u = np.mgrid[0:h, 0:w].astype(float)
-    x = (u - cam.K[0, 2]) / cam.K[0, 0]
-    y = (v - cam.K[1, 2]) / cam.K[1, 1]
-    r2 = x * x + y * y
-    radial = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2**3
-    xd = x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x)
-    yd = y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y
-    coords = np.stack([yd * cam.K[1, 1] + cam.K[1, 2], xd * cam.K[0, 0] + cam.K[0, 2]])
-    channels = image[..., None] if image.ndim == 2 else image
-    out = np.stack(
-        [warp(channels[..., c], coords, order=1, preserve_range=True) for c in range(channels.shape[2])], axis=-1
-    )
-    out = out[..., 0] if image.ndim == 2 else out
-    return np.clip(np.round(out), 0, 255).astype(np.uint8)
+    return undistort_image(image, cam.K, cam.distortion)
 
 
 def undistort_points(uv: np.ndarray, cam: CameraView) -> np.ndarray:
     """Pixels (N, 2) of a distorted camera as its pinhole counterpart sees them (the inverse
-    of OpenCV's distortion model by fixed-point iteration)."""
+    of OpenCV's distortion model by fixed-point iteration, in C++)."""
     uv = np.asarray(uv, dtype=float)
     if not len(cam.distortion) or not np.any(cam.distortion):
         return uv.copy()
-    k1, k2, p1, p2, k3 = cam.distortion
-    xd = (uv[:, 0] - cam.K[0, 2]) / cam.K[0, 0]
-    yd = (uv[:, 1] - cam.K[1, 2]) / cam.K[1, 1]
-    x, y = xd.copy(), yd.copy()
-    for _ in range(20):
-        r2 = x * x + y * y
-        radial = 1 + k1 * r2 + k2 * r2 * r2 + k3 * r2**3
-        dx = 2 * p1 * x * y + p2 * (r2 + 2 * x * x)
-        dy = p1 * (r2 + 2 * y * y) + 2 * p2 * x * y
-        x, y = (xd - dx) / radial, (yd - dy) / radial
-    return np.stack([x * cam.K[0, 0] + cam.K[0, 2], y * cam.K[1, 1] + cam.K[1, 2]], axis=1)
-
-
-def _normals(xyz: np.ndarray) -> np.ndarray:
-    """Per-pixel normals of an organised cloud (H, W, 3) by central differences, towards
-    the camera; NaN where a neighbour is missing."""
-    du = np.full_like(xyz, np.nan)
-    dv = np.full_like(xyz, np.nan)
-    du[:, 1:-1] = xyz[:, 2:] - xyz[:, :-2]
-    dv[1:-1] = xyz[2:] - xyz[:-2]
-    n = np.cross(du, dv)
-    n /= np.linalg.norm(n, axis=-1, keepdims=True)
-    flip = np.sum(n * xyz, axis=-1) > 0
-    n[flip] = -n[flip]
-    return n
+    return _undistort_points(uv, cam.K, cam.distortion)
 
 
 def best_view_colors(
@@ -491,49 +454,10 @@ def best_view_colors(
 ) -> np.ndarray:
     """Vertex colours from the camera that sees each vertex most squarely: the mesh's own
     z-buffer in every view decides visibility, the angle between the vertex normal and the
-    ray to the camera picks the view, the colour is read bilinearly there."""
-    from rvc import vision
-
-    V = np.asarray(vertices, dtype=float)
-    F = np.asarray(faces)
-    # Vertex normals: the sum of the adjacent faces' (area-weighted) normals.
-    fn = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
-    vn = np.zeros_like(V)
-    for k in range(3):
-        np.add.at(vn, F[:, k], fn)
-    vn /= np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-12)
-    best = np.full(len(V), -1.0)
-    colors = np.zeros((len(V), 3))
-    dummy = np.zeros((len(V), 3), np.uint8)
-    for name, cam in rec.cameras.items():
-        img = images[name]
-        h, w = img.shape[:2]
-        depth = vision.render_mesh(V, F, cam.K, cam.pose, width=w, height=h, colors=dummy, supersample=1).depth
-        uv = vision.project(V, cam.K, cam.pose)
-        z = V @ cam.R[2] + cam.t[2]
-        ok = np.isfinite(uv).all(axis=1) & (uv[:, 0] >= 0) & (uv[:, 0] <= w - 1) & (uv[:, 1] >= 0) & (uv[:, 1] <= h - 1)
-        uv = np.where(np.isfinite(uv), uv, -1.0)
-        iu = np.clip(np.rint(uv[:, 0]).astype(int), 0, w - 1)
-        iv = np.clip(np.rint(uv[:, 1]).astype(int), 0, h - 1)
-        ok &= z <= depth[iv, iu] * 1.01
-        ray = cam.center - V
-        score = np.abs(np.sum(vn * ray, axis=1)) / np.maximum(np.linalg.norm(ray, axis=1), 1e-12)
-        take = ok & (score > best)
-        if not take.any():
-            continue
-        x, y = uv[take, 0], uv[take, 1]
-        x0, y0 = np.floor(x).astype(int), np.floor(y).astype(int)
-        x1, y1 = np.minimum(x0 + 1, w - 1), np.minimum(y0 + 1, h - 1)
-        fx, fy = (x - x0)[:, None], (y - y0)[:, None]
-        c = (
-            img[y0, x0] * (1 - fx) * (1 - fy)
-            + img[y0, x1] * fx * (1 - fy)
-            + img[y1, x0] * (1 - fx) * fy
-            + img[y1, x1] * fx * fy
-        )
-        colors[take] = c
-        best[take] = score[take]
-    return np.clip(np.round(colors), 0, 255).astype(np.uint8)
+    ray to the camera picks the view, the colour is read bilinearly there (C++)."""
+    names = list(rec.cameras)
+    cams = [rec.cameras[n] for n in names]
+    return _best_view_colors(vertices, faces, [images[n] for n in names], [c.K for c in cams], [c.pose for c in cams])
 
 
 def densify(
@@ -608,12 +532,11 @@ def densify(
                     c = consistent_depth(maps[i], maps[j], tolerance=o.tolerance)
                     d = np.where(np.isnan(d), c, d)
             cloud = vision.cloud_from_depth(d, cam.intrinsics)
-            xyz = cloud.xyz.astype(float)
-            normals = _normals(xyz)
+            normals = organized_normals(cloud.xyz)
             ok = cloud.valid & np.isfinite(normals).all(axis=-1)
             if not ok.any():
                 continue
-            P = xyz[ok]
+            P = cloud.xyz[ok].astype(float)
             pts.append((P - cam.t) @ cam.R)  # R^T (x - t)
             nors.append(normals[ok] @ cam.R)
             cols.append(rgb[n][ok])
@@ -623,25 +546,11 @@ def densify(
             raise InvalidInputError("no view had two stereo partners that agreed on a depth")
         P = np.concatenate(pts)
         N = np.concatenate(nors)
-        C = np.concatenate(cols).astype(float)
+        C = np.concatenate(cols)
         voxel = o.voxel or 2.0 * float(np.median(depth_scale))
-        cell = np.floor(P / voxel).astype(np.int64)
-        cell -= cell.min(axis=0)
-        span = cell.max(axis=0) + 1
-        key = (cell[:, 0] * span[1] + cell[:, 1]) * span[2] + cell[:, 2]  # one integer per voxel
-        _, inv, counts = np.unique(key, return_inverse=True, return_counts=True)
-        inv = inv.ravel()
-        k = len(counts)
-
-        def mean(values):
-            out = np.zeros((k, values.shape[1]))
-            np.add.at(out, inv, values)
-            return out / counts[:, None]
-
-        rec.dense_points = mean(P)
-        nn = mean(N)
-        rec.dense_normals = nn / np.maximum(np.linalg.norm(nn, axis=1, keepdims=True), 1e-12)
-        rec.dense_colors = np.clip(np.round(mean(C)), 0, 255).astype(np.uint8)
+        fused = fuse_voxels(P, N, C, voxel=voxel)
+        k = len(fused)
+        rec.dense_points, rec.dense_normals, rec.dense_colors = fused.points, fused.normals, fused.colors
         vision.write_cloud(os.path.join(rec.out_dir, "dense.ply"), rec.dense_points, rec.dense_colors)
         rec.report["dense"] = {"points": int(k), "voxel": voxel, "views": len(pts)}
         if mesh:

@@ -64,3 +64,34 @@ TEST(BackProject, BadInputThrows) {
   EXPECT_THROW(back_project(d.data(), 2, 2, 2, kK, {2.0, 1.0, 1.0}, xyz.data(), valid.data()), rvc::InvalidInput);
   EXPECT_THROW(back_project(d.data(), 0, 2, 2, kK, {}, xyz.data(), valid.data()), rvc::InvalidInput);
 }
+
+TEST(OrganizedNormals, PlaneNormalsFaceTheCameraAndBordersAreNaN) {
+  // The plane z = 2 - 0.5 x seen by kK: its normal (0.5, 0, 1)/|.| turned towards the camera.
+  const int H = 24, W = 32;
+  std::vector<float> xyz(3 * H * W);
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) {
+      const double xn = (u - kK.cx) / kK.fx, yn = (v - kK.cy) / kK.fy;
+      const double z = 2.0 / (1.0 + 0.5 * xn);
+      float* p = &xyz[3 * (v * W + u)];
+      p[0] = static_cast<float>(xn * z), p[1] = static_cast<float>(yn * z), p[2] = static_cast<float>(z);
+    }
+  for (int k = 0; k < 3; ++k) xyz[3 * (10 * W + 10) + k] = NAN;  // a hole: it and its four neighbours lose their normal
+  std::vector<double> n(3 * H * W);
+  organized_normals(xyz.data(), H, W, n.data());
+  const double len = std::sqrt(1.25);
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) {
+      const double* q = &n[3 * (v * W + u)];
+      const bool border = u == 0 || v == 0 || u == W - 1 || v == H - 1;
+      const bool next_to_hole = (std::abs(u - 10) + std::abs(v - 10)) <= 1;  // or the hole itself
+      if (border || next_to_hole) {
+        EXPECT_TRUE(std::isnan(q[0])) << u << ", " << v;
+        continue;
+      }
+      EXPECT_NEAR(q[0], -0.5 / len, 1e-4);
+      EXPECT_NEAR(q[1], 0.0, 1e-4);
+      EXPECT_NEAR(q[2], -1.0 / len, 1e-4);
+    }
+  EXPECT_THROW(organized_normals(xyz.data(), 0, W, n.data()), rvc::InvalidInput);
+}

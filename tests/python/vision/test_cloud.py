@@ -117,3 +117,24 @@ def test_fuzz_back_projection_and_mesh(depth):
     if len(m.faces):
         assert m.faces.min() >= 0 and m.faces.max() < len(m.vertices)
         assert ok.ravel()[m.pixel[m.faces]].all()
+
+
+def test_organized_normals_match_central_differences():
+    from rvc._vision import organized_normals
+
+    rng = np.random.default_rng(5)
+    depth = 1.0 + 0.1 * rng.random((30, 40))
+    depth[12, 7] = np.nan
+    xyz = vision.cloud_from_depth(depth, vision.Intrinsics(60, 60, 19.5, 14.5)).xyz
+    X = xyz.astype(float)
+    du = np.full_like(X, np.nan)
+    dv = np.full_like(X, np.nan)
+    du[:, 1:-1] = X[:, 2:] - X[:, :-2]
+    dv[1:-1] = X[2:] - X[:-2]
+    ref = np.cross(du, dv)
+    ref /= np.linalg.norm(ref, axis=-1, keepdims=True)
+    ref[np.sum(ref * X, axis=-1) > 0] *= -1
+    ref[~np.isfinite(X).all(axis=-1)] = np.nan
+    ours = organized_normals(xyz)
+    np.testing.assert_array_equal(np.isnan(ours), np.isnan(ref))
+    np.testing.assert_allclose(ours[np.isfinite(ours)], ref[np.isfinite(ref)], atol=1e-12)

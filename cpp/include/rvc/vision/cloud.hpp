@@ -36,4 +36,10 @@ std::size_t back_project(const std::uint16_t* depth, int height, int width, std:
 void gather_valid(const float* xyz, const std::uint8_t* valid, std::size_t pixels_total, double* points,
                   std::int64_t* pixels);
 
+/// Unit normals (height x width x 3 doubles into `normals`) of an organised cloud (xyz as
+/// back_project writes it) by central differences, n = (X(u+1) - X(u-1)) x (X(v+1) - X(v-1)),
+/// turned towards the camera (n . X <= 0); NaN on the border, at invalid pixels and where a
+/// neighbour is missing.
+void organized_normals(const float* xyz, int height, int width, double* normals);
+
 }  // namespace rvc::vision
