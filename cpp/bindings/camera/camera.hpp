@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -71,6 +72,29 @@ inline Bytes grey_of(py::handle h, const char* name) {
     throw InvalidInput(str(name, " must be uint8, got dtype ", std::string(py::str(a.dtype()))));
   if (a.shape(0) == 0 || a.shape(1) == 0) throw InvalidInput(str(name, " is empty: shape ", shape_of(a)));
   return Bytes::ensure(a);
+}
+
+/// Points (N, 3) with normals (N, 3) and optional colours (N, 3) uint8, checked for shape.
+struct OrientedPoints {
+  DoubleArray points, normals;
+  Bytes colors;
+  bool has_colors = false;
+};
+
+inline OrientedPoints oriented_points(const ArrayLike& points, const ArrayLike& normals,
+                                      const std::optional<ArrayLike>& colors) {
+  OrientedPoints o{as_rows(points, "points", 3), as_rows(normals, "normals", 3), Bytes(), false};
+  const py::ssize_t n = o.points.shape(0);
+  if (o.normals.shape(0) != n) throw InvalidInput(str("points has ", n, " rows but normals has ", o.normals.shape(0)));
+  o.has_colors = colors && !colors->h.is_none();
+  if (o.has_colors) {
+    const py::array ca = as_numeric(*colors, "colors");
+    if (ca.ndim() != 2 || ca.shape(1) != 3 || ca.shape(0) != n || ca.dtype().kind() != 'u' ||
+        ca.dtype().itemsize() != 1)
+      throw InvalidInput(str("colors must be (", n, ", 3) uint8, got shape ", shape_of(ca)));
+    o.colors = Bytes::ensure(ca);
+  }
+  return o;
 }
 
 void bind_intrinsics(py::module_& m);

@@ -12,18 +12,10 @@ void bind_surface(py::module_& m) {
       "poisson_mesh",
       [](const ArrayLike& points_obj, const ArrayLike& normals_obj, const std::optional<ArrayLike>& colors_obj,
          int depth, double trim_distance) {
-        const DoubleArray P = as_rows(points_obj, "points", 3), N = as_rows(normals_obj, "normals", 3);
-        if (P.shape(0) != N.shape(0))
-          throw InvalidInput(str("points has ", P.shape(0), " rows but normals has ", N.shape(0)));
-        Bytes C;
-        const bool has_colors = colors_obj && !colors_obj->h.is_none();
-        if (has_colors) {
-          const py::array ca = as_numeric(*colors_obj, "colors");
-          if (ca.ndim() != 2 || ca.shape(1) != 3 || ca.shape(0) != P.shape(0) || ca.dtype().kind() != 'u' ||
-              ca.dtype().itemsize() != 1)
-            throw InvalidInput(str("colors must be (", P.shape(0), ", 3) uint8, got shape ", shape_of(ca)));
-          C = Bytes::ensure(ca);
-        }
+        const OrientedPoints pts = oriented_points(points_obj, normals_obj, colors_obj);
+        const DoubleArray &P = pts.points, &N = pts.normals;
+        const Bytes& C = pts.colors;
+        const bool has_colors = pts.has_colors;
         camera::PoissonOptions o;
         o.depth = depth;
         o.trim_distance = trim_distance;

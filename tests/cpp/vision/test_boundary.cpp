@@ -11,21 +11,12 @@
 #include "rvc/vision/boundary.hpp"
 #include "rvc/vision/cloud.hpp"
 #include "rvc/vision/fitting.hpp"
+#include "slanted_depth.hpp"
 
 using namespace rvc::vision;
 
-namespace {
-
-const Intrinsics kK{300.0, 310.0, 31.5, 23.5};
-
-std::vector<float> slanted_depth(int H, int W) {
-  std::vector<float> d(static_cast<std::size_t>(H) * W);
-  for (int v = 0; v < H; ++v)
-    for (int u = 0; u < W; ++u) d[v * W + u] = 1.0f + 0.002f * u + 0.001f * v;
-  return d;
-}
-
-}  // namespace
+using test_scene::kK;
+using test_scene::slanted_depth;
 
 TEST(Boundary, SquareMaskCorners) {
   // A fronto-parallel plane at z = 1 with a square mask: the corners are the outer pixels'.

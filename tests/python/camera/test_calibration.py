@@ -1,6 +1,4 @@
-"""The rasteriser against closed forms: depth of planes, perspective-correct texture
-coordinates, silhouettes, occlusion; the textured models; chessboard calibration on
-rendered views."""
+"""Chessboard calibration on rendered views recovers the intrinsics."""
 
 import numpy as np
 import pytest
@@ -11,21 +9,6 @@ from rvc.synthetic import models
 
 K = vision.Intrinsics(500.0, 500.0, 159.5, 119.5)
 W, H = 320, 240
-
-
-def quad(z0=0.0, half=0.5):
-    V = np.array([[-half, -half, z0], [half, -half, z0], [half, half, z0], [-half, half, z0]])
-    F = np.array([[0, 1, 2], [0, 2, 3]])
-    uv = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
-    return V, F, uv
-
-
-def ray_plane(pose, n_world, d_world, u, v):
-    """Camera depth z where the ray of pixel (u, v) meets the world plane n . X = d."""
-    ray = np.stack([(u - K.cx) / K.fx, (v - K.cy) / K.fy, np.ones_like(u)], axis=-1)
-    n_cam = pose.R @ n_world
-    d_cam = d_world + n_cam @ pose.t  # n_cam . x_cam = d_cam
-    return d_cam / (ray @ n_cam)
 
 
 def test_chessboard_calibration_recovers_the_intrinsics():

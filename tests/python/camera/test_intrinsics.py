@@ -1,38 +1,9 @@
-"""Camera pose: Fiore's linear method against the ground truth and OpenCV, refinement,
-RANSAC, projection and the intrinsics helpers."""
+"""Intrinsics from a 35 mm-equivalent focal length."""
 
-import cv2
 import numpy as np
 import pytest
 import rvc
-from hypothesis import strategies as st
 from rvc import vision
-from scipy.spatial.transform import Rotation
-
-K = np.array([[800.0, 0.0, 320.5], [0.0, 790.0, 240.5], [0.0, 0.0, 1.0]])
-
-
-def scene(n, rng, *, planar=False, noise_px=0.0, distance=6.0, spread=1.0):
-    """n model points in a cube (or a tilted square) of half-side `spread`, seen by a random
-    camera `distance` away; returns (X, x, R, t)."""
-    X = rng.uniform(-spread, spread, (n, 3))
-    if planar:
-        X[:, 2] = 0.0
-        X = X @ Rotation.from_rotvec(rng.normal(size=3) * 0.5).as_matrix().T
-    R = Rotation.random(random_state=rng.integers(1 << 31)).as_matrix()
-    t = np.array([0.0, 0.0, distance]) + rng.normal(size=3) * 0.2
-    c = X @ R.T + t
-    x = c[:, :2] / c[:, 2:] * [K[0, 0], K[1, 1]] + K[:2, 2]
-    return X, x + rng.normal(size=x.shape) * noise_px, R, t
-
-
-def opencv_pose(X, x, flags):
-    ok, rvec, tvec = cv2.solvePnP(X, x, K, None, flags=flags)
-    assert ok
-    return cv2.Rodrigues(rvec)[0], tvec.ravel()
-
-
-finite = st.floats(-1e3, 1e3, allow_nan=False)
 
 
 def test_intrinsics_from_35mm():

@@ -1,5 +1,5 @@
-"""Camera pose: Fiore's linear method against the ground truth and OpenCV, refinement,
-RANSAC, projection and the intrinsics helpers."""
+"""Camera pose: Fiore's linear method against the ground truth and OpenCV, refinement, RANSAC,
+projection."""
 
 import cv2
 import numpy as np

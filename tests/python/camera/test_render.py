@@ -1,6 +1,5 @@
-"""The rasteriser against closed forms: depth of planes, perspective-correct texture
-coordinates, silhouettes, occlusion; the textured models; chessboard calibration on
-rendered views."""
+"""The rasteriser against closed forms: depth of planes, perspective-correct texture coordinates,
+silhouettes, occlusion, shading; the textured models."""
 
 import numpy as np
 import pytest

@@ -1,5 +1,4 @@
-"""2D image analysis: morphology against a direct implementation and scikit-image, region
-properties against closed forms and scikit-image through the documented mapping."""
+"""Morphology against a direct implementation and scikit-image; Otsu against scikit-image; bad input."""
 
 import math
 
@@ -42,15 +41,6 @@ def random_image(rng, dtype, shape=(23, 31)):
     return (rng.random(shape) * 1000).astype(dtype)
 
 
-def nested_rings(n, size=101):
-    yy, xx = np.mgrid[0:size, 0:size]
-    r = np.hypot(xx - size // 2, yy - size // 2)
-    mask = np.zeros((size, size), bool)
-    for k in range(n):
-        mask |= (r >= 45 - 10 * k) & (r < 48 - 10 * k)
-    return mask, r
-
-
 def ellipse(shape, cx, cy, a, b, angle_deg):
     """Pixels whose centres lie in the ellipse, angle counter-clockwise with y up."""
     yy, xx = np.mgrid[0 : shape[0], 0 : shape[1]]
@@ -59,17 +49,6 @@ def ellipse(shape, cx, cy, a, b, angle_deg):
     u = dx * math.cos(t) + dy * math.sin(t)
     w = -dx * math.sin(t) + dy * math.cos(t)
     return (u / a) ** 2 + (w / b) ** 2 <= 1
-
-
-def shapes_image():
-    labels = np.zeros((220, 260), np.int32)
-    labels[ellipse(labels.shape, 60, 60, 45, 18, 30)] = 1
-    labels[ellipse(labels.shape, 180, 60, 25, 25, 0)] = 2
-    labels[140:190, 20:110] = 3
-    labels[ellipse(labels.shape, 190, 160, 40, 15, -60)] = 4
-    tri = np.tril(np.ones((40, 40), bool))
-    labels[100:140, 120:160][tri] = 5
-    return labels
 
 
 @pytest.mark.parametrize("dtype", DTYPES)

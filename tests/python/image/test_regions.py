@@ -1,5 +1,5 @@
-"""2D image analysis: morphology against a direct implementation and scikit-image, region
-properties against closed forms and scikit-image through the documented mapping."""
+"""Hole filling, area opening and labelling against flood fills and scipy; region properties against
+closed forms and scikit-image through the documented mapping."""
 
 import math
 
@@ -15,31 +15,6 @@ from hypothesis.extra import numpy as hnp
 from rvc import image
 from rvc.image import regionprops, to_skimage
 from scipy import ndimage as ndi
-
-DTYPES = [np.bool_, np.uint8, np.uint16, np.float32, np.float64]
-
-
-def direct(image, radius, op):
-    """Min or max over the exact disk, ignoring pixels outside the image."""
-    H, W = image.shape
-    out = np.empty_like(image)
-    offsets = [
-        (dy, dx)
-        for dy in range(-radius, radius + 1)
-        for dx in range(-radius, radius + 1)
-        if dx * dx + dy * dy <= radius * radius
-    ]
-    for y in range(H):
-        for x in range(W):
-            vals = [image[y + dy, x + dx] for dy, dx in offsets if 0 <= y + dy < H and 0 <= x + dx < W]
-            out[y, x] = op(vals)
-    return out
-
-
-def random_image(rng, dtype, shape=(23, 31)):
-    if dtype is np.bool_:
-        return rng.random(shape) < 0.6
-    return (rng.random(shape) * 1000).astype(dtype)
 
 
 def nested_rings(n, size=101):

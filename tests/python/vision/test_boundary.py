@@ -1,42 +1,15 @@
-"""PCA canonical frames, RANSAC planes and lines, boundaries and corners: oracles and properties."""
+"""Boundaries of masks in organised clouds: side lines and corners of a rectangle; bad masks."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 import rvc
-from hypothesis import strategies as st
 from rvc import vision
-
-
-def random_rotation(rng):
-    q, r = np.linalg.qr(rng.normal(size=(3, 3)))
-    q *= np.sign(np.diag(r))
-    if np.linalg.det(q) < 0:
-        q[:, 0] = -q[:, 0]
-    return q
-
-
-def skewed_shape(rng, n=5000):
-    """A shape with distinct variances and nonzero skewness along every axis."""
-    p = rng.normal(size=(n, 3)) * [0.3, 0.15, 0.05]
-    return p + [0.4, 0.2, 0.06] * rng.exponential(size=(n, 3)) * [0.3, 0.2, 0.1]
-
-
-def noisy_plane(rng, n=20000, outliers=0.3, noise=0.001):
-    ni = int(n * (1 - outliers))
-    R = random_rotation(rng)
-    inl = np.c_[rng.uniform(-0.5, 0.5, (ni, 2)), rng.normal(0, noise, ni)]
-    out = rng.uniform(-0.5, 0.5, (n - ni, 3))
-    t = np.array([0.1, -0.2, 1.2])
-    return np.r_[inl, out] @ R.T + t, R[:, 2], t, ni
 
 
 def angle_deg(a, b):
     return np.degrees(np.arccos(min(1.0, abs(float(np.dot(a, b)) / np.linalg.norm(a) / np.linalg.norm(b)))))
-
-
-finite = st.floats(-1e3, 1e3)
 
 
 def rectangle_cloud(H=120, W=160, noise=0.0):

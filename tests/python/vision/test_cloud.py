@@ -1,4 +1,4 @@
-"""Back-projection and organised meshes against closed forms; cloud and mesh files round-trip."""
+"""Back-projection against closed forms, fuzzing; normals of organised clouds."""
 
 from __future__ import annotations
 
@@ -19,11 +19,6 @@ def closed_form(depth, K, zmin, zmax):
     z = depth.astype(np.float64)
     ok = np.isfinite(z) & (z > 0) & (z >= zmin) & (z <= zmax)
     return np.stack([(u - K.cx) * z / K.fx, (v - K.cy) * z / K.fy, z], axis=-1), ok
-
-
-def surface(H=40, W=50, tilt=0.2):
-    v, u = np.mgrid[0:H, 0:W]
-    return (1.0 + tilt * u / W + 0.05 * np.sin(v / 7.0)).astype(np.float32)
 
 
 def test_back_projection_matches_the_closed_form():

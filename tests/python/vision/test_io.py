@@ -1,4 +1,4 @@
-"""Back-projection and organised meshes against closed forms; cloud and mesh files round-trip."""
+"""Cloud and mesh files round-trip through PCL; clear errors."""
 
 from __future__ import annotations
 
@@ -6,21 +6,6 @@ import numpy as np
 import pytest
 import rvc
 from rvc import vision
-
-K = vision.Intrinsics(525.0, 520.0, 319.5, 239.5)
-
-
-def closed_form(depth, K, zmin, zmax):
-    H, W = depth.shape
-    v, u = np.mgrid[0:H, 0:W]
-    z = depth.astype(np.float64)
-    ok = np.isfinite(z) & (z > 0) & (z >= zmin) & (z <= zmax)
-    return np.stack([(u - K.cx) * z / K.fx, (v - K.cy) * z / K.fy, z], axis=-1), ok
-
-
-def surface(H=40, W=50, tilt=0.2):
-    v, u = np.mgrid[0:H, 0:W]
-    return (1.0 + tilt * u / W + 0.05 * np.sin(v / 7.0)).astype(np.float32)
 
 
 @pytest.mark.parametrize("ext", ["ply", "pcd"])

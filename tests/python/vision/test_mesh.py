@@ -1,4 +1,4 @@
-"""Back-projection and organised meshes against closed forms; cloud and mesh files round-trip."""
+"""Organised meshes: triangles per cell, holes and discontinuities, colours."""
 
 from __future__ import annotations
 
@@ -7,14 +7,6 @@ import pytest
 from rvc import vision
 
 K = vision.Intrinsics(525.0, 520.0, 319.5, 239.5)
-
-
-def closed_form(depth, K, zmin, zmax):
-    H, W = depth.shape
-    v, u = np.mgrid[0:H, 0:W]
-    z = depth.astype(np.float64)
-    ok = np.isfinite(z) & (z > 0) & (z >= zmin) & (z <= zmax)
-    return np.stack([(u - K.cx) * z / K.fx, (v - K.cy) * z / K.fy, z], axis=-1), ok
 
 
 def surface(H=40, W=50, tilt=0.2):

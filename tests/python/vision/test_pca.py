@@ -1,4 +1,4 @@
-"""PCA canonical frames, RANSAC planes and lines, boundaries and corners: oracles and properties."""
+"""PCA canonical frames against numpy and under rigid motions; bad input."""
 
 from __future__ import annotations
 
@@ -7,14 +7,7 @@ import pytest
 import rvc
 from hypothesis import strategies as st
 from rvc import vision
-
-
-def random_rotation(rng):
-    q, r = np.linalg.qr(rng.normal(size=(3, 3)))
-    q *= np.sign(np.diag(r))
-    if np.linalg.det(q) < 0:
-        q[:, 0] = -q[:, 0]
-    return q
+from rvc.geometry import random_rotation
 
 
 def skewed_shape(rng, n=5000):
@@ -23,47 +16,7 @@ def skewed_shape(rng, n=5000):
     return p + [0.4, 0.2, 0.06] * rng.exponential(size=(n, 3)) * [0.3, 0.2, 0.1]
 
 
-def noisy_plane(rng, n=20000, outliers=0.3, noise=0.001):
-    ni = int(n * (1 - outliers))
-    R = random_rotation(rng)
-    inl = np.c_[rng.uniform(-0.5, 0.5, (ni, 2)), rng.normal(0, noise, ni)]
-    out = rng.uniform(-0.5, 0.5, (n - ni, 3))
-    t = np.array([0.1, -0.2, 1.2])
-    return np.r_[inl, out] @ R.T + t, R[:, 2], t, ni
-
-
-def angle_deg(a, b):
-    return np.degrees(np.arccos(min(1.0, abs(float(np.dot(a, b)) / np.linalg.norm(a) / np.linalg.norm(b)))))
-
-
 finite = st.floats(-1e3, 1e3)
-
-
-def rectangle_cloud(H=120, W=160, noise=0.0):
-    """A camera facing a tilted rectangle on a far background: returns cloud, mask, corners."""
-    K = vision.Intrinsics(200.0, 200.0, (W - 1) / 2, (H - 1) / 2)
-    n = np.array([0.0, -0.3, -1.0]) / np.linalg.norm([0.0, -0.3, -1.0])
-    d0 = 1.0
-    v, u = np.mgrid[0:H, 0:W]
-    rays = np.stack([(u - K.cx) / K.fx, (v - K.cy) / K.fy, np.ones_like(u, float)], -1)
-    z = d0 / -(rays @ n)  # n . (z ray) + d0 = 0
-    P = rays * z[..., None]
-    # In-plane axes: a rectangle 0.2 x 0.12 rotated by 25 degrees in the plane.
-    e1 = np.cross(n, [0, 1.0, 0])
-    e1 /= np.linalg.norm(e1)
-    e2 = np.cross(n, e1)
-    c0 = np.array([0.0, 0.0, d0 / -n[2]])  # where the optical axis meets the plane
-    th = np.radians(25)
-    a1, a2 = np.cos(th) * e1 + np.sin(th) * e2, -np.sin(th) * e1 + np.cos(th) * e2
-    rel = P - c0
-    s1, s2 = rel @ a1, rel @ a2
-    inside = (np.abs(s1) <= 0.10) & (np.abs(s2) <= 0.06)
-    depth = np.where(inside, z, 3.0).astype(np.float32)
-    rng = np.random.default_rng(0)
-    depth += (rng.normal(0, noise, depth.shape)).astype(np.float32)
-    corners = np.array([c0 + sa * 0.10 * a1 + sb * 0.06 * a2 for sa, sb in [(1, 1), (-1, 1), (-1, -1), (1, -1)]])
-    cloud = vision.cloud_from_depth(depth, K, zmax=2.0)
-    return cloud, inside, corners
 
 
 def test_eigenvalues_agree_with_numpy_eigh():
