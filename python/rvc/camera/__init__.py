@@ -96,10 +96,14 @@ __all__ = [
 
 def __getattr__(name: str):
     # Reconstruction (pycolmap) and the reference-model pipeline load on first use.
-    if name in ("reconstruct", "load_reconstruction", "Reconstruction", "densify", "DenseOptions", "CameraView"):
+    if name in ("reconstruct", "load_reconstruction", "Reconstruction", "CameraView"):
         from rvc.camera import reconstruction
 
         return getattr(reconstruction, name)
+    if name in ("densify", "DenseOptions"):
+        from rvc.camera import dense
+
+        return getattr(dense, name)
     if name in ("ReferenceModel", "Localization"):
         from rvc.camera import reference
 

@@ -1,0 +1,177 @@
+"""The dense stage of a reconstruction: depth maps of view pairs kept where they agree,
+fused on a voxel grid, a Poisson mesh and vertex colours from the best-viewing camera.
+
+The numerics are C++ (``rvc.camera``: pair_depth, consistent_depth, organized_normals,
+fuse_voxels, poisson_mesh, best_view_colors); this module orchestrates them.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from rvc._camera import best_view_colors as _best_view_colors
+from rvc._camera import fuse_voxels
+from rvc._vision import organized_normals
+from rvc.camera.reconstruction import Reconstruction, _undistorted
+from rvc.errors import InvalidInputError
+from rvc.progress import ProgressLike, track
+
+__all__ = ["DenseOptions", "densify", "best_view_colors"]
+
+
+@dataclass
+class DenseOptions:
+    neighbours: int = 3  # stereo partners per view; depths kept where two pairs agree
+    min_angle_deg: float = 6.0  # partners' viewing directions differ by at least this
+    max_angle_deg: float = 35.0  # and at most this
+    tolerance: float = 0.01  # relative depth agreement between the pairs
+    block_size: int = 5  # SGBM window
+    uniqueness: int = 5  # SGBM uniqueness ratio (percent); the pair check removes the wrong ones
+    voxel: float = 0.0  # fusion voxel (world units); 0: two pixels at the median depth
+    poisson_depth: int = 8
+    trim_voxels: float = 3.0  # mesh triangles farther than this many voxels from the cloud are cut
+
+
+def _partners(rec: Reconstruction, name: str, o: DenseOptions) -> list[str]:
+    cam = rec.cameras[name]
+    z = cam.R[2]
+    cands = []
+    for other, c in rec.cameras.items():
+        if other == name:
+            continue
+        angle = np.degrees(np.arccos(np.clip(z @ c.R[2], -1, 1)))
+        if o.min_angle_deg <= angle <= o.max_angle_deg:
+            cands.append((np.linalg.norm(c.center - cam.center), other))
+    return [n for _, n in sorted(cands)[: o.neighbours]]
+
+
+def best_view_colors(
+    rec: Reconstruction, vertices: np.ndarray, faces: np.ndarray, images: dict[str, np.ndarray]
+) -> np.ndarray:
+    """Vertex colours from the camera that sees each vertex most squarely: the mesh's own
+    z-buffer in every view decides visibility, the angle between the vertex normal and the
+    ray to the camera picks the view, the colour is read bilinearly there (C++)."""
+    names = list(rec.cameras)
+    cams = [rec.cameras[n] for n in names]
+    return _best_view_colors(vertices, faces, [images[n] for n in names], [c.K for c in cams], [c.pose for c in cams])
+
+
+def densify(
+    rec: Reconstruction,
+    options: DenseOptions | None = None,
+    *,
+    mesh: bool = True,
+    texture: bool = True,
+    progress: ProgressLike = True,
+    stream=None,
+) -> Reconstruction:
+    """Dense cloud (and mesh) of a reconstruction: for every registered view, depth maps
+    from its stereo partners (rvc's rectification, OpenCV's SGBM) kept where they agree,
+    back-projected with normals and colours, fused on a voxel grid; then a Poisson mesh
+    (PCL) trimmed to the cloud, its vertex colours from the best-viewing camera (`texture`)
+    or from the nearest cloud point. Writes dense.ply and mesh.ply next to the sparse
+    results."""
+    from PIL import Image
+
+    from rvc import vision
+    from rvc.camera import consistent_depth, pair_depth, poisson_mesh
+
+    o = options or DenseOptions()
+    image_dir = os.path.join(rec.out_dir, "colmap", "images")
+    names = rec.registered
+    grey, rgb = {}, {}
+    for n in names:
+        with Image.open(os.path.join(image_dir, n)) as im:
+            a = _undistorted(np.asarray(im.convert("RGB")), rec.cameras[n])
+        rgb[n] = a
+        grey[n] = np.round(a @ [0.299, 0.587, 0.114]).astype(np.uint8)
+    pts, cols, nors = [], [], []
+    times = {}
+    t0 = time.perf_counter()
+    depth_scale = []
+    with track(progress, len(names) + (1 if mesh else 0), "rvc dense", stream) as bar:
+        for n in names:
+            bar.update(f"depth of {n}")
+            cam = rec.cameras[n]
+            _, _, X = rec.observations(n)
+            if len(X) < 10:
+                continue
+            z = X @ cam.R[2] + cam.t[2]
+            zmin, zmax = float(np.percentile(z, 1)) * 0.8, float(np.percentile(z, 99)) * 1.25
+            maps = []
+            for m in _partners(rec, n, o):
+                c2 = rec.cameras[m]
+                try:
+                    maps.append(
+                        pair_depth(
+                            grey[n],
+                            cam.K,
+                            cam.pose,
+                            grey[m],
+                            c2.K,
+                            c2.pose,
+                            zmin=zmin,
+                            zmax=zmax,
+                            block_size=o.block_size,
+                            uniqueness=o.uniqueness,
+                            max_disparities=768,
+                        )
+                    )
+                except InvalidInputError:
+                    continue
+            if len(maps) < 2:
+                continue
+            # A depth stands where two of the partners' maps agree on it.
+            d = np.full(maps[0].shape, np.nan, np.float32)
+            for i in range(len(maps)):
+                for j in range(i + 1, len(maps)):
+                    c = consistent_depth(maps[i], maps[j], tolerance=o.tolerance)
+                    d = np.where(np.isnan(d), c, d)
+            cloud = vision.cloud_from_depth(d, cam.intrinsics)
+            normals = organized_normals(cloud.xyz)
+            ok = cloud.valid & np.isfinite(normals).all(axis=-1)
+            if not ok.any():
+                continue
+            P = cloud.xyz[ok].astype(float)
+            pts.append((P - cam.t) @ cam.R)  # R^T (x - t)
+            nors.append(normals[ok] @ cam.R)
+            cols.append(rgb[n][ok])
+            depth_scale.append(np.median(P[:, 2]) / cam.K[0, 0])
+        times["depth"] = time.perf_counter() - t0
+        if not pts:
+            raise InvalidInputError("no view had two stereo partners that agreed on a depth")
+        P = np.concatenate(pts)
+        N = np.concatenate(nors)
+        C = np.concatenate(cols)
+        voxel = o.voxel or 2.0 * float(np.median(depth_scale))
+        fused = fuse_voxels(P, N, C, voxel=voxel)
+        k = len(fused)
+        rec.dense_points, rec.dense_normals, rec.dense_colors = fused.points, fused.normals, fused.colors
+        vision.write_cloud(os.path.join(rec.out_dir, "dense.ply"), rec.dense_points, rec.dense_colors)
+        rec.report["dense"] = {"points": int(k), "voxel": voxel, "views": len(pts)}
+        if mesh:
+            bar.update("Poisson mesh")
+            t1 = time.perf_counter()
+            surface = poisson_mesh(
+                rec.dense_points,
+                rec.dense_normals,
+                rec.dense_colors,
+                depth=o.poisson_depth,
+                trim_distance=o.trim_voxels * voxel,
+            )
+            V, F = surface.vertices, surface.faces
+            if texture and len(F):
+                surface.colors = best_view_colors(rec, V, F, rgb)
+            rec.mesh = surface
+            vision.write_mesh(os.path.join(rec.out_dir, "mesh.ply"), surface)
+            times["mesh"] = time.perf_counter() - t1
+            rec.report["mesh"] = {"vertices": int(len(V)), "faces": int(len(F))}
+    rec.report.setdefault("times_s", {}).update({f"dense_{k}": v for k, v in times.items()})
+    with open(os.path.join(rec.out_dir, "report.json"), "w", encoding="utf-8") as fh:
+        json.dump(rec.report, fh, indent=1)
+    return rec
