@@ -3,7 +3,9 @@
 pybind11 answers a call it cannot match with the whole signature ("incompatible function
 arguments ... Invoked with ..."). :func:`checked` wraps a bound function so that an unknown
 keyword raises the usual Python message instead, with the nearest valid name:
-``trapezoidal() got an unexpected keyword argument 'vmx' (did you mean 'vmax'?)``.
+``trapezoidal() got an unexpected keyword argument 'vmx' (did you mean 'vmax'?)``. The
+wrapper is a C++ callable that forwards by vectorcall, so a successful call costs tens of
+nanoseconds more, not a Python frame.
 """
 
 from __future__ import annotations
@@ -12,6 +14,8 @@ import difflib
 import functools
 import re
 from typing import Callable, TypeVar
+
+from rvc._traj import _checked
 
 F = TypeVar("F", bound=Callable)
 
@@ -22,22 +26,18 @@ def _parameters(f: Callable) -> list:
     return re.findall(r"(?:^|,\s*)\**(\w+)(?=:|\s*=|,|$)", inside)
 
 
+def _explain(f: Callable, keywords: tuple) -> None:
+    """Raises a TypeError naming an unknown keyword of ``f`` (and the nearest valid one)."""
+    names = _parameters(f)
+    for key in keywords:
+        if key not in names:
+            near = difflib.get_close_matches(key, names, n=1)
+            hint = f" (did you mean {near[0]!r}?)" if near else f"; it takes {', '.join(names)}"
+            raise TypeError(f"{f.__name__}() got an unexpected keyword argument {key!r}{hint}") from None
+
+
 def checked(f: F) -> F:
     """``f`` with a Python-style TypeError for unknown keyword arguments."""
-    names = _parameters(f)
-
-    @functools.wraps(f)
-    def call(*args, **kwargs):
-        try:
-            return f(*args, **kwargs)
-        except TypeError as e:
-            if "incompatible function arguments" not in str(e):
-                raise
-            for key in kwargs:
-                if key not in names:
-                    near = difflib.get_close_matches(key, names, n=1)
-                    hint = f" (did you mean {near[0]!r}?)" if near else f"; it takes {', '.join(names)}"
-                    raise TypeError(f"{f.__name__}() got an unexpected keyword argument {key!r}{hint}") from None
-            raise
-
-    return call  # type: ignore[return-value]
+    wrapper = _checked(f, _explain)
+    functools.update_wrapper(wrapper, f)
+    return wrapper  # type: ignore[return-value]

@@ -237,6 +237,11 @@ class Trajectory:
     @property
     def t1(self) -> float:
         ...
+def _checked(function: collections.abc.Callable, handler: collections.abc.Callable) -> collections.abc.Callable:
+    """
+    function, forwarded without a Python frame; a TypeError of a call with keywords goes through
+    handler(function, keyword_names) first, which may raise a clearer one.
+    """
 def arc(*, center: numpy.typing.ArrayLike, start: numpy.typing.ArrayLike, normal: numpy.typing.ArrayLike, angle: typing.SupportsFloat | typing.SupportsIndex) -> Path:
     """
     The circular arc about center from start, turning by angle (radians, right-hand rule about normal).

@@ -62,6 +62,12 @@ def test_misspelt_keyword_names_the_nearest_one():
         traj.trapezoidal(0, 1, amax=1, vmx=2)
     with pytest.raises(TypeError, match="it takes q0, q1"):
         traj.trapezoidal(0, 1, zzz=2)
+    with pytest.raises(TypeError, match="incompatible function arguments"):  # not a keyword: pybind11's own
+        traj.trapezoidal(0, 1, object())
+    with pytest.raises(rvc.InvalidInputError):  # errors of a matched call pass through
+        traj.trapezoidal(0, 1, amax=-1, vmax=1)
+    assert repr(traj.trapezoidal) == "<rvc function trapezoidal>"
+    assert traj.trapezoidal.__doc__ == traj.trapezoidal.__wrapped__.__doc__
 
 
 def test_reprs_are_short():

@@ -1,10 +1,12 @@
 // The extension module rvc._traj: trajectories in joint and operational space.
+#include "../common/checked.hpp"
 #include "../common/errors.hpp"
 #include "traj.hpp"
 
 PYBIND11_MODULE(_traj, m) {
   m.doc() = "rvc C++ core: joint-space trajectories (piecewise polynomials), paths and Cartesian trajectories.";
   rvc::bindings::register_errors();
+  rvc::bindings::add_checked(m);
   rvc::bindings::bind_piecewise_polynomial(m);
   rvc::bindings::bind_polynomial(m);
   rvc::bindings::bind_trapezoidal(m);
