@@ -10,7 +10,7 @@ import numpy as np
 
 from rvc import vision
 from rvc.camera.reference import ReferenceModel, plot_cameras, plot_localization
-from rvc.geometry import look_at
+from rvc.geometry import look_at, random_rotation
 from rvc.report import Figure, Section
 from rvc.synthetic import models
 
@@ -57,18 +57,6 @@ def _scene():
     return box, K, ref, model, views, locs
 
 
-def _random_rotation(rng) -> np.ndarray:
-    """A uniformly distributed rotation, from a random unit quaternion."""
-    w, x, y, z = (q := rng.normal(size=4)) / np.linalg.norm(q)
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-        ]
-    )
-
-
 @cache
 def _noise_study():
     """Mean rotation error of Fiore and Fiore + Levenberg-Marquardt over random scenes."""
@@ -79,7 +67,7 @@ def _noise_study():
 
     def trial(sigma, distance):
         X = rng.uniform(-1, 1, (50, 3))
-        R = _random_rotation(rng)
+        R = random_rotation(rng)
         t = np.array([0, 0, distance]) + rng.normal(size=3) * 0.2
         c = X @ R.T + t
         x = c[:, :2] / c[:, 2:] * 800 + [320, 240] + rng.normal(size=(50, 2)) * sigma

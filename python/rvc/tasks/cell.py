@@ -18,6 +18,7 @@ import numpy as np
 
 from rvc import robot as _robot
 from rvc import vision
+from rvc.geometry import quat_from_matrix, rot_x, rot_y, rot_z
 
 # Headless rendering: MuJoCo's EGL backend on Mesa (software rasterisation when there is no
 # GPU). Set before mujoco is first imported; a caller's own choice wins.
@@ -85,12 +86,9 @@ def marker_texture(marker_id: int, side_px: int, margin: float) -> np.ndarray:
     return np.stack([m] * 3, axis=-1)
 
 
-def _quat_x(angle: float) -> str:
-    return f"{np.cos(angle / 2):.12g} {np.sin(angle / 2):.12g} 0 0"
-
-
-def _quat_z(angle: float) -> str:
-    return f"{np.cos(angle / 2):.12g} 0 0 {np.sin(angle / 2):.12g}"
+def _quat(R: np.ndarray) -> str:
+    """A rotation as MuJoCo's quat attribute (w x y z, the order of rvc.geometry)."""
+    return " ".join(f"{v:.12g}" for v in quat_from_matrix(R))
 
 
 def _arm_xml(ur5) -> str:
@@ -114,32 +112,15 @@ def _arm_xml(ur5) -> str:
             f'<body name="link{k + 1}" gravcomp="1">'
             f'<joint name="j{k + 1}" type="hinge" axis="0 0 1" range="-6.2832 6.2832" armature="0.05" damping="3"/>'
             + "".join(geoms)
-            + f'<body name="frame{k + 1}" pos="{a:.12g} 0 {d:.12g}" quat="{_quat_x(alpha)}" gravcomp="1">'
+            + f'<body name="frame{k + 1}" pos="{a:.12g} 0 {d:.12g}" quat="{_quat(rot_x(alpha))}" gravcomp="1">'
         )
     return "".join(open_tags), "</body></body>" * 6
-
-
-def rot_y(angle: float) -> np.ndarray:
-    """Rotation by `angle` (rad) about y."""
-    c, s = np.cos(angle), np.sin(angle)
-    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
-
-
-def rot_z(angle: float) -> np.ndarray:
-    """Rotation by `angle` (rad) about z."""
-    c, s = np.cos(angle), np.sin(angle)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
 def _wrist_camera_quat() -> str:
     """MuJoCo camera orientation: its frame is OpenCV's turned by pi about x (it looks along
     -z with image y up)."""
-    import mujoco
-
-    R = rot_y(np.radians(WRIST_CAMERA["tilt_deg"])) @ np.diag([1.0, -1.0, -1.0])
-    q = np.zeros(4)
-    mujoco.mju_mat2Quat(q, R.ravel())
-    return " ".join(f"{v:.12g}" for v in q)
+    return _quat(rot_y(np.radians(WRIST_CAMERA["tilt_deg"])) @ np.diag([1.0, -1.0, -1.0]))
 
 
 def _gripper_xml() -> str:
@@ -192,7 +173,7 @@ def build_model_xml(layout: CellLayout, ur5=None) -> tuple[str, dict[str, bytes]
     h = CUBE_SIZE / 2
     for i, (x, y, yaw) in layout.cubes.items():
         bodies.append(
-            f'<body name="cube{i}" pos="{x:.6g} {y:.6g} {h + 1e-4:.6g}" quat="{_quat_z(yaw)}">'
+            f'<body name="cube{i}" pos="{x:.6g} {y:.6g} {h + 1e-4:.6g}" quat="{_quat(rot_z(yaw))}">'
             "<freejoint/>"
             f'<geom name="cube{i}" type="box" size="{h} {h} {h}" rgba="{colours[i]}" mass="{CUBE_MASS}" '
             'friction="1.2 0.02 0.002" condim="4"/>'
@@ -203,7 +184,7 @@ def build_model_xml(layout: CellLayout, ur5=None) -> tuple[str, dict[str, bytes]
     for i, (x, y, yaw) in layout.destinations.items():
         s = MARKER_SIDE_DEST * 1.5 / 2
         bodies.append(
-            f'<geom name="dest{i}" type="box" pos="{x:.6g} {y:.6g} 0.0002" quat="{_quat_z(yaw)}" '
+            f'<geom name="dest{i}" type="box" pos="{x:.6g} {y:.6g} 0.0002" quat="{_quat(rot_z(yaw))}" '
             f'size="{s:.6g} {s:.6g} 0.0002" material="marker{i}" contype="0" conaffinity="0"/>'
         )
     arm_open, arm_close = _arm_xml(ur5)

@@ -20,6 +20,7 @@ import numpy as np
 import rvc
 from rvc import robot as _robot
 from rvc import traj, vision
+from rvc.geometry import rot_y, rot_z, transform
 from rvc.progress import ProgressLike, track
 from rvc.tasks import cell as _cell
 
@@ -87,13 +88,6 @@ def wrap(angle: float) -> float:
 
 def _pose_dict(x, y, z, yaw) -> dict[str, float]:
     return {"x": float(x), "y": float(y), "z": float(z), "yaw_deg": float(np.degrees(yaw))}
-
-
-def _T(R, p) -> np.ndarray:
-    T = np.eye(4)
-    T[:3, :3] = R
-    T[:3, 3] = p
-    return T
 
 
 class Simulation:
@@ -238,7 +232,7 @@ def detect(image: np.ndarray, T_world_cam: np.ndarray, K, t: float) -> list[Dete
         # Markers lie flat: of the two planar poses a small marker allows, take the one
         # whose normal is nearer the world's up seen from the camera.
         pose = vision.marker_pose(c, side, K, normal_hint=T_world_cam[2, :3])
-        W = T_world_cam @ _T(pose.R, pose.t)
+        W = T_world_cam @ transform(pose.R, pose.t)
         x = W[:3, 0]
         # The marker's distance along the viewing ray is the weak direction of a small
         # planar target; the markers lie on known planes (the table, the top of a cube
@@ -287,8 +281,8 @@ def grasp_yaws(mode: str, cube_yaw: float, dest_yaw: float) -> tuple[float, floa
 
 
 def tcp_rotation(mode: str, yaw: float, tilt_deg: float) -> np.ndarray:
-    R = _cell.rot_z(yaw) @ R_DOWN
-    return R @ _cell.rot_y(np.radians(tilt_deg)) if mode == "tilted" else R
+    R = rot_z(yaw) @ R_DOWN
+    return R @ rot_y(np.radians(tilt_deg)) if mode == "tilted" else R
 
 
 @dataclass
@@ -330,7 +324,7 @@ def run(
     layout = layout or _cell.random_layout(config.seed)
     sim = Simulation(layout, config)
     ur5 = _robot.UR5(tool=_cell.tcp_tool())
-    T_home = _T(R_DOWN, config.home)
+    T_home = transform(R_DOWN, config.home)
     # Elbow up, wrist down, the shoulder facing the table: the usual UR working posture.
     q_home = ur5.ik_nearest(T_home, [np.pi, -1.7, 1.7, -1.57, -1.57, -1.8])
     sim.set_configuration(q_home)
@@ -340,7 +334,7 @@ def run(
     say("scanning the table")
     path = scan_path(config)
     R_scan = R_DOWN
-    start = _T(R_scan, path.evaluate(0.0, up_to=0)[0])
+    start = transform(R_scan, path.evaluate(0.0, up_to=0)[0])
     to_start = _line(ur5, T_home, start, q_home, config)
     sim.run(to_start.trajectory)
     timing = traj.trapezoidal(0.0, path.length, amax=config.acceleration, vmax=config.scan_speed)
@@ -366,7 +360,7 @@ def run(
     sim.run(scan.trajectory, on_step=grab)
     fused = fuse(detections)
     say(f"scan: {len(frames)} frames, {len(detections)} detections, markers {sorted(fused)}")
-    back = _line(ur5, _T(R_scan, path.evaluate(path.length, up_to=0)[0]), T_home, scan.q[-1], config)
+    back = _line(ur5, transform(R_scan, path.evaluate(path.length, up_to=0)[0]), T_home, scan.q[-1], config)
     sim.run(back.trajectory)
 
     # 2. Pick and place.
@@ -397,15 +391,15 @@ def run(
             z_grasp = config.grasp_height
             z_place = config.grasp_height + config.release_clearance
             waypoints = [
-                ("above cube", _T(R_pick, [*pc, config.approach_height]), None),
-                ("descend", _T(R_pick, [*pc, z_grasp]), None),
+                ("above cube", transform(R_pick, [*pc, config.approach_height]), None),
+                ("descend", transform(R_pick, [*pc, z_grasp]), None),
                 ("close", None, _cell.FINGER_TRAVEL),
-                ("rise", _T(R_pick, [*pc, config.approach_height]), None),
+                ("rise", transform(R_pick, [*pc, config.approach_height]), None),
                 ("home", T_home, None),
-                ("above destination", _T(R_place, [*pd, config.approach_height]), None),
-                ("descend", _T(R_place, [*pd, z_place]), None),
+                ("above destination", transform(R_place, [*pd, config.approach_height]), None),
+                ("descend", transform(R_place, [*pd, z_place]), None),
                 ("open", None, 0.0),
-                ("rise", _T(R_place, [*pd, config.approach_height]), None),
+                ("rise", transform(R_place, [*pd, config.approach_height]), None),
                 ("home", T_home, None),
             ]
             try:

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 import rvc
 from rvc import robot, vision
+from rvc.geometry import transform
 from rvc.tasks import cell, outputs
 from rvc.tasks import pick_and_place as pp
 
@@ -39,7 +40,7 @@ def test_simulated_tcp_and_camera_follow_rvc_kinematics():
 def test_wrist_camera_sees_markers_where_they_are():
     s = sim()
     ur5 = robot.UR5(tool=cell.tcp_tool())
-    q = ur5.ik_nearest(pp._T(pp.R_DOWN, [0.2, 0.0, 0.32]), [np.pi, -1.7, 1.7, -1.57, -1.57, -1.8])
+    q = ur5.ik_nearest(transform(pp.R_DOWN, [0.2, 0.0, 0.32]), [np.pi, -1.7, 1.7, -1.57, -1.57, -1.8])
     s.set_configuration(q)
     img = s.render("wrist", cell.WRIST_CAMERA["width"], cell.WRIST_CAMERA["height"])
     T_cam = ur5.fk(q) @ cell.camera_in_tcp()
