@@ -80,8 +80,10 @@ format: venv
 	$(VENV)/bin/clang-format -i $(CXX_SOURCES)
 
 # clang-tidy with the checks of .clang-tidy on every C++ source of the build (slow: minutes).
+# Boost's MPL headers (pulled in by PCL) trip a clang 18 diagnostic that gcc does not have.
 tidy: build
-	$(VENV)/bin/clang-tidy -p $(BUILD_PY) --quiet $(filter %.cpp,$(CXX_SOURCES))
+	printf '%s\n' $(filter %.cpp,$(CXX_SOURCES)) | xargs -P$(JOBS) -n4 $(VENV)/bin/clang-tidy -p $(BUILD_PY) --quiet \
+	  --extra-arg=-Wno-enum-constexpr-conversion
 
 test: lint test-cpp test-asan check-stubs test-python
 

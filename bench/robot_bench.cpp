@@ -81,5 +81,5 @@ int main() {
   const double nrt = std::chrono::duration<double>(Clock::now() - b).count() / M;
   std::printf("%-44s rvc %8.3f ms, %5.1f %% solved   KDL NR_JL: %8.3f ms, %5.1f %% solved\n",
               "UR5 numeric IK from random seeds, per call", num * 1e3, 100.0 * ok / M, nrt * 1e3, 100.0 * ok_kdl / M);
-  return sink > 0 ? 0 : 0;
+  return sink == -1.0 ? 1 : 0;  // reads sink, so the timed calls are kept
 }

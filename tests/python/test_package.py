@@ -115,3 +115,18 @@ def test_progress_takes_a_flag_or_a_callable():
     with track(False, 1, "title", out) as bar:
         bar.update("x")
     assert out.getvalue() == ""
+
+
+def test_result_dataclasses_have_one_line_reprs():
+    from rvc.image import analysis2d, fit_calibration
+    from rvc.synthetic import models, parts, scenes
+
+    scene = scenes.tabletop_scene(0)
+    frame = scenes.render(scene)
+    img = parts.coins_and_usb(seed=0)
+    objects = [scene, scene.camera, scene.boxes[0], frame, img, analysis2d.analyze_coins(img.image),
+               models.textured_box(), fit_calibration([1, 2, 3, 4], [2, 4, 6, 8], 1)]
+    for o in objects:
+        r = repr(o)
+        assert "\n" not in r and len(r) <= 200 and "[[" not in r, r
+    assert "<480 x 640 float32>" in repr(frame) or "<480 x 640 float64>" in repr(frame)

@@ -114,7 +114,7 @@ vertical).
           "kinds",
           [](const Path& p) {
             std::vector<std::string> k;
-            for (const auto& s : p.segments()) k.push_back(kind_name(s));
+            for (const auto& s : p.segments()) k.emplace_back(kind_name(s));
             return k;
           },
           "'line' or 'arc' per segment.")

@@ -22,6 +22,7 @@ namespace rvc::image {
 
 namespace {
 
+// NOLINTBEGIN(bugprone-macro-parentheses): the macro arguments are types and names.
 // dst = op(dst, a) and dst = op(dst, op(a, b)), one non-template function per type and
 // operation so that RVC_CLONES can give each an AVX2 variant.
 #define RVC_MORPH_KERNELS(T, NAME, EXPR)                                                       \
@@ -48,6 +49,7 @@ RVC_MORPH_KERNELS(float, fold_min, (y < x ? y : x))
 RVC_MORPH_KERNELS(float, fold_max, (y > x ? y : x))
 RVC_MORPH_KERNELS(double, fold_min, (y < x ? y : x))
 RVC_MORPH_KERNELS(double, fold_max, (y > x ? y : x))
+// NOLINTEND(bugprone-macro-parentheses)
 #undef RVC_MORPH_KERNELS
 
 template <class T>
@@ -207,6 +209,7 @@ double otsu_threshold(const T* image, std::size_t count) {
   return first + step * static_cast<double>(best_bin);
 }
 
+// NOLINTNEXTLINE(bugprone-macro-parentheses): T is a type.
 #define RVC_INSTANTIATE(T)                                           \
   template void morphology<T>(const T*, int, int, MorphOp, int, T*); \
   template double otsu_threshold<T>(const T*, std::size_t);

@@ -276,8 +276,9 @@ RegionProps regionprops(const std::int32_t* labels, int height, int width, const
       p.mean_intensity[i] += v;
       p.min_intensity[i] = std::min(p.min_intensity[i], v);
       p.max_intensity[i] = std::max(p.max_intensity[i], v);
-      weighted[i][0] += v * double(j % W);
-      weighted[i][1] += v * double(j / W);
+      const std::size_t row = j / W, column = j % W;
+      weighted[i][0] += v * static_cast<double>(column);
+      weighted[i][1] += v * static_cast<double>(row);
       weighted[i][2] += v;
     }
     p.weighted_centroid.assign(un, {kNaN, kNaN});

@@ -49,7 +49,7 @@ int UR5::ik(const Eigen::Isometry3d& T, double q6_free, Vector6d out[8]) const {
     throw Unreachable(
         str("the wrist centre is ", d4 - R, " m inside the cylinder of radius d4=", d4, " m about the base axis"));
   const double phi = std::atan2(P05.y(), P05.x()), psi = std::acos(std::min(1.0, d4 / R));
-  const Eigen::Isometry3d target_flange = T06i;
+  const Eigen::Isometry3d& target_flange = T06i;
   int count = 0;
   double worst_reach = INFINITY;  // smallest violation of the elbow's reach, for the message
   // Each angle is carried with its cosine and sine (c[i], s[i]): they come out of the

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rvc._camera import Intrinsics, Pose, detect_sift, match_descriptors, pnp_ransac, project, render_mesh
+from rvc._repr import short_repr
 from rvc.errors import InvalidInputError
 
 __all__ = ["ReferenceModel", "Localization", "visible_points", "plot_localization", "plot_cameras"]
@@ -80,6 +81,7 @@ def visible_points(
     return out
 
 
+@short_repr
 @dataclass
 class Localization:
     """The pose of a new image and the evidence for it: matched keypoints (points2d) and
@@ -99,6 +101,7 @@ class Localization:
         return project(self.points3d, self.K, self.pose)
 
 
+@short_repr
 @dataclass
 class ReferenceModel:
     """A reference image with K, its true pose, and SIFT keypoints with 3D model points."""

@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from rvc._repr import short_repr
 from rvc.errors import InvalidInputError
 from rvc.image import morphology as morph
 from rvc.image import regions
@@ -79,6 +80,7 @@ class SegmentParams:
                 raise InvalidInputError(f"{name} must be an integer >= {least}, got {value!r}")
 
 
+@short_repr
 @dataclass
 class Segmentation:
     """Every stage of :func:`segment`, for plots: the input, the estimated background, the
@@ -123,6 +125,7 @@ def segment(image: np.ndarray, params: SegmentParams = SegmentParams()) -> Segme
     return Segmentation(image, background, flat, t, binary, filled, mask, labels, count, props)
 
 
+@short_repr
 @dataclass
 class Analysis:
     """A classified segmentation: one class name and one display name per region (label
@@ -284,6 +287,7 @@ def _measure_parts(seg: Segmentation, params: PartsParams) -> tuple[np.ndarray, 
     }
 
 
+@short_repr
 @dataclass(frozen=True)
 class PartsCalibration:
     """Pixel measurements to millimetres: washer outer diameter (px) -> inner diameter,

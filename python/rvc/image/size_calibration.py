@@ -6,11 +6,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rvc._repr import short_repr
 from rvc.errors import InvalidInputError
 
 __all__ = ["PolynomialCalibration", "fit_calibration"]
 
 
+@short_repr
 @dataclass(frozen=True)
 class PolynomialCalibration:
     """A polynomial from pixel measurements to physical sizes, fitted by least squares on

@@ -9,10 +9,12 @@ import numpy as np
 
 import rvc
 from rvc import traj
+from rvc._repr import short_repr
 
 _SINGULAR = 1e-6  # |sin q5| below this: the wrist sign is undefined
 
 
+@short_repr
 @dataclass
 class JointTrajectoryResult:
     """The joint trajectory and what it went through."""

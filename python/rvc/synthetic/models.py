@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rvc._camera import Intrinsics, Pose, render_mesh
+from rvc._repr import short_repr
 from rvc.errors import InvalidInputError
 from rvc.geometry import look_at
 from rvc.progress import ProgressLike, track
@@ -32,6 +33,7 @@ __all__ = [
 BOX_PHOTOS = ("astronaut", "coffee", "chelsea", "rocket", "stereo_motorcycle", "immunohistochemistry")
 
 
+@short_repr
 @dataclass
 class TexturedMesh:
     """vertices (N, 3) float64, faces (M, 3) int64, uv (N, 2) in [0, 1] (v down the texture
@@ -48,6 +50,7 @@ class TexturedMesh:
         return float(np.linalg.norm(self.vertices.max(axis=0) - self.vertices.min(axis=0)))
 
 
+@short_repr
 @dataclass
 class View:
     """A rendered view: image (H, W, 3) uint8, depth (H, W) float32 (inf off the model), the

@@ -48,6 +48,7 @@ from typing import Any, Union
 
 import numpy as np
 
+from rvc._repr import short_repr
 from rvc.errors import InvalidInputError
 from rvc.synthetic._polygons import separated
 
@@ -131,6 +132,7 @@ class PartSpec:
     name: str | None = None
 
 
+@short_repr
 @dataclass
 class Part:
     """A rendered part: ``kind``, ``center`` ``(x, y)`` px, ``angle_deg``, ``size_mm``, ``label`` and ``name``.
@@ -148,6 +150,7 @@ class Part:
     name: str
 
 
+@short_repr
 @dataclass(eq=False)
 class PartsImage:
     """A rendered image: ``image`` (H, W) uint8, ``labels`` (H, W) int32 ground truth, the parts, scale, seed."""

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from rvc._repr import short_repr
 from rvc.geometry import inverse_transform, look_at, rot_z
 from rvc.synthetic._polygons import separated
 
@@ -77,6 +78,7 @@ def _frozen_array(value: object, shape: tuple[int, ...], name: str) -> np.ndarra
     return arr
 
 
+@short_repr
 @dataclass(frozen=True, eq=False)
 class Box:
     """An axis-aligned-in-z box (or book-like slab).
@@ -152,6 +154,7 @@ class Box:
         return self.rotation()[:, axis].copy()
 
 
+@short_repr
 @dataclass(frozen=True, eq=False)
 class Camera:
     """A pinhole camera without distortion.
@@ -262,6 +265,7 @@ class Camera:
         return Camera(fx, fy, cx, cy, width, height, T)
 
 
+@short_repr
 @dataclass(frozen=True, eq=False)
 class Scene:
     """Boxes on a table seen by a camera.
@@ -298,6 +302,7 @@ class Scene:
         return Box((0.0, 0.0, -TABLE_THICKNESS / 2), (w, h, TABLE_THICKNESS), 0.0, self.table_color, "table")
 
 
+@short_repr
 @dataclass(eq=False)
 class RGBDFrame:
     """A rendered frame.

@@ -18,6 +18,7 @@ import numpy as np
 
 from rvc import robot as _robot
 from rvc import vision
+from rvc._repr import short_repr
 from rvc.geometry import quat_from_matrix, rot_x, rot_y, rot_z
 
 # Headless rendering: MuJoCo's EGL backend on Mesa (software rasterisation when there is no
@@ -40,6 +41,7 @@ WRIST_CAMERA = {"width": 640, "height": 480, "fovy_deg": 58.0, "offset": (0.085,
 LINK_MASSES = (3.7, 8.393, 2.275, 1.219, 1.219, 0.1879)
 
 
+@short_repr
 @dataclass
 class CellLayout:
     """Seeded initial poses: cube and destination (x, y, yaw) on the table."""

@@ -20,6 +20,7 @@ import numpy as np
 import rvc
 from rvc import robot as _robot
 from rvc import traj, vision
+from rvc._repr import short_repr
 from rvc.geometry import rot_y, rot_z, transform
 from rvc.progress import ProgressLike, track
 from rvc.tasks import cell as _cell
@@ -51,6 +52,7 @@ class TaskConfig:
     orientations: tuple[str, ...] = ORIENTATIONS
 
 
+@short_repr
 @dataclass
 class Detection:
     """One marker seen in one wrist frame, in the world: position of its centre, its normal
@@ -66,6 +68,7 @@ class Detection:
     corners: np.ndarray = field(default_factory=lambda: np.zeros((4, 2)))  # in the image (px)
 
 
+@short_repr
 @dataclass
 class CubeResult:
     id: int
@@ -285,6 +288,7 @@ def tcp_rotation(mode: str, yaw: float, tilt_deg: float) -> np.ndarray:
     return R @ rot_y(np.radians(tilt_deg)) if mode == "tilted" else R
 
 
+@short_repr
 @dataclass
 class TaskResult:
     cubes: list[CubeResult]

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from rvc._repr import short_repr
 from rvc.errors import InvalidInputError
 from rvc.vision import (
     Boundary,
@@ -42,6 +43,7 @@ class PipelineParams:
     seed: int = 0
 
 
+@short_repr
 @dataclass
 class ObjectAnalysis:
     """One object: its 2D mask, cloud, top face and boundary, in camera coordinates."""
@@ -69,6 +71,7 @@ class ObjectAnalysis:
         return None if self.main_line is None else self.main_line.direction
 
 
+@short_repr
 @dataclass
 class SceneAnalysis:
     cloud: OrganizedCloud

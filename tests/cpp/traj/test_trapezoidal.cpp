@@ -12,7 +12,7 @@ namespace {
 
 Eigen::VectorXd vec(double x) { return Eigen::VectorXd::Constant(1, x); }
 
-PiecewisePolynomial plan(double q0, double q1, TrapezoidalRequest r) { return trapezoidal(vec(q0), vec(q1), r); }
+PiecewisePolynomial plan(double q0, double q1, const TrapezoidalRequest& r) { return trapezoidal(vec(q0), vec(q1), r); }
 
 // Every trapezoid: ends as requested, |qdd| constant per piece, continuous q and qd.
 void check_ends(const PiecewisePolynomial& p, double q0, double q1, double v0, double v1_) {

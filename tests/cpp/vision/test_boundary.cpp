@@ -16,7 +16,6 @@
 using namespace rvc::vision;
 
 using test_scene::kK;
-using test_scene::slanted_depth;
 
 TEST(Boundary, SquareMaskCorners) {
   // A fronto-parallel plane at z = 1 with a square mask: the corners are the outer pixels'.
