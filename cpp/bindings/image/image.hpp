@@ -78,7 +78,7 @@ inline py::array_t<std::uint8_t> as_bytes_mask(py::handle h, const char* name) {
   return py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(a.attr("__ne__")(0));
 }
 
-inline py::array_t<bool> as_bool(py::array_t<std::uint8_t> bytes) { return bytes.attr("view")("bool"); }
+inline py::array_t<bool> as_bool(const py::array_t<std::uint8_t>& bytes) { return bytes.attr("view")("bool"); }
 
 inline py::array_t<double> column(const std::vector<double>& values) {
   py::array_t<double> a(static_cast<py::ssize_t>(values.size()));

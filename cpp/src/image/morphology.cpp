@@ -209,7 +209,7 @@ double otsu_threshold(const T* image, std::size_t count) {
   return first + step * static_cast<double>(best_bin);
 }
 
-// NOLINTNEXTLINE(bugprone-macro-parentheses): T is a type.
+// NOLINTBEGIN(bugprone-macro-parentheses): T is a type.
 #define RVC_INSTANTIATE(T)                                           \
   template void morphology<T>(const T*, int, int, MorphOp, int, T*); \
   template double otsu_threshold<T>(const T*, std::size_t);
@@ -218,5 +218,6 @@ RVC_INSTANTIATE(std::uint16_t)
 RVC_INSTANTIATE(float)
 RVC_INSTANTIATE(double)
 #undef RVC_INSTANTIATE
+// NOLINTEND(bugprone-macro-parentheses)
 
 }  // namespace rvc::image
