@@ -124,8 +124,16 @@ def test_result_dataclasses_have_one_line_reprs():
     scene = scenes.tabletop_scene(0)
     frame = scenes.render(scene)
     img = parts.coins_and_usb(seed=0)
-    objects = [scene, scene.camera, scene.boxes[0], frame, img, analysis2d.analyze_coins(img.image),
-               models.textured_box(), fit_calibration([1, 2, 3, 4], [2, 4, 6, 8], 1)]
+    objects = [
+        scene,
+        scene.camera,
+        scene.boxes[0],
+        frame,
+        img,
+        analysis2d.analyze_coins(img.image),
+        models.textured_box(),
+        fit_calibration([1, 2, 3, 4], [2, 4, 6, 8], 1),
+    ]
     for o in objects:
         r = repr(o)
         assert "\n" not in r and len(r) <= 200 and "[[" not in r, r
