@@ -29,7 +29,7 @@ if(DEFINED SKBUILD)
 else()
   set(_rvc_python_default OFF)
 endif()
-option(RVC_BUILD_PYTHON "Build the pybind11 extension rvc._rvc" ${_rvc_python_default})
+option(RVC_BUILD_PYTHON "Build the pybind11 extension modules rvc._<domain>" ${_rvc_python_default})
 option(RVC_BUILD_TESTS "Build the GoogleTest suites and the demo apps" OFF)
 option(RVC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 

@@ -31,9 +31,12 @@ __all__ = [
 
 def __getattr__(name: str) -> Any:
     if name == "__version__":  # the version lives in pyproject.toml alone
-        from importlib.metadata import version
+        from importlib.metadata import PackageNotFoundError, version
 
-        return version("rvc")
+        try:
+            return version("rvc")
+        except PackageNotFoundError:  # a source tree that is not installed
+            return "0+unknown"
     if name in _SUBMODULES:
         return importlib.import_module(f"rvc.{name}")
     raise AttributeError(f"module 'rvc' has no attribute {name!r}")

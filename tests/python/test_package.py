@@ -138,3 +138,39 @@ def test_result_dataclasses_have_one_line_reprs():
         r = repr(o)
         assert "\n" not in r and len(r) <= 200 and "[[" not in r, r
     assert "<480 x 640 float32>" in repr(frame) or "<480 x 640 float64>" in repr(frame)
+
+
+@pytest.mark.parametrize(
+    "statement",
+    [
+        "import rvc.camera.dense",
+        "import rvc.camera.reconstruction",
+        "import rvc; rvc.camera.Reconstruction",
+        "from rvc.camera import reconstruct",
+        "import rvc.synthetic.raycast",
+        "import rvc; rvc.synthetic.raycast.render",
+        "from rvc.vision import reconstruct, ReferenceModel, pnp_fiore, regionprops",
+    ],
+)
+def test_every_module_imports_first_in_a_fresh_interpreter(statement):
+    _run(statement)
+
+
+def test_sequences_of_arrays_stay_alive_through_the_call():
+    """Items of an array or a generator given for a list argument are temporaries: the
+    bindings must keep them alive while they read them."""
+    import gc
+
+    from rvc import camera
+
+    V = np.array([[-0.5, -0.4, 2.0], [0.5, -0.4, 2.0], [0.5, 0.4, 2.0], [-0.5, 0.4, 2.0]])
+    F = np.array([[0, 1, 2], [0, 2, 3]])
+    images = np.zeros((3, 48, 64, 3), np.uint8)
+    images[:] = 77
+    K = np.array([[50.0, 0, 31.5], [0, 50.0, 23.5], [0, 0, 1]])
+    poses = np.tile(np.eye(4), (3, 1, 1))
+    gc.collect()
+    colors = camera.best_view_colors(V, F, images, np.stack([K] * 3), poses)
+    np.testing.assert_array_equal(colors, 77)
+    colors = camera.best_view_colors(V, F, (im for im in images), (K for _ in range(3)), (p for p in poses))
+    np.testing.assert_array_equal(colors, 77)

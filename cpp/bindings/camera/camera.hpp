@@ -19,12 +19,12 @@ namespace rvc::bindings {
 
 /// An Intrinsics or a 3 x 3 camera matrix [[fx, 0, cx], [0, fy, cy], [0, 0, 1]].
 struct IntrinsicsLike {
-  py::handle h;
+  py::object h;  // owned, as the wrappers of convert.hpp
 };
 
 /// A Pose, an (R, t) pair or a 4 x 4 homogeneous world-to-camera matrix.
 struct PoseLike {
-  py::handle h;
+  py::object h;
 };
 
 using Bytes = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>;
@@ -117,7 +117,7 @@ template <>
 struct type_caster<rvc::bindings::IntrinsicsLike> {
   PYBIND11_TYPE_CASTER(rvc::bindings::IntrinsicsLike, const_name("Intrinsics | numpy.typing.ArrayLike"));
   bool load(handle src, bool) {
-    value.h = src;
+    value.h = reinterpret_borrow<object>(src);
     return static_cast<bool>(src);
   }
   static handle cast(const rvc::bindings::IntrinsicsLike& v, return_value_policy, handle) { return v.h.inc_ref(); }
@@ -127,7 +127,7 @@ template <>
 struct type_caster<rvc::bindings::PoseLike> {
   PYBIND11_TYPE_CASTER(rvc::bindings::PoseLike, const_name("Pose | numpy.typing.ArrayLike"));
   bool load(handle src, bool) {
-    value.h = src;
+    value.h = reinterpret_borrow<object>(src);
     return static_cast<bool>(src);
   }
   static handle cast(const rvc::bindings::PoseLike& v, return_value_policy, handle) { return v.h.inc_ref(); }

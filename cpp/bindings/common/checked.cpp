@@ -16,6 +16,10 @@ struct Checked {
 
 PyObject* checked_call(PyObject* self, PyObject* const* args, size_t nargsf, PyObject* kwnames) {
   auto* c = reinterpret_cast<Checked*>(self);
+  if (!c->function) {
+    PyErr_SetString(PyExc_TypeError, "the wrapped function was cleared");
+    return nullptr;
+  }
   PyObject* result = PyObject_Vectorcall(c->function, args, nargsf, kwnames);
   if (result || !kwnames || !PyErr_ExceptionMatches(PyExc_TypeError)) return result;
   PyObject *type, *value, *traceback;
@@ -45,9 +49,18 @@ void checked_dealloc(PyObject* self) {
 
 int checked_traverse(PyObject* self, visitproc visit, void* arg) {
   auto* c = reinterpret_cast<Checked*>(self);
+  Py_VISIT(Py_TYPE(self));  // instances of a heap type visit it
   Py_VISIT(c->function);
   Py_VISIT(c->handler);
   Py_VISIT(c->dict);
+  return 0;
+}
+
+int checked_clear(PyObject* self) {
+  auto* c = reinterpret_cast<Checked*>(self);
+  Py_CLEAR(c->function);
+  Py_CLEAR(c->handler);
+  Py_CLEAR(c->dict);
   return 0;
 }
 
@@ -73,6 +86,7 @@ PyGetSetDef checked_getset[] = {
 
 PyType_Slot checked_slots[] = {{Py_tp_dealloc, reinterpret_cast<void*>(checked_dealloc)},
                                {Py_tp_traverse, reinterpret_cast<void*>(checked_traverse)},
+                               {Py_tp_clear, reinterpret_cast<void*>(checked_clear)},
                                {Py_tp_call, reinterpret_cast<void*>(PyVectorcall_Call)},
                                {Py_tp_members, checked_members},
                                {Py_tp_getset, checked_getset},
@@ -90,11 +104,16 @@ void add_checked(pybind11::module_& m) {
   m.def(
       "_checked",
       [](pybind11::function function, pybind11::function handler) {
+        PyObject* dict = PyDict_New();
+        if (!dict) throw pybind11::error_already_set();
         auto* c = PyObject_GC_New(Checked, reinterpret_cast<PyTypeObject*>(type));
-        if (!c) throw pybind11::error_already_set();
+        if (!c) {
+          Py_DECREF(dict);
+          throw pybind11::error_already_set();
+        }
         c->function = function.release().ptr();
         c->handler = handler.release().ptr();
-        c->dict = PyDict_New();
+        c->dict = dict;
         c->vectorcall = checked_call;
         PyObject_GC_Track(reinterpret_cast<PyObject*>(c));
         return pybind11::reinterpret_steal<pybind11::function>(reinterpret_cast<PyObject*>(c));

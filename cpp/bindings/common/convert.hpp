@@ -21,14 +21,17 @@ namespace rvc::bindings {
 
 namespace py = pybind11;
 
+// The argument wrappers own a reference to what they were given: pybind11 may hand a caster
+// a temporary (an item of a sequence it converts, say), which must outlive the call.
+
 /// Anything numpy can turn into an array; converted by the as_* helpers below.
 struct ArrayLike {
-  py::handle h;
+  py::object h;
 };
 
 /// A real number (a Python float or int, a numpy scalar or a one-element array).
 struct Number {
-  py::handle h;
+  py::object h;
 };
 
 /// A string option, shown in the stubs as typing.Literal[...] of the names in `Names`
@@ -40,7 +43,7 @@ struct Choice {
 
 /// A sequence of float64 arrays (output buffers).
 struct ArrayList {
-  py::handle h;
+  py::object h;
 };
 
 /// An array result of the input's dtype (shown as numpy.ndarray).
@@ -172,7 +175,7 @@ template <>
 struct type_caster<rvc::bindings::ArrayLike> {
   PYBIND11_TYPE_CASTER(rvc::bindings::ArrayLike, const_name("numpy.typing.ArrayLike"));
   bool load(handle src, bool) {
-    value.h = src;
+    value.h = reinterpret_borrow<object>(src);
     return static_cast<bool>(src);
   }
   static handle cast(const rvc::bindings::ArrayLike& v, return_value_policy, handle) { return v.h.inc_ref(); }
@@ -182,7 +185,7 @@ template <>
 struct type_caster<rvc::bindings::Number> {
   PYBIND11_TYPE_CASTER(rvc::bindings::Number, const_name("float"));
   bool load(handle src, bool) {
-    value.h = src;
+    value.h = reinterpret_borrow<object>(src);
     return static_cast<bool>(src);
   }
   static handle cast(const rvc::bindings::Number& v, return_value_policy, handle) { return v.h.inc_ref(); }
@@ -207,7 +210,7 @@ struct type_caster<rvc::bindings::ArrayList> {
   PYBIND11_TYPE_CASTER(rvc::bindings::ArrayList,
                        const_name("collections.abc.Sequence[numpy.typing.NDArray[numpy.float64]]"));
   bool load(handle src, bool) {
-    value.h = src;
+    value.h = reinterpret_borrow<object>(src);
     return static_cast<bool>(src);
   }
   static handle cast(const rvc::bindings::ArrayList& v, return_value_policy, handle) { return v.h.inc_ref(); }

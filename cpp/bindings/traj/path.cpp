@@ -54,13 +54,17 @@ CartesianSample cartesian_sample(const CartesianTrajectory& ct, const std::optio
                     new_array(v3),
                     new_array(m33),
                     new_array(m33)};
-  auto ptr = [](py::array_t<double>& a) { return a.mutable_data(); };
+  // The output pointers are taken with the GIL held.
+  double* const out[7] = {r.s.mutable_data(), r.p.mutable_data(), r.v.mutable_data(),     r.a.mutable_data(),
+                          r.j.mutable_data(), r.R.mutable_data(), r.frenet.mutable_data()};
+  const double* const times = t.data();
   const std::size_t count = static_cast<std::size_t>(t.size());
+  auto run = [&] { ct.sample(times, count, out[0], out[1], out[2], out[3], out[4], out[5], out[6]); };
   if (count >= kReleaseGil / 8) {
     py::gil_scoped_release release;
-    ct.sample(t.data(), count, ptr(r.s), ptr(r.p), ptr(r.v), ptr(r.a), ptr(r.j), ptr(r.R), ptr(r.frenet));
+    run();
   } else {
-    ct.sample(t.data(), count, ptr(r.s), ptr(r.p), ptr(r.v), ptr(r.a), ptr(r.j), ptr(r.R), ptr(r.frenet));
+    run();
   }
   return r;
 }

@@ -94,6 +94,20 @@ __all__ = [
 ]
 
 
+# Loaded on first use (pycolmap, the reference-model pipeline); listed in __all__ for
+# documentation, left out of the eager names that rvc.vision re-exports.
+_LAZY = (
+    "reconstruct",
+    "load_reconstruction",
+    "Reconstruction",
+    "CameraView",
+    "densify",
+    "DenseOptions",
+    "ReferenceModel",
+    "Localization",
+)
+
+
 def __getattr__(name: str):
     # Reconstruction (pycolmap) and the reference-model pipeline load on first use.
     if name in ("reconstruct", "load_reconstruction", "Reconstruction", "CameraView"):

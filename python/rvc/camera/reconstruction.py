@@ -32,10 +32,10 @@ from rvc._camera import Intrinsics, Pose, undistort_image
 from rvc._camera import undistort_points as _undistort_points
 from rvc.errors import InvalidInputError
 from rvc.progress import ProgressLike, track
-from rvc.vision.mesh import Mesh
 
 if TYPE_CHECKING:
     from rvc.camera.dense import DenseOptions
+    from rvc.vision.mesh import Mesh
 
 __all__ = [
     "CameraView",

@@ -13,8 +13,6 @@ validity mask; a mesh is vertices (N, 3) and faces (M, 3); an image is (H, W[, C
 """
 
 from rvc import camera, image
-from rvc.camera import *  # noqa: F403 - the umbrella re-exports the camera names
-from rvc.camera import __all__ as _camera_all
 from rvc.image import *  # noqa: F403 - and the 2D analysis names
 from rvc.image import __all__ as _image_all
 from rvc.vision.boundary import Boundary, fit_boundary
@@ -23,6 +21,10 @@ from rvc.vision.fitting import Line, Plane, fit_line, fit_plane, fit_planes, int
 from rvc.vision.io import Cloud, read_cloud, read_mesh, write_cloud, write_mesh
 from rvc.vision.mesh import Mesh, mesh_from_organized
 from rvc.vision.pca import Frame, canonical_frame, canonicalize
+
+# The camera names, re-exported: the eager ones now, the lazy ones (reconstruction) on use.
+_camera_all = [n for n in camera.__all__ if n not in camera._LAZY]
+globals().update({n: getattr(camera, n) for n in _camera_all})
 
 __all__ = [
     "OrganizedCloud",
@@ -57,15 +59,6 @@ def __getattr__(name: str):
         import importlib
 
         return importlib.import_module("rvc.vision.pipeline")
-    if name in (
-        "reconstruct",
-        "load_reconstruction",
-        "Reconstruction",
-        "densify",
-        "DenseOptions",
-        "CameraView",
-        "ReferenceModel",
-        "Localization",
-    ):
+    if name in camera._LAZY:
         return getattr(camera, name)  # loaded on first use
     raise AttributeError(f"module 'rvc.vision' has no attribute {name!r}")
