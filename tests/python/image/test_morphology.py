@@ -111,7 +111,7 @@ def test_otsu_maximises_between_class_variance():
     assert between(t) >= max(between(th) for th in np.unique(im)) - 1e-6
 
 
-# ---- region properties ---------------------------------------------------------------------
+# ---- bad input -----------------------------------------------------------------------------
 
 
 @pytest.mark.parametrize(

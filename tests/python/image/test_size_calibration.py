@@ -1,21 +1,9 @@
 """Polynomial size calibration against a known polynomial."""
 
-import math
-
 import numpy as np
 import pytest
 import rvc
 from rvc.image import fit_calibration
-
-
-def ellipse(shape, cx, cy, a, b, angle_deg):
-    """Pixels whose centres lie in the ellipse, angle counter-clockwise with y up."""
-    yy, xx = np.mgrid[0 : shape[0], 0 : shape[1]]
-    t = math.radians(angle_deg)
-    dx, dy = xx - cx, -(yy - cy)
-    u = dx * math.cos(t) + dy * math.sin(t)
-    w = -dx * math.sin(t) + dy * math.cos(t)
-    return (u / a) ** 2 + (w / b) ** 2 <= 1
 
 
 def test_calibration_recovers_polynomial():
@@ -31,6 +19,3 @@ def test_calibration_recovers_polynomial():
         fit_calibration([1, 2, 3, 4, 5], [1, 2, 3, 4, 5], 5)
     with pytest.raises(rvc.InvalidInputError, match="finite"):
         fit_calibration([1, 2, np.nan], [1, 2, 3], 1)
-
-
-# ---- bad input -----------------------------------------------------------------------------
