@@ -96,30 +96,21 @@ __all__ = [
 
 # Loaded on first use (pycolmap, the reference-model pipeline); listed in __all__ for
 # documentation, left out of the eager names that rvc.vision re-exports.
-_LAZY = (
-    "reconstruct",
-    "load_reconstruction",
-    "Reconstruction",
-    "CameraView",
-    "densify",
-    "DenseOptions",
-    "ReferenceModel",
-    "Localization",
-)
+_LAZY = {
+    "reconstruct": "reconstruction",
+    "load_reconstruction": "reconstruction",
+    "Reconstruction": "reconstruction",
+    "CameraView": "reconstruction",
+    "densify": "dense",
+    "DenseOptions": "dense",
+    "ReferenceModel": "reference",
+    "Localization": "reference",
+}
 
 
 def __getattr__(name: str):
-    # Reconstruction (pycolmap) and the reference-model pipeline load on first use.
-    if name in ("reconstruct", "load_reconstruction", "Reconstruction", "CameraView"):
-        from rvc.camera import reconstruction
+    if name in _LAZY:
+        import importlib
 
-        return getattr(reconstruction, name)
-    if name in ("densify", "DenseOptions"):
-        from rvc.camera import dense
-
-        return getattr(dense, name)
-    if name in ("ReferenceModel", "Localization"):
-        from rvc.camera import reference
-
-        return getattr(reference, name)
+        return getattr(importlib.import_module(f"rvc.camera.{_LAZY[name]}"), name)
     raise AttributeError(f"module 'rvc.camera' has no attribute {name!r}")
