@@ -42,6 +42,7 @@ endif()
 # --- dependencies: all four are found up front; each module links only what it needs.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(orocos_kdl REQUIRED)
+find_package(urdfdom REQUIRED)  # URDF parsing; the KDL chain is built from its model
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d aruco)
 find_package(PCL REQUIRED COMPONENTS common io sample_consensus segmentation surface)
 message(STATUS "rvc: Eigen ${Eigen3_VERSION}, KDL ${orocos_kdl_VERSION}, OpenCV ${OpenCV_VERSION}, PCL ${PCL_VERSION}")
@@ -82,11 +83,14 @@ rvc_add_module(traj
 
 rvc_add_module(robot
   SOURCES
-    cpp/src/robot/ur5.cpp
-    cpp/src/robot/ik_analytic.cpp
+    cpp/src/robot/serial_robot.cpp
+    cpp/src/robot/ik_numeric.cpp
+    cpp/src/robot/urdf.cpp
+    cpp/src/robot/universal_robot.cpp
+    cpp/src/robot/universal_robot_ik.cpp
   PUBLIC Eigen3::Eigen
-  PRIVATE ${orocos_kdl_LIBRARIES})
-target_include_directories(rvc_robot PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  PRIVATE ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model ${console_bridge_LIBRARIES})
+target_include_directories(rvc_robot PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 
 # The vision family is three modules: vision (clouds, meshes, PCA, fitting, boundaries, files),
 # image (2D morphology and regions) and camera (intrinsics, poses, rendering, features,

@@ -1,12 +1,12 @@
 // UR5 kinematics with rvc::robot: FK of a configuration, all IK solutions, a numeric solve.
 #include <cstdio>
 
-#include "rvc/robot/ur5.hpp"
+#include "rvc/robot/universal_robot.hpp"
 
 using namespace rvc::robot;
 
 int main() {
-  const UR5 robot;
+  const UniversalRobot robot(UrModel::UR5);
   Vector6d q;
   q << 0.3, -1.2, 1.4, -0.5, 1.2, 0.4;
   const Eigen::Isometry3d T = robot.fk(q);

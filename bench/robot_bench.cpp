@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <random>
 
-#include "rvc/robot/ur5.hpp"
+#include "rvc/robot/universal_robot.hpp"
 
 using namespace rvc::robot;
 using Clock = std::chrono::steady_clock;
@@ -25,7 +25,7 @@ double per_call(F&& f, int n) {
 }
 
 int main() {
-  const UR5 robot;
+  const UniversalRobot robot(UrModel::UR5);
   std::mt19937 rng(0);
   std::uniform_real_distribution<double> u(-M_PI, M_PI);
   const int N = 2000;
@@ -38,7 +38,7 @@ int main() {
   volatile double sink = 0;
   const double fk = per_call([&](int i) { sink = sink + robot.fk(Q[i]).translation().x(); }, N);
   KDL::Chain chain;
-  for (const DH& p : UR5::kDH)
+  for (const DhRow& p : robot.dh())
     chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(p.a, p.alpha, p.d, 0)));
   KDL::ChainFkSolverPos_recursive kfk(chain);
   KDL::JntArray jq(6), jout(6), jmin(6), jmax(6);
@@ -63,7 +63,7 @@ int main() {
   for (auto& s : seeds)
     for (int j = 0; j < 6; ++j) s[j] = u(rng);
   const auto a = Clock::now();
-  for (int i = 0; i < M; ++i) ok += robot.ik_numeric(T[i], seeds[i], 50, i).success;
+  for (int i = 0; i < M; ++i) ok += robot.ik_numeric(T[i], seeds[i], {50, static_cast<unsigned>(i)}).success;
   const double num = std::chrono::duration<double>(Clock::now() - a).count() / M;
   for (int j = 0; j < 6; ++j) jmin(j) = -2 * M_PI, jmax(j) = 2 * M_PI;
   KDL::ChainIkSolverVel_pinv vel(chain);

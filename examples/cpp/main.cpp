@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "rvc/error.hpp"
-#include "rvc/robot/ur5.hpp"
+#include "rvc/robot/universal_robot.hpp"
 #include "rvc/traj/cubic_spline.hpp"
 #include "rvc/traj/trapezoidal.hpp"
 #include "rvc/vision/fitting.hpp"
@@ -40,7 +40,7 @@ int main() {
   for (double s : {0.5, 1.7, 3.2}) print("spline_q_qd_qdd", {s, spline(s, 0)[0], spline(s, 1)[0], spline(s, 2)[0]});
 
   // UR5 forward and inverse kinematics.
-  const rvc::robot::UR5 ur5;
+  const rvc::robot::UniversalRobot ur5(rvc::robot::UrModel::UR5);
   rvc::robot::Vector6d joints;
   joints << 0.3, -1.2, 1.4, -0.5, 1.2, 0.4;
   const Eigen::Isometry3d T = ur5.fk(joints);

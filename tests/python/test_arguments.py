@@ -35,8 +35,11 @@ CALLS = {
         [-5, 2**51, 2**70],
         lambda v: vision.fit_planes(POINTS, 1, threshold=0.1, min_inliers=v),
     ),
-    "UR5.ik_numeric(restarts)": (COUNT, lambda v: robot.UR5().ik_numeric(np.eye(4), np.zeros(6), restarts=v)),
-    "UR5.ik_numeric(seed)": ([-1, 2**32, 2**70], lambda v: robot.UR5().ik_numeric(np.eye(4), np.zeros(6), seed=v)),
+    "SerialRobot.ik_numeric(restarts)": (COUNT, lambda v: robot.UR5().ik_numeric(np.eye(4), np.zeros(6), restarts=v)),
+    "SerialRobot.ik_numeric(seed)": (
+        [-1, 2**32, 2**70],
+        lambda v: robot.UR5().ik_numeric(np.eye(4), np.zeros(6), seed=v),
+    ),
     "disk(radius)": (COUNT, lambda v: image.disk(v)),
     "area_open(min_area)": (COUNT[:1] + [2**31, 10**12, 2**70], lambda v: image.area_open(np.ones((4, 4), bool), v)),
     "label(connectivity)": ([-1, 2**40, 2**70], lambda v: image.label(np.ones((4, 4), bool), connectivity=v)),

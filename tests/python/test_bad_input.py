@@ -30,6 +30,12 @@ SPLINE = traj.cubic_spline([0.0, 1.0, 2.0], [0.0, 1.0, 0.0])
 PATH = traj.line([0.0, 0.0, 0.0], [1.0, 0.0, 0.0])
 TIMING = traj.trapezoidal(0.0, 1.0, amax=1.0, vmax=0.5)
 UR5 = robot.UR5()
+ARM = robot.SerialRobot.from_dh(
+    [[0.3, 0.0, 0.1, 0.0], [0.25, 1.2, 0.0, 0.0], [0.0, 0.5, 0.2, 0.0]],
+    joint_types="RRP",
+    joint_limits=[[-3, 3], [-3, 3], [0, 0.5]],
+)
+Q3 = np.array([0.2, -0.4, 0.1])
 Q = np.array([0.1, -1.2, 1.4, -0.6, 1.1, 0.3])
 T = UR5.fk(Q)
 CLOUD = vision.cloud_from_depth(DEPTH, K)
@@ -62,6 +68,18 @@ CASES = {
     "UR5.ik_nearest": (UR5.ik_nearest, (T, Q), {}),
     "UR5.ik_numeric": (UR5.ik_numeric, (T, Q), dict(restarts=2, seed=1)),
     "UR5.ik_batch": (UR5.ik_batch, (T[None],), {}),
+    "robot.preset": (robot.preset, ("ur10e",), {}),
+    "robot.UniversalRobot": (robot.UniversalRobot, ("UR5",), dict(tool=np.eye(4), base=np.eye(4))),
+    "SerialRobot.from_dh": (
+        robot.SerialRobot.from_dh,
+        ([[0.3, 0.0, 0.1, 0.0], [0.2, 1.0, 0.0, 0.1]],),
+        dict(convention="modified", joint_types="RP", joint_limits=[[-1, 1], [0, 1]], velocity_limits=2.0),
+    ),
+    "SerialRobot.fk_all": (ARM.fk_all, (Q3,), {}),
+    "SerialRobot.joint_axes": (ARM.joint_axes, (Q3,), {}),
+    "SerialRobot.manipulability": (ARM.manipulability, (Q3,), {}),
+    "SerialRobot.ik_numeric": (ARM.ik_numeric, (ARM.fk(Q3), Q3), dict(restarts=2, tolerance=1e-6, candidates=2)),
+    "SerialRobot.ik_numeric_batch": (ARM.ik_numeric_batch, (ARM.fk(Q3)[None], Q3), dict(restarts=1, seed=2)),
     "vision.cloud_from_depth": (vision.cloud_from_depth, (DEPTH, K), dict(zmin=0.1, zmax=10.0)),
     "vision.mesh_from_organized": (vision.mesh_from_organized, (CLOUD,), dict(max_depth_jump=0.05)),
     "vision.canonical_frame": (vision.canonical_frame, (PLANE,), {}),
@@ -209,6 +227,7 @@ def test_every_public_function_is_in_the_campaign_or_excused():
         "concatenate",
         "plot_trajectory",
         "joint_trajectory",
+        "ur_models",
         "as_intrinsics",
         "IntrinsicsLike",
         "checked",

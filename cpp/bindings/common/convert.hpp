@@ -41,6 +41,16 @@ struct Integer {
   py::object h;
 };
 
+/// A text argument, converted by as_string (so a non-str raises InvalidInput, not TypeError).
+struct Text {
+  py::object h;
+};
+
+/// A file path (str or os.PathLike), converted by as_path.
+struct PathArg {
+  py::object h;
+};
+
 /// A string option, shown in the stubs as typing.Literal[...] of the names in `Names`
 /// (a string such as "'velocities', 'accelerations'").
 template <const auto& Names>
@@ -207,6 +217,26 @@ inline Eigen::Matrix3d as_matrix3(py::handle h, const char* name) {
   return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(a.data());
 }
 
+/// A text argument (a str), or InvalidInput naming `name`.
+inline std::string as_string(py::handle h, const char* name);
+inline std::string as_string(const Text& x, const char* name) { return as_string(x.h, name); }
+inline std::string as_string(py::handle h, const char* name) {
+  if (!PyUnicode_Check(h.ptr()))
+    throw InvalidInput(str(name, " must be a str, got ", std::string(py::str(py::type::of(h).attr("__name__")))));
+  return h.cast<std::string>();
+}
+
+/// A file path: a str or an os.PathLike (pathlib.Path), or InvalidInput naming `name`.
+inline std::string as_path(py::handle h, const char* name);
+inline std::string as_path(const PathArg& x, const char* name) { return as_path(x.h, name); }
+inline std::string as_path(py::handle h, const char* name) {
+  if (!PyUnicode_Check(h.ptr()) && !py::hasattr(h, "__fspath__"))
+    throw InvalidInput(
+        str(name, " must be a str or a path, got ", std::string(py::str(py::type::of(h).attr("__name__")))));
+  const py::object p = py::module_::import("os").attr("fspath")(h);
+  return as_string(p, name);
+}
+
 /// `a` made read-only (views of a C++ object's data).
 template <class A>
 A readonly(A a) {
@@ -251,6 +281,26 @@ struct type_caster<rvc::bindings::Integer> {
     return static_cast<bool>(src);
   }
   static handle cast(const rvc::bindings::Integer& v, return_value_policy, handle) { return v.h.inc_ref(); }
+};
+
+template <>
+struct type_caster<rvc::bindings::Text> {
+  PYBIND11_TYPE_CASTER(rvc::bindings::Text, const_name("str"));
+  bool load(handle src, bool) {
+    value.h = reinterpret_borrow<object>(src);
+    return static_cast<bool>(src);
+  }
+  static handle cast(const rvc::bindings::Text& v, return_value_policy, handle) { return v.h.inc_ref(); }
+};
+
+template <>
+struct type_caster<rvc::bindings::PathArg> {
+  PYBIND11_TYPE_CASTER(rvc::bindings::PathArg, const_name("str | os.PathLike[str]"));
+  bool load(handle src, bool) {
+    value.h = reinterpret_borrow<object>(src);
+    return static_cast<bool>(src);
+  }
+  static handle cast(const rvc::bindings::PathArg& v, return_value_policy, handle) { return v.h.inc_ref(); }
 };
 
 template <const auto& Names>

@@ -2,13 +2,11 @@
 #include <pybind11/pybind11.h>
 
 #include "../common/errors.hpp"
-
-namespace rvc::bindings {
-void bind_ur5(pybind11::module_& m);
-}
+#include "robot.hpp"
 
 PYBIND11_MODULE(_robot, m) {
-  m.doc() = "rvc C++ core: robot kinematics (the UR5: FK, Jacobian, analytic and numeric IK).";
+  m.doc() = "rvc C++ core: robot kinematics (serial chains from DH tables and URDF files, the UR arms).";
   rvc::bindings::register_errors();
-  rvc::bindings::bind_ur5(m);
+  rvc::bindings::bind_serial_robot(m);
+  rvc::bindings::bind_universal_robot(m);
 }

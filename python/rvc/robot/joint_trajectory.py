@@ -1,4 +1,4 @@
-"""Joint trajectories that execute a Cartesian trajectory on a UR5, keeping one IK branch."""
+"""Joint trajectories that execute a Cartesian trajectory on a UR arm, keeping one IK branch."""
 
 from __future__ import annotations
 
@@ -28,9 +28,9 @@ class JointTrajectoryResult:
     branch: tuple[int, int, int]  # (shoulder, elbow, wrist) signs kept along the path
 
 
-def _shoulder_reference(robot: rvc.robot.UR5, T: np.ndarray) -> np.ndarray:
+def _shoulder_reference(robot: rvc.robot.UniversalRobot, T: np.ndarray) -> np.ndarray:
     """atan2 of the wrist centre + pi/2 for poses (N, 4, 4): q1 lies on either side of it."""
-    T06 = T @ np.linalg.inv(robot.tool)
+    T06 = np.linalg.inv(robot.base) @ T @ np.linalg.inv(robot.tool)
     p05 = T06[:, :3, 3] - robot.dh[5, 2] * T06[:, :3, 2]
     return np.arctan2(p05[:, 1], p05[:, 0]) + np.pi / 2
 
@@ -59,7 +59,7 @@ def _poses(sample) -> np.ndarray:
 
 
 def joint_trajectory(
-    robot: rvc.robot.UR5,
+    robot: rvc.robot.UniversalRobot,
     cartesian: traj.CartesianTrajectory,
     times: Sequence[float],
     q_start: Sequence[float],

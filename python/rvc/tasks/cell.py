@@ -100,7 +100,7 @@ def _arm_xml(ur5) -> str:
     radii = (0.06, 0.05, 0.04, 0.035, 0.035, 0.035)
     open_tags = []
     for k in range(6):
-        a, alpha, d = dh[k]
+        a, alpha, d, _ = dh[k]
         geoms = [
             f'<geom type="cylinder" size="{radii[k]} 0.06" rgba="0.35 0.55 0.8 1" '
             f'contype="0" conaffinity="0" mass="{LINK_MASSES[k] * 0.3:.4g}"/>'

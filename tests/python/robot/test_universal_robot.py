@@ -1,25 +1,41 @@
-"""UR5 kinematics against an independent numpy DH product, finite differences and FK."""
+"""The UR arms' kinematics against an independent numpy DH product, finite differences and FK."""
 
 import numpy as np
 import pytest
 import rvc
 from rvc import robot, traj
 
-DH = [
-    (0.0, np.pi / 2, 0.089159),
-    (-0.425, 0.0, 0.0),
-    (-0.39225, 0.0, 0.0),
-    (0.0, np.pi / 2, 0.10915),
-    (0.0, -np.pi / 2, 0.09465),
-    (0.0, 0.0, 0.0823),
-]
+# d1, a2, a3, d4, d5, d6 from Universal Robots' "DH parameters for calculations of kinematics
+# and dynamics" (typed in here, independently of the library's table).
+UR_DH = {
+    "UR3": (0.1519, -0.24365, -0.21325, 0.11235, 0.08535, 0.0819),
+    "UR5": (0.089159, -0.425, -0.39225, 0.10915, 0.09465, 0.0823),
+    "UR10": (0.1273, -0.612, -0.5723, 0.163941, 0.1157, 0.0922),
+    "UR3e": (0.15185, -0.24355, -0.2132, 0.13105, 0.08535, 0.0921),
+    "UR5e": (0.1625, -0.425, -0.3922, 0.1333, 0.0997, 0.0996),
+    "UR10e": (0.1807, -0.6127, -0.57155, 0.17415, 0.11985, 0.11655),
+    "UR16e": (0.1807, -0.4784, -0.36, 0.17415, 0.11985, 0.11655),
+}
+MODELS = list(UR_DH)
 
 
-def dh_fk(q, tool=None):
+def dh_table(model):
+    d1, a2, a3, d4, d5, d6 = UR_DH[model]
+    return [
+        (0.0, np.pi / 2, d1),
+        (a2, 0.0, 0.0),
+        (a3, 0.0, 0.0),
+        (0.0, np.pi / 2, d4),
+        (0.0, -np.pi / 2, d5),
+        (0.0, 0.0, d6),
+    ]
+
+
+def dh_fk(q, tool=None, model="UR5"):
     """Standard DH product Rz(q) Tz(d) Tx(a) Rx(alpha), written independently."""
     tool = np.eye(4) if tool is None else tool
     T = np.eye(4)
-    for (a, alpha, d), th in zip(DH, q):
+    for (a, alpha, d), th in zip(dh_table(model), q):
         Rz = np.array([[np.cos(th), -np.sin(th), 0, 0], [np.sin(th), np.cos(th), 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
         Tz = np.eye(4)
         Tz[2, 3] = d
@@ -42,35 +58,58 @@ TOOL = np.eye(4)
 TOOL[:3, 3] = [0.0, 0.0, 0.15]
 
 
-def test_fk_matches_independent_dh_product_and_kdl():
+def test_presets_are_the_models():
+    assert robot.ur_models() == MODELS
+    for name in MODELS:
+        r = getattr(robot, name)()
+        assert isinstance(r, robot.UniversalRobot) and isinstance(r, robot.SerialRobot)
+        assert r.model == name and r.name == name and repr(r) == f"{name}(dof=6)"
+        assert robot.preset(name.lower()).model == name
+        np.testing.assert_allclose(r.dh[:, :3], dh_table(name), atol=0)
+        assert np.all(r.dh[:, 3] == 0)
+    with pytest.raises(rvc.InvalidInputError, match="ur7"):
+        robot.preset("ur7")
+    with pytest.raises(rvc.InvalidInputError, match="UR3, UR5"):
+        robot.UniversalRobot("UR7")
+    # Joint speeds: the UR10's base and shoulder 120 deg/s, the UR3e's wrists 360 deg/s.
+    np.testing.assert_allclose(robot.UR10().velocity_limits, np.radians([120, 120, 180, 180, 180, 180]))
+    np.testing.assert_allclose(robot.UR3e().velocity_limits, np.radians([180, 180, 180, 360, 360, 360]))
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_fk_matches_independent_dh_product_and_kdl(model):
     rng = np.random.default_rng(0)
-    r = robot.UR5(tool=TOOL)
+    r = getattr(robot, model)(tool=TOOL)
     Q = rng.uniform(-2 * np.pi, 2 * np.pi, (500, 6))
     T = r.fk(Q)
     assert T.shape == (500, 4, 4)
     for q, Tq in zip(Q[:100], T[:100]):
-        np.testing.assert_allclose(Tq, dh_fk(q, TOOL), atol=1e-12)
+        np.testing.assert_allclose(Tq, dh_fk(q, TOOL, model), atol=1e-12)
         np.testing.assert_allclose(r.fk_kdl(q), Tq, atol=1e-12)
     np.testing.assert_allclose(r.fk(Q[0]), T[0], atol=0)
 
 
-def test_ik_round_trip_on_10000_configurations():
+@pytest.mark.parametrize("model", MODELS)
+def test_ik_round_trip_on_10000_configurations(model):
     rng = np.random.default_rng(1)
-    r = robot.UR5()
+    base = np.eye(4)
+    base[:3, :3] = rvc.geometry.rot_z(0.7)
+    base[:3, 3] = [0.3, -0.2, 0.8]
+    r = getattr(robot, model)(TOOL, base=base)
     Q = rng.uniform(-np.pi, np.pi, (10_000, 6))
-    found = r.ik_batch(r.fk(Q))
+    T = r.fk(Q)
+    found = r.ik_batch(T)
     sols, counts = found.solutions, found.counts
     assert np.all(counts >= 1) and np.all(counts <= 8)
-    T = r.fk(Q)
-    found = 0
-    for i in range(len(Q)):
-        S = sols[i, : counts[i]]
-        F = r.fk(S)
-        assert np.max(np.linalg.norm(F[:, :3, 3] - T[i, :3, 3], axis=1)) < 1e-9
-        assert max(rot_err(f, T[i]) for f in F) < 1e-9
-        d = np.abs(np.remainder(S - Q[i] + np.pi, 2 * np.pi) - np.pi).max(axis=1)
-        found += d.min() < 1e-6
-    assert found == len(Q)  # the generating configuration is among the solutions
+    valid = ~np.isnan(sols[..., 0])
+    assert np.array_equal(valid.sum(axis=1), counts)
+    F = r.fk(sols[valid])  # every branch of every pose
+    Tk = np.repeat(T, counts, axis=0)
+    assert np.max(np.linalg.norm(F[:, :3, 3] - Tk[:, :3, 3], axis=1)) < 1e-10
+    assert max(rot_err(f, t) for f, t in zip(F[::7], Tk[::7])) < 1e-10
+    assert np.max(np.abs(F[:, :3, :3] - Tk[:, :3, :3])) < 1e-10
+    d = np.abs(np.remainder(sols - Q[:, None, :] + np.pi, 2 * np.pi) - np.pi).max(axis=2)
+    assert np.all(np.nanmin(d, axis=1) < 1e-6)  # the generating configuration is among the solutions
 
 
 def test_ik_nearest_and_single_call():

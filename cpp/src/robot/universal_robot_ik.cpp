@@ -1,20 +1,16 @@
-// Closed-form inverse kinematics of the UR5 (after K. Hawkins, "Analytic inverse
+// Closed-form inverse kinematics of the UR arms (after K. Hawkins, "Analytic inverse
 // kinematics for the Universal Robots UR-5/UR-10 arms", 2013), with the standard DH frames
-// of ur5.hpp: q1 from the wrist centre, q5 and q6 from the flange orientation, q2, q3 from
-// the planar elbow (in the x-y plane of frame 1) and q4 from what remains.
+// of universal_robot.hpp: q1 from the wrist centre, q5 and q6 from the flange orientation,
+// q2, q3 from the planar elbow (in the x-y plane of frame 1) and q4 from what remains.
 #include <algorithm>
 #include <cmath>
 
-#include "dh.hpp"
 #include "rvc/error.hpp"
-#include "rvc/robot/ur5.hpp"
+#include "rvc/robot/universal_robot.hpp"
 #include "target.hpp"
 
 namespace rvc::robot {
 namespace {
-
-using detail::dh;
-using detail::rigid_inverse;
 
 // Unit-scale quantities only (lengths below a few metres, cosines, sines): no overflow,
 // and sqrt is several times cheaper than std::hypot.
@@ -25,23 +21,49 @@ double wrap(double x) {  // (-pi, pi]; floor is an instruction, std::remainder a
   return x <= -M_PI ? x + 2 * M_PI : (x > M_PI ? x - 2 * M_PI : x);
 }
 
+/// The DH table of a UR arm with exact cosines and sines of alpha = pi/2, 0, 0, pi/2, -pi/2, 0.
+struct Dh {
+  double a[6], d[6];
+  static constexpr double ca[6] = {0, 1, 1, 0, 0, 1}, sa[6] = {1, 0, 0, 1, -1, 0};
+  explicit Dh(const UrGeometry& g) : a{0, g.a2, g.a3, 0, 0, 0}, d{g.d1, 0, 0, g.d4, g.d5, g.d6} {}
+
+  /// Rz(theta) Tz(d) Tx(a) Rx(alpha) of joint i, from cos and sin of theta.
+  Eigen::Isometry3d operator()(int i, double ct, double st) const {
+    Eigen::Isometry3d A;
+    A.linear() << ct, -st * ca[i], st * sa[i], st, ct * ca[i], -ct * sa[i], 0, sa[i], ca[i];
+    A.translation() << a[i] * ct, a[i] * st, d[i];
+    A.makeAffine();
+    return A;
+  }
+};
+
+/// Inverse of a rigid transform.
+inline Eigen::Isometry3d rigid_inverse(const Eigen::Isometry3d& A) {
+  Eigen::Isometry3d B;
+  B.linear() = A.linear().transpose();
+  B.translation() = -(B.linear() * A.translation());
+  B.makeAffine();
+  return B;
+}
+
 }  // namespace
 
-std::vector<Vector6d> UR5::ik(const Eigen::Isometry3d& T, double q6_free) const {
+std::vector<Vector6d> UniversalRobot::ik(const Eigen::Isometry3d& T, double q6_free) const {
   Vector6d buf[8];
   const int n = ik(T, q6_free, buf);
   return std::vector<Vector6d>(buf, buf + n);
 }
 
-int UR5::ik(const Eigen::Isometry3d& T, double q6_free, Vector6d out[8]) const {
+int UniversalRobot::ik(const Eigen::Isometry3d& T, double q6_free, Vector6d out[8]) const {
   detail::require_target(T);
   if (!std::isfinite(q6_free)) throw InvalidInput(str("q6_free=", q6_free, " is not finite"));
   // The free angle is used reduced to (-pi, pi]: the returned q6 and the FK check then use
   // the same angle, whatever its magnitude.
   const double q6_wrapped = wrap(std::remainder(q6_free, 2 * M_PI));
-  const Eigen::Isometry3d T06i = T * tool_inv_;
+  const Eigen::Isometry3d T06i = base_inv_ * T * tool_inv_;
+  const Dh dh(geometry());
   const Eigen::Matrix4d& T06 = T06i.matrix();
-  const double d4 = kDH[3].d, d6 = kDH[5].d, a2 = kDH[1].a, a3 = kDH[2].a;
+  const double d4 = dh.d[3], d6 = dh.d[5], a2 = dh.a[1], a3 = dh.a[2];
 
   // q1: the wrist centre P05 must lie outside the cylinder of radius d4 about the base axis.
   const Eigen::Vector3d P05 = T06i * Eigen::Vector3d(0, 0, -d6);
@@ -103,10 +125,11 @@ int UR5::ik(const Eigen::Isometry3d& T, double q6_free, Vector6d out[8]) const {
         q << q1, q2, q3, q4, q5, q6;
         bool inside = true;
         for (int i = 0; i < 6 && inside; ++i) {
+          const Joint& j = joints()[i];
           double v = wrap(q[i]);
-          if (v > upper_[i]) v -= 2 * M_PI;
-          if (v < lower_[i]) v += 2 * M_PI;
-          inside = v >= lower_[i] && v <= upper_[i];
+          if (v > j.upper) v -= 2 * M_PI;
+          if (v < j.lower) v += 2 * M_PI;
+          inside = v >= j.lower && v <= j.upper;
           q[i] = v;
         }
         if (!inside) continue;
@@ -131,7 +154,7 @@ int UR5::ik(const Eigen::Isometry3d& T, double q6_free, Vector6d out[8]) const {
   return count;
 }
 
-Vector6d UR5::ik_nearest(const Eigen::Isometry3d& T, const Vector6d& q_ref) const {
+Vector6d UniversalRobot::ik_nearest(const Eigen::Isometry3d& T, const Vector6d& q_ref) const {
   for (int i = 0; i < 6; ++i)
     if (!std::isfinite(q_ref[i])) throw InvalidInput(str("q_ref[", i, "]=", q_ref[i], " is not finite"));
   const std::vector<Vector6d> sols = ik(T, q_ref[5]);
@@ -141,7 +164,7 @@ Vector6d UR5::ik_nearest(const Eigen::Isometry3d& T, const Vector6d& q_ref) cons
     for (int i = 0; i < 6; ++i) {  // the representative nearest q_ref within the limits
       const double k = std::round((q_ref[i] - q[i]) / (2 * M_PI));
       const double c = q[i] + 2 * M_PI * k;
-      if (c >= lower_[i] && c <= upper_[i]) q[i] = c;
+      if (c >= joints()[i].lower && c <= joints()[i].upper) q[i] = c;
     }
     const double d = (q - q_ref).norm();
     if (d < best_d) best_d = d, best = q;
