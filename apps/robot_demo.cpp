@@ -1,4 +1,5 @@
-// UR5 kinematics with rvc::robot: FK of a configuration, all IK solutions, a numeric solve.
+// Robot kinematics with rvc::robot: a UR5's FK and all its IK solutions, the reach of every UR
+// preset, and a 7-joint arm from a modified DH table solved by numeric IK.
 #include <cstdio>
 
 #include "rvc/robot/universal_robot.hpp"
@@ -21,5 +22,30 @@ int main() {
   const auto r = robot.ik_numeric(T, Vector6d::Zero());
   std::printf("numeric IK from zero: %s after %d attempt(s), error %.1e m\n", r.success ? "solved" : "failed",
               r.attempts, r.position_error);
-  return 0;
+
+  for (const UrModel m : ur_models()) {
+    const UniversalRobot ur(m);
+    const UrGeometry& g = ur.geometry();
+    std::printf("%-6s reach |a2| + |a3| = %.4f m, base speed %.0f deg/s, %zu IK solutions at q\n", ur_name(m),
+                std::abs(g.a2 + g.a3), ur.velocity_limits()[0] * 180 / M_PI, ur.ik(ur.fk(q)).size());
+  }
+
+  // The Franka Panda's modified DH table (Franka's documentation): 7 joints, numeric IK.
+  const SerialRobot panda =
+      SerialRobot::from_dh({{0, 0, 0.333, 0},
+                            {0, -M_PI / 2, 0, 0},
+                            {0, M_PI / 2, 0.316, 0},
+                            {0.0825, M_PI / 2, 0, 0},
+                            {-0.0825, -M_PI / 2, 0.384, 0},
+                            {0, M_PI / 2, 0, 0},
+                            {0.088, M_PI / 2, 0, 0}},
+                           DhConvention::Modified, {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973},
+                           {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973});
+  Eigen::VectorXd qp(7), seed = Eigen::VectorXd::Zero(7);
+  qp << 0.2, 0.3, -0.2, -2.0, 0.1, 2.2, 0.6;
+  seed[3] = -1.5, seed[5] = 1.5;
+  const auto rp = panda.ik_numeric(panda.fk(qp), seed);
+  std::printf("7-joint arm: numeric IK %s after %d attempt(s), error %.1e m, %.1e rad\n",
+              rp.success ? "solved" : "failed", rp.attempts, rp.position_error, rp.rotation_error);
+  return sols.empty() || !rp.success ? 1 : 0;
 }

@@ -1,12 +1,15 @@
-// C++ timings of the UR5 kinematics against KDL, measured in the same run (make bench).
+// C++ timings of the robot kinematics against KDL, measured in the same run (make bench): FK
+// and analytic IK of every UR preset, numeric IK of a UR5, a UR10 and a 7-joint Panda.
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <random>
+#include <vector>
 
 #include "rvc/robot/universal_robot.hpp"
 
@@ -55,6 +58,24 @@ int main() {
   Vector6d sols[8];
   const double ik = per_call([&](int i) { sink = sink + robot.ik(T[i], 0.0, sols); }, N);
   std::printf("%-44s rvc %8.3f us   (all solutions, each checked by FK)\n", "UR5 analytic IK, per call", ik * 1e6);
+  for (const UrModel m : ur_models()) {  // every preset on 10,000 random poses
+    const UniversalRobot ur(m);
+    std::vector<Eigen::Isometry3d> P(10000);
+    for (auto& p : P) {
+      Vector6d q;
+      for (int j = 0; j < 6; ++j) q[j] = u(rng);
+      p = ur.fk(q);
+    }
+    double worst = 0;
+    for (const auto& p : P) {
+      const int k = ur.ik(p, 0.0, sols);
+      for (int s = 0; s < k; ++s) worst = std::max(worst, position_error(ur.fk(sols[s]), p));
+    }
+    const double fk_m = per_call([&](int i) { sink = sink + ur.fk(Q[i % N]).translation().x(); }, 10000);
+    const double ik_m = per_call([&](int i) { sink = sink + ur.ik(P[i], 0.0, sols); }, 10000);
+    std::printf("%-44s FK %6.3f us, IK %6.3f us per pose (all branches; worst FK error %.1e m)\n",
+                (std::string(ur_name(m)) + " on 10,000 random poses").c_str(), fk_m * 1e6, ik_m * 1e6, worst);
+  }
 
   // Numeric IK from random seeds: rvc (LMA + restarts + polish) against plain KDL NR_JL.
   const int M = 300;
@@ -81,5 +102,45 @@ int main() {
   const double nrt = std::chrono::duration<double>(Clock::now() - b).count() / M;
   std::printf("%-44s rvc %8.3f ms, %5.1f %% solved   KDL NR_JL: %8.3f ms, %5.1f %% solved\n",
               "UR5 numeric IK from random seeds, per call", num * 1e3, 100.0 * ok / M, nrt * 1e3, 100.0 * ok_kdl / M);
+
+  // Numeric IK (median per pose and solve rate) of a UR10 and of a Franka Panda (modified DH
+  // table from Franka's documentation, its joint limits), from random seeds within the limits.
+  const std::vector<double> plo = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
+  const std::vector<double> phi = {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
+  Eigen::Isometry3d flange = Eigen::Isometry3d::Identity();
+  flange.translation().z() = 0.107;
+  const SerialRobot panda =
+      SerialRobot::from_dh({{0, 0, 0.333, 0},
+                            {0, -M_PI / 2, 0, 0},
+                            {0, M_PI / 2, 0.316, 0},
+                            {0.0825, M_PI / 2, 0, 0},
+                            {-0.0825, -M_PI / 2, 0.384, 0},
+                            {0, M_PI / 2, 0, 0},
+                            {0.088, M_PI / 2, 0, 0}},
+                           DhConvention::Modified, plo, phi, {}, {}, Eigen::Isometry3d::Identity(), flange, "panda");
+  const UniversalRobot ur10(UrModel::UR10);
+  for (const SerialRobot* arm : {static_cast<const SerialRobot*>(&ur10), &panda}) {
+    const int n = arm->dof(), K = 500;
+    std::vector<double> times;
+    int solved = 0;
+    for (int k = 0; k < K; ++k) {
+      Eigen::VectorXd q(n), seed(n);
+      for (int j = 0; j < n; ++j) {
+        const double a = std::max(arm->joints()[j].lower, -M_PI), b = std::min(arm->joints()[j].upper, M_PI);
+        q[j] = std::uniform_real_distribution<double>(a, b)(rng);
+        seed[j] = std::uniform_real_distribution<double>(a, b)(rng);
+      }
+      const Eigen::Isometry3d target = arm->fk(q);
+      IkNumericOptions o;
+      o.seed = k;
+      const auto t0 = Clock::now();
+      solved += arm->ik_numeric(target, seed, o).success;
+      times.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    }
+    std::nth_element(times.begin(), times.begin() + K / 2, times.end());
+    std::printf("%-44s median %6.3f ms per pose, %5.1f %% solved (%d dof)\n",
+                (std::string(arm->name()) + " numeric IK from random seeds").c_str(), times[K / 2] * 1e3,
+                100.0 * solved / K, n);
+  }
   return sink == -1.0 ? 1 : 0;  // reads sink, so the timed calls are kept
 }

@@ -29,6 +29,19 @@ Eigen::Isometry3d motion(const Joint& j, bool z_at_origin, double q) {
   return M;
 }
 
+/// F * M(q) * tip, with the rotation about the parent's z (DH chains) done on the rows of tip.
+inline Eigen::Isometry3d advance(const Eigen::Isometry3d& F, const Joint& j, bool z_at_origin, double q) {
+  if (!z_at_origin) return F * motion(j, false, q) * j.tip;
+  const double c = std::cos(q), s = std::sin(q);
+  const auto& T = j.tip.matrix();
+  Eigen::Isometry3d A;
+  A.matrix().row(0) = c * T.row(0) - s * T.row(1);
+  A.matrix().row(1) = s * T.row(0) + c * T.row(1);
+  A.matrix().row(2) = T.row(2);
+  A.matrix().row(3) << 0, 0, 0, 1;
+  return F * A;
+}
+
 KDL::Chain build_chain(const std::vector<Joint>& joints, const Eigen::Isometry3d& tool) {
   KDL::Chain c;
   for (const Joint& j : joints) {
@@ -110,7 +123,7 @@ void SerialRobot::require_q(const Eigen::Ref<const Eigen::VectorXd>& q, const ch
 
 Eigen::Isometry3d SerialRobot::chain_fk(const Eigen::Ref<const Eigen::VectorXd>& q) const {
   Eigen::Isometry3d F = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < dof(); ++i) F = F * motion(joints_[i], z_at_origin_[i], q[i]) * joints_[i].tip;
+  for (int i = 0; i < dof(); ++i) F = advance(F, joints_[i], z_at_origin_[i], q[i]);
   return F * tool_;
 }
 
@@ -122,8 +135,7 @@ Eigen::Isometry3d SerialRobot::fk(const Eigen::Ref<const Eigen::VectorXd>& q) co
 void SerialRobot::fk_all(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Isometry3d* frames) const {
   require_q(q);
   frames[0] = base_;
-  for (int i = 0; i < dof(); ++i)
-    frames[i + 1] = frames[i] * motion(joints_[i], z_at_origin_[i], q[i]) * joints_[i].tip;
+  for (int i = 0; i < dof(); ++i) frames[i + 1] = advance(frames[i], joints_[i], z_at_origin_[i], q[i]);
 }
 
 Eigen::Isometry3d SerialRobot::fk_kdl(const Eigen::Ref<const Eigen::VectorXd>& q) const {
@@ -144,7 +156,7 @@ void SerialRobot::joint_axes(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::
   for (int i = 0; i < dof(); ++i) {
     points.row(i) = (F * joints_[i].point).transpose();
     directions.row(i) = (F.linear() * joints_[i].axis).transpose();
-    F = F * motion(joints_[i], z_at_origin_[i], q[i]) * joints_[i].tip;
+    F = advance(F, joints_[i], z_at_origin_[i], q[i]);
   }
 }
 
@@ -156,7 +168,7 @@ void SerialRobot::jacobian(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Re
   for (int i = 0; i < dof(); ++i) {
     p[i] = F * joints_[i].point;
     z[i] = F.linear() * joints_[i].axis;
-    F = F * motion(joints_[i], z_at_origin_[i], q[i]) * joints_[i].tip;
+    F = advance(F, joints_[i], z_at_origin_[i], q[i]);
   }
   const Eigen::Vector3d pe = F * tool_.translation();
   for (int i = 0; i < dof(); ++i) {

@@ -50,7 +50,7 @@ SECTIONS = [
     ("1.4 Smoothing cubic splines", "traj_section", "smoothing"),
     ("1.5 Operational-space trajectories", "cartesian_section", "section"),
     ("1.6 Geodesics on a sphere", "cartesian_section", "sphere_section"),
-    ("Kinematics of the UR5", "robot_section", "section"),
+    ("Robot kinematics", "robot_section", "section"),
     ("Scan, then pick and place four cubes (report 1.7)", "task_section", "section"),
     ("3D model creation from photos (report 2.1)", "reconstruction_section", "section"),
     ("RGB-D to point cloud and mesh (report 2.2)", "vision_section", "clouds_and_meshes"),

@@ -1,6 +1,11 @@
-"""Report section: UR5 kinematics (workspace slice, a Cartesian line executed in joint space)."""
+"""Report section: robot kinematics (the UR5's workspace, a Cartesian line executed in joint
+space, the UR family drawn, a 7-joint arm from a modified DH table solved by numeric IK, an
+animation)."""
 
 from __future__ import annotations
+
+import os
+import time
 
 import numpy as np
 
@@ -19,10 +24,13 @@ def _pose(p) -> np.ndarray:
 
 def section() -> Section:
     sec = Section(
-        "Kinematics of the UR5",
-        "rvc.robot.UR5: the standard DH table of Universal Robots, forward kinematics in closed form "
-        "(checked against KDL), the analytic inverse kinematics with all branches, and a Cartesian "
-        "line executed as a joint trajectory that keeps one IK branch (rvc.robot.joint_trajectory).",
+        "Robot kinematics",
+        "rvc.robot.SerialRobot: any serial chain from a DH table (standard or modified) or a URDF file, "
+        "with forward kinematics, every link frame, the geometric Jacobian and numeric IK for any number "
+        "of joints. The UR family (UR3 ... UR16e) adds the analytic inverse kinematics with all branches. "
+        "Below: the UR5's workspace, a Cartesian line executed as a joint trajectory that keeps one IK "
+        "branch (rvc.robot.joint_trajectory), the UR presets drawn with robot.plot, a 7-joint arm solved "
+        "by numeric IK, and the line animated with robot.animate.",
     )
     ur5 = robot.UR5()
 
@@ -105,4 +113,138 @@ def section() -> Section:
         ),
         Figure("K.3", "Manipulability and distance to a singularity along the path", params, manip),
     ]
+    sec.figures += [_family(), _redundant(), _animation(ur5, res, t)]
     return sec
+
+
+def _family() -> Figure:
+    """Every UR preset drawn at one configuration, with its reach |a2| + |a3|."""
+    q = np.array([np.pi, -1.2, 1.5, -1.9, -1.5707963, 0.0])  # q1 = pi: the arm reaches along +x
+    arms = [robot.preset(m) for m in robot.ur_models()]
+    reach = {a.model: round(float(abs(a.dh[1, 0] + a.dh[2, 0])), 5) for a in arms}
+
+    def draw():
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure(figsize=(11.0, 5.4), constrained_layout=True)
+        box = np.array([[-0.2, -0.7, -0.1], [1.2, 0.7, 1.3]])
+        for k, arm in enumerate(arms):
+            ax = fig.add_subplot(2, 4, k + 1, projection="3d")
+            arm.plot(q, ax=ax, limits=box)
+            ax.set_title(f"{arm.model}: reach {reach[arm.model]:.3f} m", fontsize=9)
+            ax.tick_params(labelsize=6, pad=0)
+            ax.set_xlabel("x (m)", fontsize=7, labelpad=-4)
+            ax.set_ylabel("y (m)", fontsize=7, labelpad=-4)
+            ax.set_zlabel("z (m)", fontsize=7, labelpad=-4)
+            ax.view_init(elev=18, azim=-70)
+        fig.suptitle("Figure K.4")
+        return fig
+
+    return Figure(
+        "K.4",
+        "The UR presets (UR's published DH tables) drawn by robot.plot at one configuration: links, joint "
+        "axes (black), base and flange frames (x red, y green, z blue)",
+        {"q [rad]": q.round(4).tolist(), "reach |a2| + |a3| [m]": reach},
+        draw,
+    )
+
+
+def panda() -> robot.SerialRobot:
+    """The Franka Panda from the modified DH table and joint limits in Franka's documentation
+    (flange 0.107 m beyond frame 7)."""
+    table = [
+        [0, 0, 0.333, 0],
+        [0, -np.pi / 2, 0, 0],
+        [0, np.pi / 2, 0.316, 0],
+        [0.0825, np.pi / 2, 0, 0],
+        [-0.0825, -np.pi / 2, 0.384, 0],
+        [0, np.pi / 2, 0, 0],
+        [0.088, np.pi / 2, 0, 0],
+    ]
+    limits = [
+        [-2.8973, 2.8973],
+        [-1.7628, 1.7628],
+        [-2.8973, 2.8973],
+        [-3.0718, -0.0698],
+        [-2.8973, 2.8973],
+        [-0.0175, 3.7525],
+        [-2.8973, 2.8973],
+    ]
+    flange = np.eye(4)
+    flange[2, 3] = 0.107
+    return robot.SerialRobot.from_dh(
+        table, "modified", joint_limits=limits, velocity_limits=[2.175] * 4 + [2.61] * 3, tool=flange, name="panda"
+    )
+
+
+def _redundant() -> Figure:
+    """One pose of a 7-joint arm reached from several seeds: the same TCP, different elbows."""
+    arm = panda()
+    q_goal = np.array([0.2, 0.3, -0.2, -2.0, 0.1, 2.2, 0.6])
+    T = arm.fk(q_goal)
+    rng = np.random.default_rng(0)
+    lo, hi = arm.joint_limits.T
+    seeds = rng.uniform(lo, hi, (4, 7))
+    sols = [arm.ik_numeric(T, s, seed=i) for i, s in enumerate(seeds)]
+    # Solve rate and time on random reachable poses, measured in this run.
+    Q, S = rng.uniform(lo, hi, (200, 7)), rng.uniform(lo, hi, (200, 7))
+    t0 = time.perf_counter()
+    batch = arm.ik_numeric_batch(arm.fk(Q), S, seed=1)
+    per_pose = (time.perf_counter() - t0) / len(Q)
+
+    def draw():
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure(figsize=(6.4, 5.6), constrained_layout=True)
+        ax = fig.add_subplot(projection="3d")
+        for k, r in enumerate(sols):
+            arm.plot(r.q, ax=ax, color=f"C{k}", frames=k == 0, label=f"from seed {k}")
+        ax.legend(loc="upper left", fontsize=8)
+        fig.suptitle("Figure K.5")
+        return fig
+
+    return Figure(
+        "K.5",
+        "A 7-joint arm (the Franka Panda, modified DH) reaching one pose from four random seeds: "
+        "numeric IK (KDL's LMA, restarts, Newton polish) finds a different elbow each time",
+        {
+            "pose position [m]": T[:3, 3].round(4).tolist(),
+            "seeds": len(seeds),
+            "position errors [m]": [float(f"{r.position_error:.1e}") for r in sols],
+            "random poses solved": f"{int(batch.success.sum())}/{len(Q)}",
+            "mean time per pose [ms]": round(per_pose * 1e3, 3),
+        },
+        draw,
+    )
+
+
+def _animation(ur5, res, t) -> Figure:
+    """The K.2 line drawn at five instants, and the whole motion as a GIF."""
+    Q = res.trajectory(t)
+
+    def draw():
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure(figsize=(6.4, 5.6), constrained_layout=True)
+        ax = fig.add_subplot(projection="3d")
+        p = ur5.fk(Q)[:, :3, 3]
+        for k, i in enumerate(np.linspace(0, len(t) - 1, 5).astype(int)):
+            ur5.plot(Q[i], ax=ax, color=plt.cm.viridis(k / 4), frames=k == 4, label=f"t = {t[i]:.2f} s")
+        ax.plot(p[:, 0], p[:, 1], p[:, 2], color="#ff7f0e", lw=1.2, label="TCP path")
+        ax.legend(loc="upper left", fontsize=8)
+        fig.suptitle("Figure K.6")
+        return fig
+
+    def gif(out_dir: str) -> str:
+        rel = os.path.join("figures", "ur5_line.gif")
+        ur5.animate(t, Q, os.path.join(out_dir, rel), fps=12, dpi=60, title="UR5")
+        return rel
+
+    return Figure(
+        "K.6",
+        "The joint trajectory of Figure K.2 drawn at five instants by robot.plot; robot.animate writes the "
+        "whole motion as a GIF (linked)",
+        {"frames per second": 12, "duration [s]": round(float(t[-1] - t[0]), 3)},
+        draw,
+        media=gif,
+    )
