@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['IkBatch', 'IkNumericBatch', 'IkNumericResult', 'JointAxes', 'SerialRobot', 'UniversalRobot', 'ur_models']
+__all__: list[str] = ['IkBatch', 'IkNumericBatch', 'IkNumericResult', 'Joint', 'JointAxes', 'SerialRobot', 'UniversalRobot', 'ur_models']
 class IkBatch:
     """
     Analytic IK of N poses: solutions (N, 8, 6) padded with NaN, counts (N,).
@@ -83,6 +83,54 @@ class IkNumericResult:
     def success(self) -> bool:
         """
         q is within the limits and reproduces the pose to the tolerance.
+        """
+class Joint:
+    """
+    
+    One joint and the link it moves, in the parent link's frame: child = parent M(q) tip, where
+    M(q) turns by q about (revolute) or slides by q along (prismatic) the line through `point`
+    with direction `axis`.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def axis(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) unit direction.
+        """
+    @property
+    def link(self) -> str:
+        """
+        The name of the link it moves.
+        """
+    @property
+    def lower(self) -> float:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def point(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) a point on the axis.
+        """
+    @property
+    def tip(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (4, 4) the child's frame at q = 0.
+        """
+    @property
+    def type(self) -> str:
+        """
+        R or P.
+        """
+    @property
+    def upper(self) -> float:
+        ...
+    @property
+    def velocity(self) -> float:
+        """
+        Velocity limit (inf if unknown).
         """
 class JointAxes:
     """
@@ -220,6 +268,11 @@ class SerialRobot:
     def joint_types(self) -> str:
         """
         One letter per joint: R (revolute) or P (prismatic).
+        """
+    @property
+    def joints(self) -> list[Joint]:
+        """
+        The chain: one Joint per joint, base to tip.
         """
     @property
     def link_names(self) -> list[str]:

@@ -101,6 +101,12 @@ def _parser() -> tuple[_Parser, dict[str, _Parser]]:
     pp.add_argument(
         "--out", default="out/pick_and_place", metavar="DIR", help="output directory (default: out/pick_and_place)"
     )
+    pp.add_argument(
+        "--robot",
+        default="ur5",
+        choices=["ur5", "ur5e", "ur10", "ur10e", "ur16e"],
+        help="the UR arm; the cell is scaled to its reach (default: ur5)",
+    )
     pp.add_argument("--no-animation", action="store_true", help="skip the animation (faster)")
     rec = sub.add_parser("reconstruct", help="cameras, sparse and dense clouds and a mesh from photos (CPU)")
     rec.add_argument("images", metavar="IMAGES_DIR", help="folder of photos (png, jpg, tif, bmp)")
@@ -188,7 +194,7 @@ def _demo(args) -> int:
 def _pick_and_place(args) -> int:
     from rvc.tasks import outputs, pick_and_place
 
-    config = pick_and_place.TaskConfig(seed=args.seed)
+    config = pick_and_place.TaskConfig(seed=args.seed, robot=args.robot)
     if args.no_animation:
         config.animation_period = 0.0
     result = pick_and_place.run(config, progress=lambda _done, _total, msg: print(msg, flush=True))
@@ -202,10 +208,12 @@ def _pick_and_place(args) -> int:
         )
         print(f"cube {c.id}: {state} ({c.orientation} grasp; {detail})")
     print(
-        f"{result.cubes_placed}/{len(result.cubes)} cubes placed; simulated {result.simulated_time_s:.1f} s "
+        f"{result.robot}: {result.cubes_placed}/{len(result.cubes)} cubes placed, {result.arm_contacts} arm contacts"
+        f"{', ' + str(len(result.replanned)) + ' moves replanned' if result.replanned else ''}; "
+        f"simulated {result.simulated_time_s:.1f} s "
         f"in {result.wall_time_s:.1f} s; outputs in {os.path.abspath(args.out)} ({len(paths)} files)"
     )
-    return 0 if result.cubes_placed == len(result.cubes) else 1
+    return 0 if result.cubes_placed == len(result.cubes) and result.arm_contacts == 0 else 1
 
 
 def _reconstruct(args, name: str) -> int:

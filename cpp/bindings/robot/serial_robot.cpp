@@ -139,6 +139,28 @@ void bind_serial_robot(py::module_& m) {
       .def_readonly("directions", &JointAxes::directions, "(dof, 3) unit direction of each axis.")
       .def("__repr__", [](const JointAxes& a) { return str("JointAxes(dof=", a.points.shape(0), ")"); });
 
+  py::class_<robot::Joint>(m, "Joint", R"doc(
+One joint and the link it moves, in the parent link's frame: child = parent M(q) tip, where
+M(q) turns by q about (revolute) or slides by q along (prismatic) the line through `point`
+with direction `axis`.
+)doc")
+      .def_readonly("name", &robot::Joint::name)
+      .def_readonly("link", &robot::Joint::link, "The name of the link it moves.")
+      .def_property_readonly(
+          "type", [](const robot::Joint& j) { return j.type == JointType::Prismatic ? "P" : "R"; }, "R or P.")
+      .def_property_readonly(
+          "point", [](const robot::Joint& j) { return Eigen::Vector3d(j.point); }, "(3,) a point on the axis.")
+      .def_property_readonly(
+          "axis", [](const robot::Joint& j) { return Eigen::Vector3d(j.axis); }, "(3,) unit direction.")
+      .def_property_readonly(
+          "tip", [](const robot::Joint& j) { return pose_array(j.tip); }, "(4, 4) the child's frame at q = 0.")
+      .def_readonly("lower", &robot::Joint::lower)
+      .def_readonly("upper", &robot::Joint::upper)
+      .def_readonly("velocity", &robot::Joint::velocity, "Velocity limit (inf if unknown).")
+      .def("__repr__", [](const robot::Joint& j) {
+        return str("Joint('", j.name, "', ", j.type == JointType::Prismatic ? "P" : "R", ", link='", j.link, "')");
+      });
+
   py::class_<SerialRobot>(m, "SerialRobot", R"doc(
 A serial chain of revolute and prismatic joints with limits, a base and a tool.
 
@@ -186,6 +208,7 @@ missing file, a file that is not a URDF, a link that does not exist, a tip not b
 base, a branch without a tip, or a floating or planar joint.
 )doc")
       .def_property_readonly("dof", &SerialRobot::dof, "Number of joints.")
+      .def_property_readonly("joints", &SerialRobot::joints, "The chain: one Joint per joint, base to tip.")
       .def_property_readonly("name", &SerialRobot::name, "The model's name (the URDF robot name, UR5, ...).")
       .def_property_readonly(
           "joint_names",

@@ -26,7 +26,7 @@ FIGURES = {
 
 
 def _tcp(result: TaskResult, step: int = 10) -> tuple:
-    ur5 = _robot.UR5(tool=_cell.tcp_tool())
+    ur5 = type(_robot.preset(result.robot))(tool=_cell.tcp_tool())
     t = result.log["t"][::step]
     return t, ur5.fk(result.log["q"][::step])
 
@@ -53,7 +53,7 @@ def fig_scan_path(result: TaskResult):
     for i, (x, y, _) in lay.destinations.items():
         ax.scatter([x], [y], [0.0], color="tab:green", s=25, marker="x")
         ax.text(x, y, 0.01, f"dest {i}", fontsize=7)
-    xs, ys = np.array([-0.05, 0.85]), np.array([-0.55, 0.55])
+    xs, ys = np.array([-0.05, 0.85]) * lay.scale, np.array([-0.55, 0.55]) * lay.scale
     X, Y = np.meshgrid(xs, ys)
     ax.plot_surface(X, Y, np.zeros_like(X), alpha=0.15, color="0.5")
     ax.set_xlabel("x [m]")
@@ -68,6 +68,8 @@ def fig_scan_path(result: TaskResult):
 def best_frames(result: TaskResult, count: int = 6) -> list[int]:
     """Frames spread over the scan that show the most markers."""
     n = len(result.frames)
+    if n == 0:
+        return []
     bins = np.array_split(np.arange(n), min(count, n))
     return [int(b[np.argmax([len(result.frames[k][2]) for k in b])]) for b in bins if len(b)]
 

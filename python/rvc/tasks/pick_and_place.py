@@ -11,29 +11,46 @@ because the fingers squeeze them.
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
-from typing import Callable
 
 import numpy as np
 
 import rvc
 from rvc import robot as _robot
-from rvc import traj, vision
+from rvc import traj
 from rvc._repr import short_repr
 from rvc.geometry import rot_y, rot_z, transform
 from rvc.progress import ProgressLike, track
 from rvc.tasks import cell as _cell
+from rvc.tasks.markers import MARKER_PLANES, Detection, detect, fuse
+from rvc.tasks.simulation import Simulation
 
 R_DOWN = np.diag([1.0, -1.0, -1.0])  # TCP z down, x along the world's x
 ORIENTATIONS = ("top", "yaw", "tilted", "top")  # end-effector orientation per cube, in order
-# Heights of the marker planes: cube tops (cubes resting on the table) and the table.
-MARKER_PLANES = {"cube": _cell.CUBE_SIZE + 4e-4, "destination": 4e-4}
+__all__ = [
+    "TaskConfig",
+    "TaskResult",
+    "CubeResult",
+    "Detection",
+    "Simulation",
+    "run",
+    "detect",
+    "fuse",
+    "MARKER_PLANES",
+]
 
 
 @dataclass
 class TaskConfig:
+    """The task's parameters, for the UR5; for another arm every length but the cube's and the
+    grasp's (home, scan, approach heights, layout) and the speeds are multiplied by the
+    arm's reach over the UR5's (:func:`rvc.tasks.cell.scale_of`)."""
+
     seed: int = 0
+    robot: str = "ur5"  # a UR preset of the UR5's reach or more: ur5, ur5e, ur10, ur10e, ur16e
+    # boxes standing on the table, (x, y, half x, half y, height) in m (not scaled)
+    obstacles: tuple[tuple[float, float, float, float, float], ...] = ()
+    check_collisions: bool = True  # check every planned move for contacts before it runs
     home: tuple[float, float, float] = (0.42, 0.0, 0.30)  # TCP position at home (m)
     scan_height: float = 0.30  # TCP height while scanning (m)
     scan_lines_x: tuple[float, float] = (0.36, 0.56)  # the camera's view centre passes over these x (m)
@@ -51,21 +68,21 @@ class TaskConfig:
     sample_period: float = 0.02  # s between IK samples of a move
     orientations: tuple[str, ...] = ORIENTATIONS
 
+    def scaled(self, s: float) -> TaskConfig:
+        """This configuration for a cell `s` times the UR5's."""
+        from dataclasses import replace
 
-@short_repr
-@dataclass
-class Detection:
-    """One marker seen in one wrist frame, in the world: position of its centre, its normal
-    and yaw (of the marker's x axis), and its size in the image."""
-
-    marker_id: int
-    time: float
-    position: np.ndarray
-    normal: np.ndarray
-    yaw: float
-    pixels: float
-    pnp_position: np.ndarray  # the centre as Fiore + refinement gave it, before the plane prior
-    corners: np.ndarray = field(default_factory=lambda: np.zeros((4, 2)))  # in the image (px)
+        return replace(
+            self,
+            home=tuple(s * v for v in self.home),
+            scan_height=s * self.scan_height,
+            scan_lines_x=tuple(s * v for v in self.scan_lines_x),
+            scan_y=tuple(s * v for v in self.scan_y),
+            scan_speed=s * self.scan_speed,
+            speed=s * self.speed,
+            acceleration=s * self.acceleration,
+            approach_height=max(self.approach_height, s * self.approach_height),
+        )
 
 
 @short_repr
@@ -93,99 +110,6 @@ def _pose_dict(x, y, z, yaw) -> dict[str, float]:
     return {"x": float(x), "y": float(y), "z": float(z), "yaw_deg": float(np.degrees(yaw))}
 
 
-class Simulation:
-    """MuJoCo model and data of the cell, with the joint indices, the cameras and a log."""
-
-    def __init__(self, layout: _cell.CellLayout, config: TaskConfig):
-        import mujoco
-
-        self.mj = mujoco
-        self.layout = layout
-        self.config = config
-        self.model, self.data = _cell.load(layout)
-        m = self.model
-        jid = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"j{k}") for k in range(1, 7)]
-        self.qadr = np.array([m.jnt_qposadr[j] for j in jid])
-        self.vadr = np.array([m.jnt_dofadr[j] for j in jid])
-        self.act = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"a{k}") for k in range(1, 7)])
-        self.fingers = np.array(
-            [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, n) for n in ("finger_left", "finger_right")]
-        )
-        # MuJoCo's position actuator: force = kp ctrl - kp q - kv qd (gainprm[0] = kp, biasprm = [0, -kp, -kv]).
-        self.kv_over_kp = float(-m.actuator_biasprm[self.act[0], 2] / m.actuator_gainprm[self.act[0], 0])
-        self.cube_body = {i: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"cube{i}") for i in _cell.CUBE_IDS}
-        self.dt = m.opt.timestep
-        self.renderers: dict[tuple[int, int], object] = {}
-        self.log_t: list[float] = []
-        self.log_q: list[np.ndarray] = []
-        self.log_cmd: list[np.ndarray] = []
-        self.log_grip: list[float] = []
-        self.animation: list[np.ndarray] = []
-        self._next_frame = 0.0
-        self.gripper = 0.0
-
-    @property
-    def t(self) -> float:
-        return float(self.data.time)
-
-    @property
-    def q(self) -> np.ndarray:
-        return self.data.qpos[self.qadr].copy()
-
-    def set_configuration(self, q) -> None:
-        self.data.qpos[self.qadr] = q
-        self.data.ctrl[self.act] = q
-        self.mj.mj_forward(self.model, self.data)
-
-    def render(self, camera: str, width: int, height: int) -> np.ndarray:
-        key = (width, height)
-        if key not in self.renderers:
-            self.renderers[key] = self.mj.Renderer(self.model, height, width)
-        r = self.renderers[key]
-        self.mj.mj_forward(self.model, self.data)  # the poses of the state just stepped to
-        r.update_scene(self.data, camera=camera)
-        return r.render().copy()
-
-    def _step(self, q_cmd: np.ndarray, qd_cmd: np.ndarray) -> None:
-        # Position actuators with velocity feed-forward: ctrl = q + (kv / kp) qd makes the
-        # actuator force kp (q_cmd - q) + kv (qd_cmd - qd).
-        self.data.ctrl[self.act] = q_cmd + self.kv_over_kp * qd_cmd
-        self.data.ctrl[self.fingers] = self.gripper
-        self.mj.mj_step(self.model, self.data)
-        self.log_t.append(self.t)
-        self.log_q.append(self.data.qpos[self.qadr].copy())
-        self.log_cmd.append(q_cmd.copy())
-        self.log_grip.append(self.gripper)
-        c = self.config
-        if c.animation_period > 0 and self.t >= self._next_frame:
-            self.animation.append(self.render("overview", *c.animation_size))
-            self._next_frame += c.animation_period
-
-    def run(self, trajectory: traj.Trajectory, on_step: Callable[[float], None] | None = None) -> None:
-        """Executes a joint trajectory from the current time."""
-        t0 = self.t
-        n = int(np.ceil(trajectory.duration / self.dt))
-        times = trajectory.t0 + np.minimum(np.arange(1, n + 1) * self.dt, trajectory.duration)
-        q, qd, _ = trajectory.evaluate(times)
-        for k in range(n):
-            self._step(q[k], qd[k])
-            if on_step is not None:
-                on_step(self.t - t0)
-
-    def hold(self, duration: float, q: np.ndarray, gripper: float | None = None) -> None:
-        if gripper is not None:
-            self.gripper = gripper
-        zero = np.zeros(6)
-        for _ in range(int(np.ceil(duration / self.dt))):
-            self._step(q, zero)
-
-    def cube_pose(self, i: int) -> tuple[np.ndarray, float]:
-        """True position and yaw of cube i (its marker's x axis, projected on the table)."""
-        b = self.cube_body[i]
-        R = self.data.xmat[b].reshape(3, 3)
-        return self.data.xpos[b].copy(), float(np.arctan2(R[1, 0], R[0, 0]))
-
-
 def _line(ur5, T0, T1, q_start, config: TaskConfig, speed: float | None = None):
     """Joint trajectory of a straight TCP line from T0 to T1, the orientation slerped."""
     p0, p1 = T0[:3, 3], T1[:3, 3]
@@ -199,13 +123,15 @@ def _line(ur5, T0, T1, q_start, config: TaskConfig, speed: float | None = None):
     return _robot.joint_trajectory(ur5, ct, np.linspace(ct.t0, ct.t1, n), q_start)
 
 
-def scan_path(config: TaskConfig) -> traj.Path:
+def scan_path(config: TaskConfig, min_x: float = 0.0) -> traj.Path:
     """Two passes along y joined by a half circle, for the TCP; the camera, offset along
-    the TCP's x, covers the table between and beyond them."""
+    the TCP's x, covers the table between and beyond them. The near pass keeps the TCP at
+    x >= `min_x` (outside the arm's shoulder singularity)."""
     off = _cell.camera_in_tcp()  # the camera sits -off[2, 3] above the TCP when it points down
     height = config.scan_height - off[2, 3]
     cam_dx = off[0, 3] + height * np.tan(np.radians(_cell.WRIST_CAMERA["tilt_deg"]))
     x0, x1 = (x - cam_dx for x in config.scan_lines_x)
+    x0 = max(x0, min_x)
     y0, y1 = config.scan_y
     z = config.scan_height
     r = (x1 - x0) / 2
@@ -220,53 +146,6 @@ def scan_path(config: TaskConfig) -> traj.Path:
         if r > 0
         else traj.line(a, b)
     )
-
-
-def detect(image: np.ndarray, T_world_cam: np.ndarray, K, t: float) -> list[Detection]:
-    """Markers in a wrist frame, each located by Fiore + refinement from its corners and
-    carried into the world by the camera pose from the robot's forward kinematics."""
-    found = vision.detect_markers(image, dictionary=_cell.DICTIONARY)
-    ids, corners = found.ids, found.corners
-    out = []
-    for i, c in zip(ids.tolist(), corners):
-        side = _cell.MARKER_SIDE_CUBE if i in _cell.CUBE_IDS else _cell.MARKER_SIDE_DEST
-        if i not in _cell.CUBE_IDS and i not in _cell.DEST_IDS:
-            continue
-        # Markers lie flat: of the two planar poses a small marker allows, take the one
-        # whose normal is nearer the world's up seen from the camera.
-        pose = vision.marker_pose(c, side, K, normal_hint=T_world_cam[2, :3])
-        W = T_world_cam @ transform(pose.R, pose.t)
-        x = W[:3, 0]
-        # The marker's distance along the viewing ray is the weak direction of a small
-        # planar target; the markers lie on known planes (the table, the top of a cube
-        # resting on it), so the centre is where its ray meets that plane.
-        centre = T_world_cam[:3, 3]
-        ray = W[:3, 3] - centre
-        z_plane = MARKER_PLANES["cube"] if i in _cell.CUBE_IDS else MARKER_PLANES["destination"]
-        on_plane = centre + ray * (z_plane - centre[2]) / ray[2]
-        d1, d2 = c[2] - c[0], c[3] - c[1]
-        pixels = float(np.sqrt(abs(d1[0] * d2[1] - d1[1] * d2[0]) / 2))  # sqrt of the quadrilateral's area
-        out.append(Detection(i, t, on_plane, W[:3, 2], float(np.arctan2(x[1], x[0])), pixels, W[:3, 3], c))
-    return out
-
-
-def fuse(detections: Sequence[Detection], *, max_tilt_deg: float = 20.0) -> dict[int, dict[str, float]]:
-    """One pose per marker: detections whose normal is within `max_tilt_deg` of vertical
-    (markers lie flat: a larger tilt is the planar pose ambiguity of a small marker), then
-    the median position and the circular mean of the yaw, weighted by the marker's size in
-    the image."""
-    by_id: dict[int, list[Detection]] = {}
-    for d in detections:
-        if np.degrees(np.arccos(np.clip(d.normal[2], -1, 1))) <= max_tilt_deg:
-            by_id.setdefault(d.marker_id, []).append(d)
-    fused = {}
-    for i, ds in by_id.items():
-        P = np.array([d.position for d in ds])
-        w = np.array([d.pixels for d in ds]) ** 2
-        yaw = float(np.arctan2(np.sum(w * np.sin([d.yaw for d in ds])), np.sum(w * np.cos([d.yaw for d in ds]))))
-        p = np.median(P, axis=0)
-        fused[i] = {"x": float(p[0]), "y": float(p[1]), "z": float(p[2]), "yaw": yaw, "count": len(ds)}
-    return fused
 
 
 def grasp_yaws(mode: str, cube_yaw: float, dest_yaw: float) -> tuple[float, float]:
@@ -304,14 +183,33 @@ class TaskResult:
     log: dict[str, np.ndarray] = field(default_factory=dict)
     animation: list[np.ndarray] = field(default_factory=list)
     layout: _cell.CellLayout | None = None
+    robot: str = "UR5"
+    arm_contacts: int = 0  # contacts of the arm with anything but the cube in hand, during the run
+    contact_events: list[dict] = field(default_factory=list)
+    replanned: list[str] = field(default_factory=list)  # moves planned around a collision
 
     def to_json(self) -> dict:
         return {
+            "robot": self.robot,
             "cubes": [asdict(c) for c in self.cubes],
             "cubes_placed": self.cubes_placed,
+            "arm_contacts": self.arm_contacts,
+            "arm_contact_events": self.contact_events,
+            "replanned": self.replanned,
             "simulated_time_s": self.simulated_time_s,
             "wall_time_s": self.wall_time_s,
         }
+
+
+MIN_SCALE = 0.9  # the smallest cell: scaled further, the scan passes inside the shoulder's singular cylinder
+CELL_ROBOTS = ("ur5", "ur5e", "ur10", "ur10e", "ur16e")  # the UR presets of at least that reach
+
+
+class Blocked(Exception):
+    """Every plan of a move would touch something."""
+
+
+TRANSIT = ("above cube", "home", "above destination")  # moves that may go round an obstacle
 
 
 def run(
@@ -325,9 +223,52 @@ def run(
     wall0 = time.perf_counter()
     bar = track(progress, 0, "rvc pick-and-place")
     say = bar.update
-    layout = layout or _cell.random_layout(config.seed)
-    sim = Simulation(layout, config)
-    ur5 = _robot.UR5(tool=_cell.tcp_tool())
+    ur5 = type(_robot.preset(config.robot))(tool=_cell.tcp_tool())
+    scale = _cell.scale_of(ur5)
+    if scale < MIN_SCALE:
+        raise rvc.InvalidInputError(
+            f"the {ur5.model}'s reach |a2| + |a3| = {_cell.reach(ur5):.3f} m is below the {MIN_SCALE * _cell.UR5_REACH:.3f} m "
+            "the cell needs: its gripper and wrist camera are sized for the UR5 class (arms: "
+            + ", ".join(CELL_ROBOTS)
+            + ")"
+        )
+    layout = layout or _cell.random_layout(config.seed, scale=scale, obstacles=config.obstacles)
+    config = config.scaled(layout.scale)
+    sim = Simulation(layout, config, ur5)
+    replanned: list[str] = []
+
+    def checked(jt, what: str, allowed: int | None = None):
+        """jt, after checking it for contacts (Blocked names the first one)."""
+        hit = sim.collision(jt.trajectory, allowed)
+        if hit is not None:
+            raise Blocked(f"{what}: {hit}")
+        return jt
+
+    def plan_move(T0, T1, q0, name: str, allowed: int | None, speed=None) -> list:
+        """The line T0 -> T1, or, if it would touch something on a transit move, up from T0,
+        across and down to T1, 0.15 or 0.3 m (times the scale) above the higher end."""
+        try:
+            return [checked(_line(ur5, T0, T1, q0, config, speed), name, allowed)]
+        except Blocked as first:
+            if name not in TRANSIT:
+                raise
+            for lift in (0.15, 0.3):
+                z = max(T0[2, 3], T1[2, 3]) + lift * layout.scale
+                up0, up1 = T0.copy(), T1.copy()
+                up0[2, 3] = up1[2, 3] = z
+                try:
+                    segs, q = [], q0
+                    for a, b in ((T0, up0), (up0, up1), (up1, T1)):
+                        if np.linalg.norm(b[:3, 3] - a[:3, 3]) < 1e-4:
+                            continue
+                        segs.append(checked(_line(ur5, a, b, q, config), name, allowed))
+                        q = segs[-1].q[-1]
+                except (Blocked, rvc.UnreachablePoseError, rvc.InfeasibleTrajectoryError):
+                    continue
+                replanned.append(f"{name}: raised to z = {z:.3f} m ({first})")
+                return segs
+            raise Blocked(f"{first}; raised 0.15 and 0.3 m above it, it still collides or cannot be reached") from None
+
     T_home = transform(R_DOWN, config.home)
     # Elbow up, wrist down, the shoulder facing the table: the usual UR working posture.
     q_home = ur5.ik_nearest(T_home, [np.pi, -1.7, 1.7, -1.57, -1.57, -1.8])
@@ -336,15 +277,21 @@ def run(
 
     # 1. Scan.
     say("scanning the table")
-    path = scan_path(config)
+    # The wrist centre sits above the TCP: keep it 25 % beyond the shoulder's singular cylinder (radius d4).
+    path = scan_path(config, min_x=1.25 * ur5.dh[3, 2])
     R_scan = R_DOWN
     start = transform(R_scan, path.evaluate(0.0, up_to=0)[0])
-    to_start = _line(ur5, T_home, start, q_home, config)
-    sim.run(to_start.trajectory)
     timing = traj.trapezoidal(0.0, path.length, amax=config.acceleration, vmax=config.scan_speed)
     ct = traj.cartesian(path, timing, orientation=R_scan)
-    n = int(np.ceil(ct.duration / config.sample_period)) + 1
-    scan = _robot.joint_trajectory(ur5, ct, np.linspace(ct.t0, ct.t1, n), to_start.q[-1])
+    scan_blocked = ""
+    try:
+        to_start = _line(ur5, T_home, start, q_home, config)
+        n = int(np.ceil(ct.duration / config.sample_period)) + 1
+        scan = _robot.joint_trajectory(ur5, ct, np.linspace(ct.t0, ct.t1, n), to_start.q[-1])
+        back = _line(ur5, transform(R_scan, path.evaluate(path.length, up_to=0)[0]), T_home, scan.q[-1], config)
+    except (rvc.UnreachablePoseError, rvc.InfeasibleTrajectoryError) as e:
+        scan_blocked, scan = f"the scan cannot be planned for the {ur5.model}: {e}", None
+        say(scan_blocked)
     K = _cell.wrist_intrinsics()
     T_tcp_cam = _cell.camera_in_tcp()
     detections: list[Detection] = []
@@ -361,16 +308,25 @@ def run(
         detections.extend(ds)
         frames.append((sim.t, img, ds))
 
-    sim.run(scan.trajectory, on_step=grab)
+    try:
+        if not scan_blocked:
+            for jt, what in ((to_start, "to the scan"), (scan, "scan"), (back, "back from the scan")):
+                checked(jt, what)
+    except Blocked as e:
+        scan_blocked = f"the scan is not run: {e}"
+        say(scan_blocked)
+    q = q_home
+    if not scan_blocked:
+        sim.run(to_start.trajectory)
+        sim.run(scan.trajectory, on_step=grab)
+        sim.run(back.trajectory)
+        q = back.q[-1]
     fused = fuse(detections)
     say(f"scan: {len(frames)} frames, {len(detections)} detections, markers {sorted(fused)}")
-    back = _line(ur5, transform(R_scan, path.evaluate(path.length, up_to=0)[0]), T_home, scan.q[-1], config)
-    sim.run(back.trajectory)
 
     # 2. Pick and place.
     results: list[CubeResult] = []
     snapshots: dict[str, list[tuple[int, np.ndarray]]] = {"pick": [], "home": [], "place": []}
-    q = back.q[-1]
     h = _cell.CUBE_SIZE / 2
     for k, cube_id in enumerate(_cell.CUBE_IDS):
         mode = config.orientations[k % len(config.orientations)]
@@ -381,7 +337,10 @@ def run(
         est = fused.get(cube_id)
         dest = fused.get(dest_id)
         reason = ""
-        if est is None:
+        body = sim.cube_body[cube_id]
+        if scan_blocked:
+            reason = scan_blocked
+        elif est is None:
             reason = f"marker {cube_id} of the cube was never seen"
         elif dest is None:
             reason = f"destination marker {dest_id} was never seen"
@@ -408,15 +367,18 @@ def run(
             ]
             try:
                 T_prev, q_prev = T_home, q
-                for name, T, grip in waypoints:
+                for step, (name, T, grip) in enumerate(waypoints):
                     if T is None:
-                        plan.append((name, None, grip))
+                        plan.append((name, [], grip))
                         continue
-                    jt = _line(ur5, T_prev, T, q_prev, config, speed=config.speed / 3 if name == "descend" else None)
-                    plan.append((name, jt, None))
-                    T_prev, q_prev = T, jt.q[-1]
+                    speed = config.speed / 3 if name == "descend" else None
+                    segs = plan_move(T_prev, T, q_prev, name, body if 1 <= step <= 8 else None, speed)
+                    plan.append((name, segs, None))
+                    T_prev, q_prev = T, segs[-1].q[-1]
             except (rvc.UnreachablePoseError, rvc.InfeasibleTrajectoryError) as e:
                 reason = f"cannot be reached with the '{mode}' orientation: {e}"
+            except Blocked as e:
+                reason = f"every plan collides: {e}"
         if reason:
             say(f"cube {cube_id}: skipped, {reason}")
             pos, yaw_now = sim.cube_pose(cube_id)
@@ -438,14 +400,18 @@ def run(
             continue
         say(f"cube {cube_id}: {mode} grasp, to destination {dest_id}")
         shots = {3: "pick", 4: "home", 8: "place"}  # after the rise with the cube, at home, after release
-        for step, (_name, jt, grip) in enumerate(plan):
-            if jt is None:
+        for step, (_name, segs, grip) in enumerate(plan):
+            # From the descent to the pick until the rise after the release, the arm may touch
+            # this cube; at any other time a contact with it counts.
+            sim.allowed = body if 1 <= step <= 8 else None
+            if not segs:
                 sim.hold(0.6 if grip else 0.4, q, gripper=grip)
-            else:
+            for jt in segs:
                 sim.run(jt.trajectory)
                 q = jt.q[-1]
             if step in shots:
                 snapshots[shots[step]].append((cube_id, sim.render("overview", 480, 360)))
+        sim.allowed = None
         sim.hold(0.3, q)
         pos, yaw_now = sim.cube_pose(cube_id)
         err = float(np.linalg.norm(pos[:2] - [dx, dy]))
@@ -487,4 +453,8 @@ def run(
         log,
         sim.animation,
         layout,
+        ur5.model,
+        sim.contacts.count,
+        sim.contacts.events,
+        replanned,
     )

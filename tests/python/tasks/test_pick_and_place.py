@@ -19,9 +19,14 @@ def sim():
     return pp.Simulation(cell.random_layout(0), pp.TaskConfig(animation_period=0))
 
 
-def test_simulated_tcp_and_camera_follow_rvc_kinematics():
-    s = sim()
-    ur5 = robot.UR5(tool=cell.tcp_tool())
+@pytest.mark.parametrize("model", ["UR5", "UR10", "UR5e", "UR16e"])
+def test_simulated_tcp_and_camera_follow_rvc_kinematics(model):
+    ur5 = getattr(robot, model)(tool=cell.tcp_tool())
+    s = (
+        sim()
+        if model == "UR5"
+        else pp.Simulation(cell.random_layout(0, scale=cell.scale_of(ur5)), pp.TaskConfig(), ur5)
+    )
     tcp = mujoco.mj_name2id(s.model, mujoco.mjtObj.mjOBJ_SITE, "tcp")
     cam = mujoco.mj_name2id(s.model, mujoco.mjtObj.mjOBJ_CAMERA, "wrist")
     rng = np.random.default_rng(0)
@@ -123,7 +128,17 @@ def test_task_places_every_cube_end_to_end(tmp_path):
     paths = outputs.write(r, str(tmp_path), animation=False)
     with open(paths["result"], encoding="utf-8") as fh:
         data = json.load(fh)
-    assert set(data) == {"cubes", "cubes_placed", "simulated_time_s", "wall_time_s"}
+    assert set(data) == {
+        "robot",
+        "cubes",
+        "cubes_placed",
+        "arm_contacts",
+        "arm_contact_events",
+        "replanned",
+        "simulated_time_s",
+        "wall_time_s",
+    }
+    assert data["robot"] == "UR5" and data["arm_contacts"] == 0 and data["arm_contact_events"] == []
     assert set(data["cubes"][0]) >= {
         "id",
         "placed",
@@ -152,3 +167,83 @@ def test_a_cube_out_of_reach_is_reported_and_skipped():
     assert not by_id[3].placed and by_id[3].position_error_m is None
     assert "reach" in by_id[3].reason or "never seen" in by_id[3].reason
     assert all(by_id[i].placed for i in (0, 1, 2))
+
+
+def test_contacts_of_the_arm_are_found_before_and_counted_during_a_move():
+    """A move that drives the TCP through the table is caught by the checker, and executed,
+    counted once per pair that starts touching; the same move above the table is clean."""
+    from rvc import traj
+    from rvc.tasks import collision
+
+    s = pp.Simulation(cell.random_layout(0), pp.TaskConfig(animation_period=0))
+    ur5 = robot.UR5(tool=cell.tcp_tool())
+    q0 = ur5.ik_nearest(transform(pp.R_DOWN, [0.42, 0.1, 0.2]), [np.pi, -1.7, 1.7, -1.57, -1.57, -1.8])
+    q1 = ur5.ik_nearest(transform(pp.R_DOWN, [0.42, 0.1, -0.05]), q0)  # 5 cm into the table
+    s.set_configuration(q0)
+    down = traj.polynomial(q0, q1, duration=1.0, order=5)
+    hit = s.collision(down)
+    assert hit is not None and "table" in hit.geoms
+    assert 0.3 < hit.time < 1.0  # the pads reach the table on the way, not at the start
+    up = traj.polynomial(q0, ur5.ik_nearest(transform(pp.R_DOWN, [0.42, 0.1, 0.3]), q0), duration=1.0, order=5)
+    assert s.collision(up) is None
+    assert s.contacts.count == 0
+    s.run(down)
+    assert s.contacts.count >= 1 and any("table" in e["geoms"] for e in s.contacts.events)
+    n = s.contacts.count
+    s.hold(0.2, q1)  # resting on the table: the same pairs, no new onsets
+    assert s.contacts.count == n
+    # The arm's geoms are the chain's and the gripper's; no link pair touches everywhere.
+    names = {s.model.geom(i).name for i in np.flatnonzero(collision.arm_geoms(s.model))}
+    assert {"link2_0", "gripper_bar", "pad_left", "wrist_camera"} <= names and "table" not in names
+    assert collision.always_in_contact(s.model, ur5) == []
+
+
+def test_an_arm_too_small_for_the_cell_is_refused_by_name():
+    with pytest.raises(rvc.InvalidInputError, match=r"UR3e's reach .* 0\.457 m is below"):
+        pp.run(pp.TaskConfig(robot="ur3e"))
+    with pytest.raises(rvc.InvalidInputError, match="unknown robot"):
+        pp.run(pp.TaskConfig(robot="kuka"))
+
+
+def test_layouts_scale_with_the_arm_and_keep_clear_of_obstacles():
+    big = cell.random_layout(3, scale=1.45, obstacles=((0.6, 0.0, 0.05, 0.05, 0.2),))
+    xy = np.array([p[:2] for p in [*big.cubes.values(), *big.destinations.values()]])
+    assert np.all(np.linalg.norm(xy, axis=1) >= 0.3 * 1.45)
+    assert np.all((xy[:, 0] >= 0.28 * 1.45) & (xy[:, 0] <= 0.62 * 1.45))
+    assert np.all((np.abs(xy[:, 0] - 0.6) >= 0.05 + 0.06 * 1.45) | (np.abs(xy[:, 1]) >= 0.05 + 0.06 * 1.45))
+    d = np.linalg.norm(xy[:, None] - xy[None], axis=2) + np.eye(8)
+    assert d.min() >= 0.12 * 1.45
+    with pytest.raises(rvc.InvalidInputError, match="scale"):
+        cell.random_layout(0, scale=10.0)
+    with pytest.raises(rvc.InvalidInputError, match="no layout"):
+        cell.random_layout(0, region=((0.3, 0.35), (0.0, 0.05)))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("model", ["ur10", "ur5e"])
+@pytest.mark.parametrize("seed", range(5))
+def test_other_arms_place_every_cube_without_touching_anything(model, seed):
+    r = pp.run(pp.TaskConfig(seed=seed, robot=model, animation_period=0.0))
+    assert r.robot.lower() == model
+    for c in r.cubes:
+        assert c.placed, c.reason
+        assert c.position_error_m < 0.01 and c.yaw_error_deg < 5.0
+    assert r.arm_contacts == 0, r.contact_events
+
+
+@pytest.mark.slow
+def test_an_obstacle_in_the_way_is_planned_around_or_reported():
+    """A wall between home and cube 0: unchecked, the arm runs into it; checked, every move
+    that would touch it is raised over it or the cube is reported, and nothing is touched."""
+    layout = cell.random_layout(0)
+    mid = (np.array([0.42, 0.0]) + np.array(layout.cubes[0][:2])) / 2
+    wall = ((float(mid[0]), float(mid[1]), 0.01, 0.05, 0.26),)
+    blind = pp.run(pp.TaskConfig(seed=0, obstacles=wall, check_collisions=False, animation_period=0.0))
+    assert blind.arm_contacts > 0 and any("obstacle0" in e["geoms"] for e in blind.contact_events)
+    r = pp.run(pp.TaskConfig(seed=0, obstacles=wall, animation_period=0.0))
+    assert r.arm_contacts == 0, r.contact_events
+    assert r.replanned and all("obstacle0" in m for m in r.replanned)
+    by_id = {c.id: c for c in r.cubes}
+    assert by_id[0].placed  # raised over the wall
+    for c in r.cubes:
+        assert c.placed or "collides" in c.reason, c.reason
