@@ -229,9 +229,7 @@ def run(
         raise rvc.InvalidInputError(
             f"the {ur5.model}'s reach |a2| + |a3| = {_cell.reach(ur5):.3f} m is below the "
             f"{MIN_SCALE * _cell.UR5_REACH:.3f} m the cell needs: its gripper and wrist camera are sized "
-            "for the UR5 class (arms: "
-            + ", ".join(CELL_ROBOTS)
-            + ")"
+            "for the UR5 class (arms: " + ", ".join(CELL_ROBOTS) + ")"
         )
     layout = layout or _cell.random_layout(config.seed, scale=scale, obstacles=config.obstacles)
     config = config.scaled(layout.scale)
