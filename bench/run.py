@@ -165,6 +165,30 @@ def robot_bench(rtb) -> None:
     peers["rtb ik_LM"] = best(lambda: [dh.ik_LM(x, q0=np.zeros(6)) for x in T[:50]], repeat=3) / 50
     row("UR5 analytic IK through Python, per pose", ours, peers)
 
+    # 9. Numeric IK of a 7-joint arm from random seeds within the limits: rvc's Panda from
+    # example-robot-data's URDF against roboticstoolbox-python's DH Panda (ik_LM, C++), each
+    # on its own model, 200 reachable poses.
+    import importlib.metadata
+
+    urdf = importlib.metadata.distribution("example-robot-data").locate_file(
+        "cmeel.prefix/share/example-robot-data/robots/panda_description/urdf/panda.urdf"
+    )
+    panda = robot.SerialRobot.from_urdf(urdf, "panda_link0", "panda_link8")
+    lo, hi = panda.joint_limits.T
+    Qp, seeds = rng.uniform(lo, hi, (200, 7)), rng.uniform(lo, hi, (200, 7))
+    Tp = panda.fk(Qp)
+    res = panda.ik_numeric_batch(Tp, seeds)
+    ours = best(lambda: panda.ik_numeric_batch(Tp, seeds), repeat=3) / len(Tp)
+    rp = rtb.models.DH.Panda()
+    Tr = [rp.fkine(q) for q in Qp]
+    ok_rtb = np.mean([rp.ik_LM(T, q0=s).success for T, s in zip(Tr, seeds)])
+    theirs = best(lambda: [rp.ik_LM(T, q0=s) for T, s in zip(Tr[:50], seeds[:50])], repeat=3) / 50
+    row(
+        f"Panda numeric IK, per pose (solved: rvc {100 * res.success.mean():.1f} %, rtb {100 * ok_rtb:.1f} %)",
+        ours,
+        {"rtb ik_LM": theirs},
+    )
+
 
 def main() -> int:
     try:
