@@ -88,6 +88,7 @@ rvc_add_module(robot
     cpp/src/robot/urdf.cpp
     cpp/src/robot/universal_robot.cpp
     cpp/src/robot/universal_robot_ik.cpp
+    cpp/src/robot/franka_panda.cpp
   PUBLIC Eigen3::Eigen
   PRIVATE ${orocos_kdl_LIBRARIES} urdfdom::urdfdom_model ${console_bridge_LIBRARIES})
 target_include_directories(rvc_robot PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})

@@ -2,6 +2,7 @@
 // preset, and a 7-joint arm from a modified DH table solved by numeric IK.
 #include <cstdio>
 
+#include "rvc/robot/franka_panda.hpp"
 #include "rvc/robot/universal_robot.hpp"
 
 using namespace rvc::robot;
@@ -30,17 +31,8 @@ int main() {
                 std::abs(g.a2 + g.a3), ur.velocity_limits()[0] * 180 / M_PI, ur.ik(ur.fk(q)).size());
   }
 
-  // The Franka Panda's modified DH table (Franka's documentation): 7 joints, numeric IK.
-  const SerialRobot panda =
-      SerialRobot::from_dh({{0, 0, 0.333, 0},
-                            {0, -M_PI / 2, 0, 0},
-                            {0, M_PI / 2, 0.316, 0},
-                            {0.0825, M_PI / 2, 0, 0},
-                            {-0.0825, -M_PI / 2, 0.384, 0},
-                            {0, M_PI / 2, 0, 0},
-                            {0.088, M_PI / 2, 0, 0}},
-                           DhConvention::Modified, {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973},
-                           {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973});
+  // The Franka Panda (Franka's modified DH table): 7 joints, numeric IK.
+  const SerialRobot panda = franka_panda();
   Eigen::VectorXd qp(7), seed = Eigen::VectorXd::Zero(7);
   qp << 0.2, 0.3, -0.2, -2.0, 0.1, 2.2, 0.6;
   seed[3] = -1.5, seed[5] = 1.5;

@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "rvc/robot/franka_panda.hpp"
 #include "rvc/robot/universal_robot.hpp"
 
 using namespace rvc::robot;
@@ -105,19 +106,7 @@ int main() {
 
   // Numeric IK (median per pose and solve rate) of a UR10 and of a Franka Panda (modified DH
   // table from Franka's documentation, its joint limits), from random seeds within the limits.
-  const std::vector<double> plo = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
-  const std::vector<double> phi = {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
-  Eigen::Isometry3d flange = Eigen::Isometry3d::Identity();
-  flange.translation().z() = 0.107;
-  const SerialRobot panda =
-      SerialRobot::from_dh({{0, 0, 0.333, 0},
-                            {0, -M_PI / 2, 0, 0},
-                            {0, M_PI / 2, 0.316, 0},
-                            {0.0825, M_PI / 2, 0, 0},
-                            {-0.0825, -M_PI / 2, 0.384, 0},
-                            {0, M_PI / 2, 0, 0},
-                            {0.088, M_PI / 2, 0, 0}},
-                           DhConvention::Modified, plo, phi, {}, {}, Eigen::Isometry3d::Identity(), flange, "panda");
+  const SerialRobot panda = franka_panda();
   const UniversalRobot ur10(UrModel::UR10);
   for (const SerialRobot* arm : {static_cast<const SerialRobot*>(&ur10), &panda}) {
     const int n = arm->dof(), K = 500;

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['IkBatch', 'IkNumericBatch', 'IkNumericResult', 'Joint', 'JointAxes', 'SerialRobot', 'UniversalRobot', 'ur_models']
+__all__: list[str] = ['IkBatch', 'IkNumericBatch', 'IkNumericResult', 'Joint', 'JointAxes', 'SerialRobot', 'UniversalRobot', 'franka_panda', 'ur_models']
 class IkBatch:
     """
     Analytic IK of N poses: solutions (N, 8, 6) padded with NaN, counts (N,).
@@ -334,6 +334,12 @@ class UniversalRobot(SerialRobot):
         """
         UR5, UR10e, ...
         """
+def franka_panda(*, tool: numpy.typing.ArrayLike | None = None, base: numpy.typing.ArrayLike | None = None) -> SerialRobot:
+    """
+    The Franka Emika Panda (7 revolute joints) from the modified DH table, joint limits and
+    speeds Franka publishes. Frame 0 is the URDF's panda_link0; the last link frame is the
+    flange (panda_link8, 0.107 m beyond DH frame 7); `tool` maps it to the TCP. IK: ik_numeric.
+    """
 def ur_models() -> list[str]:
     """
     The UR models with DH tables and analytic IK.

@@ -69,6 +69,7 @@ CASES = {
     "UR5.ik_numeric": (UR5.ik_numeric, (T, Q), dict(restarts=2, seed=1)),
     "UR5.ik_batch": (UR5.ik_batch, (T[None],), {}),
     "robot.preset": (robot.preset, ("ur10e",), {}),
+    "robot.franka_panda": (robot.franka_panda, (), dict(tool=np.eye(4), base=np.eye(4))),
     "robot.UniversalRobot": (robot.UniversalRobot, ("UR5",), dict(tool=np.eye(4), base=np.eye(4))),
     "SerialRobot.from_dh": (
         robot.SerialRobot.from_dh,

@@ -1,6 +1,8 @@
 // Bindings of rvc/robot/serial_robot.hpp: any serial chain, from a DH table or a URDF file.
 #include "rvc/robot/serial_robot.hpp"
 
+#include "rvc/robot/franka_panda.hpp"
+
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -418,6 +420,17 @@ axes (rvc.robot.plot.plot_robot).
 animate(times, Q, path, *, fps=20, dpi=80, trail=True): writes the robot following the
 joint samples Q (N, dof) at `times` to a GIF (or MP4 where ffmpeg is available) at `path`
 and returns the path (rvc.robot.plot.animate_robot).
+)doc");
+
+  m.def(
+      "franka_panda",
+      [](const std::optional<ArrayLike>& tool, const std::optional<ArrayLike>& base) {
+        return robot::franka_panda(one_pose(tool, "tool"), one_pose(base, "base"));
+      },
+      py::kw_only(), py::arg("tool") = py::none(), py::arg("base") = py::none(), R"doc(
+The Franka Emika Panda (7 revolute joints) from the modified DH table, joint limits and
+speeds Franka publishes. Frame 0 is the URDF's panda_link0; the last link frame is the
+flange (panda_link8, 0.107 m beyond DH frame 7); `tool` maps it to the TCP. IK: ik_numeric.
 )doc");
 }
 

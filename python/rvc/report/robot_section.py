@@ -149,37 +149,9 @@ def _family() -> Figure:
     )
 
 
-def panda() -> robot.SerialRobot:
-    """The Franka Panda from the modified DH table and joint limits in Franka's documentation
-    (flange 0.107 m beyond frame 7)."""
-    table = [
-        [0, 0, 0.333, 0],
-        [0, -np.pi / 2, 0, 0],
-        [0, np.pi / 2, 0.316, 0],
-        [0.0825, np.pi / 2, 0, 0],
-        [-0.0825, -np.pi / 2, 0.384, 0],
-        [0, np.pi / 2, 0, 0],
-        [0.088, np.pi / 2, 0, 0],
-    ]
-    limits = [
-        [-2.8973, 2.8973],
-        [-1.7628, 1.7628],
-        [-2.8973, 2.8973],
-        [-3.0718, -0.0698],
-        [-2.8973, 2.8973],
-        [-0.0175, 3.7525],
-        [-2.8973, 2.8973],
-    ]
-    flange = np.eye(4)
-    flange[2, 3] = 0.107
-    return robot.SerialRobot.from_dh(
-        table, "modified", joint_limits=limits, velocity_limits=[2.175] * 4 + [2.61] * 3, tool=flange, name="panda"
-    )
-
-
 def _redundant() -> Figure:
     """One pose of a 7-joint arm reached from several seeds: the same TCP, different elbows."""
-    arm = panda()
+    arm = robot.franka_panda()
     q_goal = np.array([0.2, 0.3, -0.2, -2.0, 0.1, 2.2, 0.6])
     T = arm.fk(q_goal)
     rng = np.random.default_rng(0)
@@ -205,7 +177,7 @@ def _redundant() -> Figure:
 
     return Figure(
         "K.5",
-        "A 7-joint arm (the Franka Panda, modified DH) reaching one pose from four random seeds: "
+        "A 7-joint arm (robot.franka_panda(): Franka's modified DH table) reaching one pose from four random seeds: "
         "numeric IK (KDL's LMA, restarts, Newton polish) finds a different elbow each time",
         {
             "pose position [m]": T[:3, 3].round(4).tolist(),

@@ -16,6 +16,7 @@ from rvc._robot import (
     JointAxes,
     SerialRobot,
     UniversalRobot,
+    franka_panda,
     ur_models,
 )
 from rvc.robot.joint_trajectory import JointTrajectoryResult, joint_trajectory
@@ -32,6 +33,7 @@ __all__ = [
     "UR10e",
     "UR16e",
     "preset",
+    "franka_panda",
     "ur_models",
     "IkBatch",
     "IkNumericBatch",

@@ -192,3 +192,16 @@ def test_malformed_files_and_chains_name_the_cause(robots, tmp_path):
     )
     with pytest.raises(rvc.InvalidInputError, match="'free' is floating"):
         robot.SerialRobot.from_urdf(Path(tmp_path / "d.urdf"))
+
+
+def test_the_panda_preset_equals_frankas_urdf(robots):
+    """robot.franka_panda() (Franka's modified DH table) against example-robot-data's URDF from
+    panda_link0 to panda_link8: the same frames, names and limits."""
+    urdf = robot.SerialRobot.from_urdf(robots / "panda_description/urdf/panda.urdf", "panda_link0", "panda_link8")
+    preset = robot.franka_panda()
+    assert preset.joint_names == urdf.joint_names and preset.link_names[-1] == "panda_link8"
+    np.testing.assert_allclose(preset.joint_limits, urdf.joint_limits, atol=1e-4)
+    np.testing.assert_allclose(preset.velocity_limits, urdf.velocity_limits, atol=1e-3)
+    lo, hi = preset.joint_limits.T
+    Q = np.random.default_rng(4).uniform(lo, hi, (200, 7))
+    np.testing.assert_allclose(preset.fk(Q), urdf.fk(Q), atol=1e-12)
