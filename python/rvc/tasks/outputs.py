@@ -1,6 +1,8 @@
-"""Files and figures of a pick-and-place run: result.json, the joint trajectory as CSV,
-joint and end-effector plots, the scan path with frames, wrist-camera frames with the
-detected markers, pick / home / place snapshots and an animation."""
+"""Files and figures of a pick-and-place run: result.json, the joint log as CSV with units,
+the whole task as a URScript program (program.script), an MCAP log of ROS 2 messages
+(run.mcap, see rvc.tasks.run_log), joint and end-effector plots, the scan path with frames,
+wrist-camera frames with the detected markers, pick / home / place snapshots and an
+animation."""
 
 from __future__ import annotations
 
@@ -11,7 +13,9 @@ import os
 import numpy as np
 
 from rvc import robot as _robot
+from rvc.robot import export
 from rvc.tasks import cell as _cell
+from rvc.tasks import run_log
 from rvc.tasks.pick_and_place import TaskResult
 
 FIGURES = {
@@ -173,18 +177,32 @@ def write(result: TaskResult, out_dir: str, *, animation: bool = True) -> dict[s
     paths["result"] = os.path.join(out_dir, "result.json")
     with open(paths["result"], "w", encoding="utf-8") as fh:
         json.dump(result.to_json(), fh, indent=2)
+    arm = type(_robot.preset(result.robot))(tool=_cell.tcp_tool())
+    names = arm.joint_names
     paths["trajectory"] = os.path.join(out_dir, "joint_trajectory.csv")
     with open(paths["trajectory"], "w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
-        w.writerow(["t"] + [f"q{j}" for j in range(1, 7)] + [f"q{j}_cmd" for j in range(1, 7)] + ["finger_cmd"])
+        w.writerow(
+            ["t [s]"]
+            + [f"{n} [rad]" for n in names]
+            + [f"{n} velocity [rad/s]" for n in names]
+            + [f"{n} command [rad]" for n in names]
+            + ["finger command [m]"]
+        )
         log = result.log
-        for k in range(0, len(log["t"]), 5):  # every 10 ms
+        for k in range(0, len(log["t"]), 5):  # every 10 ms; repr floats, exact
             w.writerow(
-                [f"{log['t'][k]:.3f}"]
-                + [f"{v:.6f}" for v in log["q"][k]]
-                + [f"{v:.6f}" for v in log["q_cmd"][k]]
-                + [f"{log['gripper'][k]:.4f}"]
+                [repr(float(log["t"][k]))]
+                + [repr(float(v)) for v in log["q"][k]]
+                + [repr(float(v)) for v in log["qd"][k]]
+                + [repr(float(v)) for v in log["q_cmd"][k]]
+                + [repr(float(log["gripper"][k]))]
             )
+    paths["program"] = os.path.join(out_dir, "program.script")
+    script = export.to_urscript([item for _, item in result.program], robot=arm, name="rvc_pick_and_place")
+    with open(paths["program"], "w", encoding="utf-8") as fh:
+        fh.write(script)
+    paths["mcap"] = str(run_log.write(result, os.path.join(out_dir, "run.mcap"), arm))
     for name, draw in DRAW.items():
         fig = draw(result)
         paths[name] = os.path.join(out_dir, f"{name}.png")

@@ -64,7 +64,7 @@ class TaskConfig:
     tilt_deg: float = 20.0  # tilt of the "tilted" approach
     frame_period: float = 0.2  # s between wrist-camera frames while scanning
     animation_period: float = 0.2  # s between animation frames (0: none)
-    animation_size: tuple[int, int] = (320, 240)
+    animation_size: tuple[int, int] = (640, 480)
     sample_period: float = 0.02  # s between IK samples of a move
     orientations: tuple[str, ...] = ORIENTATIONS
 
@@ -97,8 +97,11 @@ class CubeResult:
     destination: dict[str, float] | None
     destination_id: int
     final_pose: dict[str, float]
-    position_error_m: float | None
+    position_error_m: float | None  # in the table's plane: final centre to the destination (xy)
     yaw_error_deg: float | None
+    # Height of the final centre above where a cube resting on the table has it (z = half
+    # its size): 0 when it sits flat, about 0.045 on top of another cube.
+    z_error_m: float | None = None
 
 
 def wrap(angle: float) -> float:
@@ -110,17 +113,35 @@ def _pose_dict(x, y, z, yaw) -> dict[str, float]:
     return {"x": float(x), "y": float(y), "z": float(z), "yaw_deg": float(np.degrees(yaw))}
 
 
+SPEED_MARGIN = 0.85  # joint speeds stay below this fraction of the arm's limits
+
+
+def _along(ur5, path, orientation, q_start, config: TaskConfig, v: float, a: float):
+    """Joint trajectory of `path` with a trapezoidal timing (cruise v, acceleration a), one
+    IK branch from q_start; slowed down, by scaling time, until every joint stays below
+    SPEED_MARGIN of its velocity limit (the peak of the sampled joint speeds)."""
+    L = path.length
+    vmax = ur5.velocity_limits
+    for _ in range(4):
+        timing = traj.trapezoidal(0.0, L, amax=a, vmax=min(v, np.sqrt(a * L)))
+        ct = traj.cartesian(path, timing, orientation=orientation)
+        n = max(3, int(np.ceil(ct.duration / config.sample_period)) + 1)
+        jt = _robot.joint_trajectory(ur5, ct, np.linspace(ct.t0, ct.t1, n), q_start)
+        peak = float((np.abs(jt.trajectory.sample(n=4 * n).qd) / vmax).max())
+        if peak <= SPEED_MARGIN:
+            return jt, ct
+        k = 1.02 * peak / SPEED_MARGIN  # time scaled by k: speeds / k, accelerations / k^2
+        v, a = v / k, a / k**2
+    raise rvc.InfeasibleTrajectoryError(f"the move needs {peak:.2f} of a joint's speed limit even slowed down")
+
+
 def _line(ur5, T0, T1, q_start, config: TaskConfig, speed: float | None = None):
     """Joint trajectory of a straight TCP line from T0 to T1, the orientation slerped."""
     p0, p1 = T0[:3, 3], T1[:3, 3]
-    L = float(np.linalg.norm(p1 - p0))
-    if L < 1e-4:
+    if float(np.linalg.norm(p1 - p0)) < 1e-4:
         raise rvc.InvalidInputError("a linear move needs distinct end points")
-    v = speed or config.speed
-    timing = traj.trapezoidal(0.0, L, amax=config.acceleration, vmax=min(v, np.sqrt(config.acceleration * L)))
-    ct = traj.cartesian(traj.line(p0, p1), timing, orientation=(T0[:3, :3], T1[:3, :3]))
-    n = max(3, int(np.ceil(ct.duration / config.sample_period)) + 1)
-    return _robot.joint_trajectory(ur5, ct, np.linspace(ct.t0, ct.t1, n), q_start)
+    path = traj.line(p0, p1)
+    return _along(ur5, path, (T0[:3, :3], T1[:3, :3]), q_start, config, speed or config.speed, config.acceleration)[0]
 
 
 def scan_path(config: TaskConfig, min_x: float = 0.0) -> traj.Path:
@@ -187,6 +208,9 @@ class TaskResult:
     arm_contacts: int = 0  # contacts of the arm with anything but the cube in hand, during the run
     contact_events: list[dict] = field(default_factory=list)
     replanned: list[str] = field(default_factory=list)  # moves planned around a collision
+    program: list[tuple[float, object]] = field(default_factory=list)  # what ran: (start, move or gripper)
+    phases: list[tuple[float, str]] = field(default_factory=list)  # (start, "scan" | "pick cube 0" | ...)
+    q_start: np.ndarray | None = None  # the configuration the run starts from
 
     def to_json(self) -> dict:
         return {
@@ -276,17 +300,18 @@ def run(
 
     # 1. Scan.
     say("scanning the table")
+    sim.set_phase("scan")
     # The wrist centre sits above the TCP: keep it 25 % beyond the shoulder's singular cylinder (radius d4).
     path = scan_path(config, min_x=1.25 * ur5.dh[3, 2])
     R_scan = R_DOWN
     start = transform(R_scan, path.evaluate(0.0, up_to=0)[0])
-    timing = traj.trapezoidal(0.0, path.length, amax=config.acceleration, vmax=config.scan_speed)
-    ct = traj.cartesian(path, timing, orientation=R_scan)
     scan_blocked = ""
+    ct = traj.cartesian(
+        path, traj.trapezoidal(0.0, path.length, amax=config.acceleration, vmax=config.scan_speed), orientation=R_scan
+    )
     try:
         to_start = _line(ur5, T_home, start, q_home, config)
-        n = int(np.ceil(ct.duration / config.sample_period)) + 1
-        scan = _robot.joint_trajectory(ur5, ct, np.linspace(ct.t0, ct.t1, n), to_start.q[-1])
+        scan, ct = _along(ur5, path, R_scan, to_start.q[-1], config, config.scan_speed, config.acceleration)
         back = _line(ur5, transform(R_scan, path.evaluate(path.length, up_to=0)[0]), T_home, scan.q[-1], config)
     except (rvc.UnreachablePoseError, rvc.InfeasibleTrajectoryError) as e:
         scan_blocked, scan = f"the scan cannot be planned for the {ur5.model}: {e}", None
@@ -403,13 +428,16 @@ def run(
             # From the descent to the pick until the rise after the release, the arm may touch
             # this cube; at any other time a contact with it counts.
             sim.allowed = body if 1 <= step <= 8 else None
+            phase = f"{'pick' if step < 4 else 'place'} cube {cube_id}"
+            if sim.phase != phase:
+                sim.set_phase(phase)
             if not segs:
                 sim.hold(0.6 if grip else 0.4, q, gripper=grip)
             for jt in segs:
                 sim.run(jt.trajectory)
                 q = jt.q[-1]
             if step in shots:
-                snapshots[shots[step]].append((cube_id, sim.render("overview", 480, 360)))
+                snapshots[shots[step]].append((cube_id, sim.overview(480, 360)))
         sim.allowed = None
         sim.hold(0.3, q)
         pos, yaw_now = sim.cube_pose(cube_id)
@@ -430,13 +458,18 @@ def run(
                 _pose_dict(*pos, yaw_now),
                 err,
                 float(yaw_err),
+                float(pos[2] - h),
             )
         )
+    sim.set_phase("done")
     log = {
         "t": np.array(sim.log_t),
         "q": np.array(sim.log_q),
+        "qd": np.array(sim.log_qd),
         "q_cmd": np.array(sim.log_cmd),
         "gripper": np.array(sim.log_grip),
+        "cubes_t": np.array(sim.log_cubes_t),
+        "cubes": np.array(sim.log_cubes),
     }
     return TaskResult(
         results,
@@ -456,4 +489,7 @@ def run(
         sim.contacts.count,
         sim.contacts.events,
         replanned,
+        sim.program,
+        sim.phases,
+        q_home,
     )

@@ -48,6 +48,14 @@ class Simulation:
         self.log_q: list[np.ndarray] = []
         self.log_cmd: list[np.ndarray] = []
         self.log_grip: list[float] = []
+        self.log_qd: list[np.ndarray] = []
+        # Every 10th step (50 Hz): the cubes' poses, for the /tf of the MCAP log.
+        self.log_cubes_t: list[float] = []
+        self.log_cubes: list[np.ndarray] = []  # (4, 7): x, y, z, qw, qx, qy, qz per cube
+        # What ran, in order: (start time, Trajectory | GripperAction | Wait), for URScript.
+        self.program: list[tuple[float, object]] = []
+        self.phase = "start"  # "scan", "pick cube 0", ...; drawn on the animation
+        self.phases: list[tuple[float, str]] = []
         self.animation: list[np.ndarray] = []
         self._next_frame = 0.0
         self.gripper = 0.0
@@ -89,15 +97,41 @@ class Simulation:
         self.log_q.append(self.data.qpos[self.qadr].copy())
         self.log_cmd.append(q_cmd.copy())
         self.log_grip.append(self.gripper)
+        self.log_qd.append(self.data.qvel[self.vadr].copy())
+        if len(self.log_t) % 10 == 1:
+            self.log_cubes_t.append(self.t)
+            self.log_cubes.append(
+                np.array([np.r_[self.data.xpos[b], self.data.xquat[b]] for b in self.cube_body.values()])
+            )
         self.contacts.update(self.model, self.data, self.is_arm, self.allowed)
         c = self.config
         if c.animation_period > 0 and self.t >= self._next_frame:
-            self.animation.append(self.render("overview", *c.animation_size))
+            self.animation.append(self.overview(*c.animation_size, title=True))
             self._next_frame += c.animation_period
+
+    def overview(self, width: int, height: int, *, title: bool = False) -> np.ndarray:
+        """The overview camera's image with each cube's id written beside it (and, with
+        `title`, the time and the phase in the corner)."""
+        img = self.render("overview", width, height)
+        cam = self.mj.mj_name2id(self.model, self.mj.mjtObj.mjOBJ_CAMERA, "overview")
+        R, c = self.data.cam_xmat[cam].reshape(3, 3), self.data.cam_xpos[cam]
+        f = (height / 2) / np.tan(np.radians(self.model.cam_fovy[cam]) / 2)
+        labels = []
+        for i, b in self.cube_body.items():
+            x, y, z = R.T @ (self.data.xpos[b] - c)  # MuJoCo's camera looks along -z, y up
+            if z < -1e-3:
+                labels.append((f"cube {i}", width / 2 + f * x / -z + 10, height / 2 - f * y / -z - 18))
+        return _annotate(img, f"t = {self.t:5.1f} s   {self.phase}" if title else "", labels)
+
+    def set_phase(self, phase: str) -> None:
+        """Names what the cell does from now on (the animation and the log show it)."""
+        self.phase = phase
+        self.phases.append((self.t, phase))
 
     def run(self, trajectory: traj.Trajectory, on_step: Callable[[float], None] | None = None) -> None:
         """Executes a joint trajectory from the current time."""
         t0 = self.t
+        self.program.append((t0, trajectory))
         n = int(np.ceil(trajectory.duration / self.dt))
         times = trajectory.t0 + np.minimum(np.arange(1, n + 1) * self.dt, trajectory.duration)
         q, qd, _ = trajectory.evaluate(times)
@@ -107,6 +141,14 @@ class Simulation:
                 on_step(self.t - t0)
 
     def hold(self, duration: float, q: np.ndarray, gripper: float | None = None) -> None:
+        """Holds the arm at q for `duration` s, the gripper commanded to `gripper` (m of
+        finger travel; 0 is open) from the start."""
+        from rvc.robot.export import GripperAction, Wait
+
+        if gripper is not None and gripper != self.gripper:
+            self.program.append((self.t, GripperAction(open=gripper == 0.0, duration=duration)))
+        else:
+            self.program.append((self.t, Wait(duration)))
         if gripper is not None:
             self.gripper = gripper
         zero = np.zeros(self.dof)
@@ -124,3 +166,22 @@ class Simulation:
         b = self.cube_body[i]
         R = self.data.xmat[b].reshape(3, 3)
         return self.data.xpos[b].copy(), float(np.arctan2(R[1, 0], R[0, 0]))
+
+
+def _annotate(frame: np.ndarray, title: str, labels: list[tuple[str, float, float]]) -> np.ndarray:
+    """The frame with `title` in its top-left corner and each (text, x, y) label drawn on a
+    white box."""
+    from PIL import Image, ImageDraw, ImageFont
+
+    img = Image.fromarray(frame)
+    d = ImageDraw.Draw(img)
+    size = max(11, frame.shape[0] // 32)
+    try:
+        font = ImageFont.load_default(size=size)
+    except TypeError:  # Pillow < 10.1 has one bitmap size
+        font = ImageFont.load_default()
+    for text, x, y in ([(title, 8.0, 6.0)] if title else []) + labels:
+        box = d.textbbox((x, y), text, font=font)
+        d.rectangle((box[0] - 3, box[1] - 2, box[2] + 3, box[3] + 2), fill=(255, 255, 255))
+        d.text((x, y), text, fill=(20, 20, 20), font=font)
+    return np.asarray(img)
