@@ -16,7 +16,7 @@ def test_report_has_every_trajectory_figure(tmp_path):
     numbers = re.findall(r"<b>Figure ([0-9A-Z]\.\d+)\.</b>", page)
     assert numbers == (
         [f"1.{i}" for i in range(1, 28)]
-        + ["K.1", "K.2", "K.3"]
+        + ["K.1", "K.2", "K.3", "K.4", "K.5", "K.6"]
         + ["1.28", "1.29", "1.30", "1.31", "1.32", "T.1", "T.2", "T.3"]
         + ["2.1", "R.1", "R.2", "R.3"]
         + ["V.1", "V.2", "V.3"]
@@ -29,7 +29,11 @@ def test_report_has_every_trajectory_figure(tmp_path):
         assert png.stat().st_size > 10_000, png
     assert "amax" in page and "duration [s]" in page
     assert (tmp_path / "figures" / "pick_and_place.gif").stat().st_size > 100_000
+    assert (tmp_path / "figures" / "ur5_line.gif").stat().st_size > 50_000  # robot.animate
     assert (tmp_path / "pick_and_place" / "result.json").exists()  # the task's files next to the report
+    assert (tmp_path / "pick_and_place" / "run.mcap").exists() and (
+        tmp_path / "pick_and_place" / "program.script"
+    ).exists()
     assert (tmp_path / "reconstruction" / "mesh.ply").stat().st_size > 100_000
     assert f"{len(numbers)}/{len(numbers)}" in log.getvalue()  # the progress bar reached the end
 

@@ -125,6 +125,8 @@ def test_task_places_every_cube_end_to_end(tmp_path):
     for c in r.cubes:
         dx, dy, _ = r.layout.destinations[c.destination_id]
         assert np.hypot(c.final_pose["x"] - dx, c.final_pose["y"] - dy) == pytest.approx(c.position_error_m)
+        # z: the final centre above a cube resting on the table (half its size), flat: about 0
+        assert c.z_error_m == pytest.approx(c.final_pose["z"] - cell.CUBE_SIZE / 2) and abs(c.z_error_m) < 2e-3
     paths = outputs.write(r, str(tmp_path), animation=False)
     with open(paths["result"], encoding="utf-8") as fh:
         data = json.load(fh)
@@ -150,7 +152,8 @@ def test_task_places_every_cube_end_to_end(tmp_path):
     }
     assert data["cubes_placed"] == 4
     rows = (tmp_path / "joint_trajectory.csv").read_text().splitlines()
-    assert rows[0].startswith("t,q1") and len(rows) > 1000
+    assert rows[0].startswith("t [s],shoulder_pan_joint [rad]") and len(rows) > 1000
+    assert (tmp_path / "program.script").stat().st_size > 100_000 and (tmp_path / "run.mcap").stat().st_size > 1_000_000
     for name in ("scan_path", "frames", "pick", "home", "place", "joints", "end_effector"):
         assert (tmp_path / f"{name}.png").stat().st_size > 10_000
     # The joints tracked their commands: a PD loop, not a teleport.
