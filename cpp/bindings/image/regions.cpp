@@ -128,7 +128,13 @@ void bind_regions(py::module_& m) {
         const int H = static_cast<int>(mask.shape(0)), W = static_cast<int>(mask.shape(1));
         if (H == 0 || W == 0) throw InvalidInput(str("mask is empty ", shape_of(mask)));
         py::array_t<std::int32_t> labels({H, W});
-        const int count = image::label(mask.data(), H, W, connectivity, labels.mutable_data());
+        const std::uint8_t* in = mask.data();
+        std::int32_t* out = labels.mutable_data();
+        int count;
+        {
+          py::gil_scoped_release release;
+          count = image::label(in, H, W, connectivity, out);
+        }
         return Labels{labels, count};
       },
       py::arg("mask"), py::arg("connectivity") = 8,

@@ -275,10 +275,15 @@ base, a branch without a tip, or a floating or planar joint.
             const py::ssize_t k = r.dof() + 1;
             py::array_t<double> out = batch ? py::array_t<double>({n, k, py::ssize_t(4), py::ssize_t(4)})
                                             : py::array_t<double>({k, py::ssize_t(4), py::ssize_t(4)});
-            std::vector<Eigen::Isometry3d> frames(k);
-            for (py::ssize_t i = 0; i < n; ++i) {
-              r.fk_all(row(q, i, r.dof()), frames.data());
-              for (py::ssize_t f = 0; f < k; ++f) put_pose(frames[f], out.mutable_data() + 16 * (k * i + f));
+            for (py::ssize_t i = 0; i < n; ++i) r.require_q(row(q, i, r.dof()), "q");
+            double* o = out.mutable_data();
+            {
+              py::gil_scoped_release release;
+              std::vector<Eigen::Isometry3d> frames(k);
+              for (py::ssize_t i = 0; i < n; ++i) {
+                r.fk_all(row(q, i, r.dof()), frames.data());
+                for (py::ssize_t f = 0; f < k; ++f) put_pose(frames[f], o + 16 * (k * i + f));
+              }
             }
             return out;
           },
@@ -327,7 +332,12 @@ one's [z, 0], for its axis z through p.
             const auto [n, batch] = configurations(q, r.dof(), "q");
             if (!batch) return r.manipulability(row(q, 0, r.dof()));
             py::array_t<double> out(n);
-            for (py::ssize_t i = 0; i < n; ++i) out.mutable_data()[i] = r.manipulability(row(q, i, r.dof()));
+            for (py::ssize_t i = 0; i < n; ++i) r.require_q(row(q, i, r.dof()), "q");
+            double* o = out.mutable_data();
+            {
+              py::gil_scoped_release release;
+              for (py::ssize_t i = 0; i < n; ++i) o[i] = r.manipulability(row(q, i, r.dof()));
+            }
             return out;
           },
           py::arg("q"), "Yoshikawa's manipulability sqrt(det(J J^T)) (of J^T J below 6 joints); (N,) for (N, dof).")

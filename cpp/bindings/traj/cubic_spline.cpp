@@ -36,6 +36,15 @@ Waypoints as_waypoints(const ArrayLike& t_obj, const ArrayLike& q_obj) {
 
 bool is_zero(const Eigen::VectorXd& v) { return (v.array() == 0.0).all(); }
 
+/// f(), with the GIL released for builds of `n` waypoints that take more than about a
+/// millisecond (the builders touch no Python object).
+template <class F>
+traj::PiecewisePolynomial released(Eigen::Index n, F&& f) {
+  if (static_cast<std::size_t>(n) < kReleaseGil / 4) return f();
+  py::gil_scoped_release release;
+  return f();
+}
+
 traj::PiecewisePolynomial cubic_spline(const ArrayLike& t_obj, const ArrayLike& q_obj,
                                        const std::optional<ArrayLike>& velocities, const ArrayLike& v0_obj,
                                        const ArrayLike& vn_obj, const Choice<kMethods>& method_choice,
@@ -64,27 +73,30 @@ traj::PiecewisePolynomial cubic_spline(const ArrayLike& t_obj, const ArrayLike& 
     if (py::isinstance<py::str>(velocities->h)) {
       const std::string name = py::cast<std::string>(velocities->h);
       if (name != "heuristic") throw InvalidInput(str("velocities='", name, "' must be 'heuristic' or an array"));
-      return cubic_hermite(t, q, heuristic_velocities(t, q, v0, vn));
+      return released(t.size(), [&] { return cubic_hermite(t, q, heuristic_velocities(t, q, v0, vn)); });
     }
     if (!is_zero(v0) || !is_zero(vn))
       throw InvalidInput("velocities= gives the end velocities too: leave v0 and vn at 0");
     const DoubleArray v = as_array(*velocities, "velocities");
     if (v.size() != q.size() || (v.ndim() == 2 ? v.shape(1) : 1) != dof || v.ndim() > 2)
       throw InvalidInput(str("velocities must have the shape of q, (", q.rows(), dof > 1 ? str(", ", dof) : "", ")"));
-    return cubic_hermite(t, q, Eigen::Map<const RowMatrix>(v.data(), q.rows(), dof));
+    const RowMatrix V = Eigen::Map<const RowMatrix>(v.data(), q.rows(), dof);
+    return released(t.size(), [&] { return cubic_hermite(t, q, V); });
   }
   if (bc == "periodic") {
     if (has_acc || !is_zero(v0) || !is_zero(vn))
       throw InvalidInput("bc='periodic' wraps velocity and acceleration around: v0, vn, a0, an do not apply");
-    return cubic_spline_periodic(t, q);
+    return released(t.size(), [&] { return cubic_spline_periodic(t, q); });
   }
   if (bc == "natural") {
     if (!is_zero(v0) || !is_zero(vn))
       throw InvalidInput("bc='natural' imposes the end accelerations (a0, an, default 0), not v0, vn");
-    return cubic_spline_end_accelerations(t, q, a0, an);
+    return released(t.size(), [&] { return cubic_spline_end_accelerations(t, q, a0, an); });
   }
-  if (has_acc) return cubic_spline_velocities_accelerations(t, q, v0, vn, a0, an);
-  return method == "velocities" ? cubic_spline_velocities(t, q, v0, vn) : cubic_spline_accelerations(t, q, v0, vn);
+  return released(t.size(), [&] {
+    if (has_acc) return cubic_spline_velocities_accelerations(t, q, v0, vn, a0, an);
+    return method == "velocities" ? cubic_spline_velocities(t, q, v0, vn) : cubic_spline_accelerations(t, q, v0, vn);
+  });
 }
 
 traj::PiecewisePolynomial smoothing_spline(const ArrayLike& t_obj, const ArrayLike& q_obj, const Number& mu_obj,
@@ -102,11 +114,7 @@ traj::PiecewisePolynomial smoothing_spline(const ArrayLike& t_obj, const ArrayLi
   }
   const Eigen::Index dof = q.cols();
   const Eigen::VectorXd a = as_vector(v0, dof, "v0"), b = as_vector(vn, dof, "vn");
-  if (static_cast<std::size_t>(t.size()) >= kReleaseGil / 4) {
-    py::gil_scoped_release release;
-    return traj::smoothing_spline(t, q, mu, w, a, b);
-  }
-  return traj::smoothing_spline(t, q, mu, w, a, b);
+  return released(t.size(), [&] { return traj::smoothing_spline(t, q, mu, w, a, b); });
 }
 
 }  // namespace

@@ -56,8 +56,10 @@ largest acceleration that can be represented.
         const Eigen::Index n = q.shape(0), dof = q.ndim() == 2 ? q.shape(1) : 1;
         Eigen::MatrixXd Q =
             Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(q.data(), n, dof);
-        return traj::multipoint_trapezoidal(Q, as_vector(amax, dof, "amax"), as_vector(vmax, dof, "vmax"),
-                                            as_vector(v0, dof, "v0"), as_vector(vn, dof, "vn"), heuristic, t0);
+        const Eigen::VectorXd a = as_vector(amax, dof, "amax"), v = as_vector(vmax, dof, "vmax"),
+                              w0 = as_vector(v0, dof, "v0"), wn = as_vector(vn, dof, "vn");
+        py::gil_scoped_release release;
+        return traj::multipoint_trapezoidal(Q, a, v, w0, wn, heuristic, t0);
       },
       py::arg("q"), py::kw_only(), py::arg("amax"), py::arg("vmax"), py::arg("v0") = 0.0, py::arg("vn") = 0.0,
       py::arg("heuristic") = true, py::arg("t0") = 0.0, R"doc(

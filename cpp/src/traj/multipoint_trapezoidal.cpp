@@ -16,11 +16,13 @@ struct Failure {
   std::string what;
 };
 
-// Plans every segment with the current waypoint velocities V; returns the first failure.
-Failure plan_all(const Eigen::MatrixXd& q, const Eigen::VectorXd& amax, const Eigen::VectorXd& vmax,
-                 const Eigen::MatrixXd& V, std::vector<std::vector<TrapezoidProfile>>& out) {
+// Plans the segments from `first` on with the current waypoint velocities V; returns the
+// first failure.
+Failure plan_from(Eigen::Index first, const Eigen::MatrixXd& q, const Eigen::VectorXd& amax,
+                  const Eigen::VectorXd& vmax, const Eigen::MatrixXd& V,
+                  std::vector<std::vector<TrapezoidProfile>>& out) {
   const Eigen::Index n = q.rows(), dof = q.cols();
-  for (Eigen::Index k = 0; k + 1 < n; ++k) {
+  for (Eigen::Index k = first; k + 1 < n; ++k) {
     std::vector<TrapezoidProfile> seg(dof);
     Eigen::Index slow = 0;
     Eigen::Index i = 0;
@@ -86,14 +88,18 @@ PiecewisePolynomial multipoint_trapezoidal(const Eigen::MatrixXd& q, const Eigen
       }
 
   std::vector<std::vector<TrapezoidProfile>> segs(n - 1);
-  for (int iter = 0;; ++iter) {
-    const Failure f = plan_all(q, amax, vmax, V, segs);
+  // Lowering the velocities at waypoints k and k + 1 changes segments k - 1 to k + 1 only:
+  // the segments before k - 1 keep their plans, so planning resumes there (linear time).
+  Eigen::Index first = 0;
+  for (;;) {
+    const Failure f = plan_from(first, q, amax, vmax, V, segs);
     if (f.segment < 0) break;
+    first = std::max<Eigen::Index>(0, f.segment - 1);
     // Lower the heuristic velocities at the failing segment's inner waypoints.
     bool lowered = false;
     for (Eigen::Index k : {f.segment, f.segment + 1}) {
       if (k == 0 || k == n - 1 || V(k, f.axis) == 0.0) continue;
-      V(k, f.axis) = (std::abs(V(k, f.axis)) < 1e-3 * vmax[f.axis] || iter > 60) ? 0.0 : 0.5 * V(k, f.axis);
+      V(k, f.axis) = std::abs(V(k, f.axis)) < 1e-3 * vmax[f.axis] ? 0.0 : 0.5 * V(k, f.axis);  // at most ~11 halvings
       lowered = true;
     }
     if (!lowered)

@@ -146,3 +146,23 @@ def test_magnitudes_beyond_the_limit_raise():
         traj.multipoint_trapezoidal([0.0, 1e300], amax=1.0, vmax=1.0)
     with pytest.raises(rvc.InvalidInputError, match="1e\\+15"):
         traj.multipoint_trapezoidal([0.0, 1.0], amax=1e300, vmax=1.0)
+
+
+def test_a_long_path_lowers_each_waypoint_by_halvings_only():
+    """5,000 random waypoints: every lowered heuristic velocity is vmax / 2^k (or 0), the
+    path meets every waypoint, and no limit is broken; planning resumes at the failing
+    segment, so the long path plans in linear time."""
+    rng = np.random.default_rng(11)
+    q = np.cumsum(rng.normal(size=5000))
+    tr = traj.multipoint_trapezoidal(q, amax=1.0, vmax=1.5)
+    tw = waypoint_times(tr, q)
+    assert len(tw) == len(q)
+    v = np.array([float(tr(t, derivative=1)) for t in tw[1:-1]])
+    h = heuristic_velocities(q, 1.5)[1:-1]
+    moving = h != 0
+    ratio = np.abs(v[moving] / h[moving])
+    k = np.log2(1 / ratio[ratio > 0])
+    assert np.all(np.abs(k - np.round(k)) < 1e-9)  # halvings of the heuristic, nothing else
+    assert np.all(v[~moving] == 0) and np.sum(ratio < 1) > 100  # many waypoints were lowered
+    s = tr.sample(n=200_001)
+    assert np.abs(s.qd).max() <= 1.5 * (1 + 1e-9) and np.abs(s.qdd).max() <= 1.0 * (1 + 1e-9)

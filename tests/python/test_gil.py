@@ -1,0 +1,125 @@
+"""Long C++ calls release the GIL: a Python thread keeps running while each one works.
+
+A spinning thread notes the longest it waited between two of its iterations while the main
+thread makes the call. A call that held the GIL for its C++ work stalls the thread for
+about that long; one that releases it leaves the thread waiting at most Python's switch
+interval (set to 1 ms here) or the operating system's scheduling. Inputs are sized so that
+each call takes about 5 ms or more on this machine."""
+
+from __future__ import annotations
+
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+from rvc import camera, image, robot, traj, vision
+
+rng = np.random.default_rng(0)
+
+
+def longest_stall(fn) -> tuple[float, float]:
+    """(seconds the call took, the longest the spinning thread waited during it)."""
+    state = {"active": False, "worst": 0.0, "stop": False}
+
+    def spin():
+        last = time.perf_counter()
+        while not state["stop"]:
+            now = time.perf_counter()
+            if state["active"] and now - last > state["worst"]:
+                state["worst"] = now - last
+            last = now
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(0.001)
+    th = threading.Thread(target=spin, daemon=True)
+    th.start()
+    try:
+        time.sleep(0.01)
+        state["active"] = True
+        t0 = time.perf_counter()
+        fn()
+        took = time.perf_counter() - t0
+        state["active"] = False
+    finally:
+        state["stop"] = True
+        th.join()
+        sys.setswitchinterval(interval)
+    return took, state["worst"]
+
+
+def allowed_stall(took: float) -> float:
+    return max(0.35 * took, 0.004)
+
+
+def test_the_probe_sees_a_call_that_holds_the_gil():
+    data = list(rng.random(2_000_000))
+    took, stall = longest_stall(lambda: sorted(data))  # list.sort keeps the GIL throughout
+    assert took > 0.05 and stall > allowed_stall(took), (took, stall)
+    took, stall = longest_stall(lambda: time.sleep(0.05))
+    assert stall < allowed_stall(took), (took, stall)
+
+
+def _inputs():
+    n = 100_000
+    t = np.cumsum(rng.uniform(0.5, 1.5, n))
+    q = np.cumsum(rng.normal(size=n))
+    depth = (1.0 + rng.uniform(0, 0.01, (1500, 2000))).astype(np.float32)
+    img = (rng.random((1500, 1500)) * 255).astype(np.uint8)
+    plane = np.column_stack([rng.uniform(-1, 1, (200_000, 2)), 0.001 * rng.normal(size=200_000)])
+    ur5 = robot.UR5()
+    Q = rng.uniform(-3, 3, (100_000, 6))
+    X3 = rng.uniform(-1, 1, (20_000, 3)) + [0, 0, 5]
+    K = camera.Intrinsics(800, 800, 320, 240)
+    X2 = camera.project(X3, K, camera.Pose(np.eye(3), np.zeros(3)))
+    return dict(t=t, q=q, depth=depth, img=img, plane=plane, ur5=ur5, Q=Q, X3=X3, X2=X2, K=K)
+
+
+D = _inputs()
+SPLINE = traj.cubic_spline(D["t"], D["q"], v0=0, vn=0)
+CLOUD = vision.cloud_from_depth(D["depth"][:600, :800], vision.Intrinsics(500, 500, 400, 300))
+LABELS = image.label(D["img"] > 128).labels
+PANDA = robot.franka_panda()
+CALLS = {
+    "cubic_spline": lambda: traj.cubic_spline(D["t"], D["q"], v0=0, vn=0),
+    "cubic_spline natural": lambda: traj.cubic_spline(D["t"], D["q"], bc="natural"),
+    "smoothing_spline": lambda: traj.smoothing_spline(D["t"], D["q"], mu=0.5),
+    "multipoint_trapezoidal": lambda: traj.multipoint_trapezoidal(D["q"][:20_000], amax=1.0, vmax=1.0),
+    "Trajectory.evaluate": lambda: SPLINE.evaluate(np.linspace(D["t"][0], D["t"][-1], 1_000_000)),
+    "CartesianTrajectory.sample": lambda: traj.cartesian(
+        traj.line([0, 0, 0], [1, 0, 0]), traj.trapezoidal(0, 1, amax=1, vmax=1)
+    ).sample(n=500_000),
+    "SerialRobot.fk": lambda: D["ur5"].fk(D["Q"]),
+    "SerialRobot.fk_all": lambda: D["ur5"].fk_all(D["Q"][:30_000]),
+    "SerialRobot.jacobian": lambda: D["ur5"].jacobian(D["Q"]),
+    "SerialRobot.manipulability": lambda: D["ur5"].manipulability(D["Q"]),
+    "UniversalRobot.ik_batch": lambda: D["ur5"].ik_batch(D["ur5"].fk(D["Q"][:20_000])),
+    "SerialRobot.ik_numeric_batch": lambda: PANDA.ik_numeric_batch(PANDA.fk(np.zeros((40, 7)) + 0.3), np.zeros(7)),
+    "cloud_from_depth": lambda: vision.cloud_from_depth(D["depth"], vision.Intrinsics(1500, 1500, 1000, 750)),
+    "mesh_from_organized": lambda: vision.mesh_from_organized(CLOUD),
+    "canonical_frame": lambda: vision.canonical_frame(rng.normal(size=(1_000_000, 3))),
+    "fit_plane": lambda: vision.fit_plane(D["plane"], threshold=0.005, seed=0),
+    "fit_planes": lambda: vision.fit_planes(D["plane"], 2, threshold=0.005),
+    "fit_line": lambda: vision.fit_line(D["plane"][:50_000], threshold=0.005, seed=0),
+    "erode": lambda: image.erode(D["img"], 7),
+    "tophat": lambda: image.tophat(D["img"], 7),
+    "label": lambda: image.label(D["img"] > 128),
+    "regionprops": lambda: image.regionprops(LABELS),
+    "fill_holes": lambda: image.fill_holes(D["img"] > 128),
+    "area_open": lambda: image.area_open(D["img"] > 128, 20),
+    "pnp_fiore": lambda: camera.pnp_fiore(D["X3"], D["X2"], D["K"]),
+    "pnp_ransac": lambda: camera.pnp_ransac(D["X3"], D["X2"], D["K"]),
+    "detect_sift": lambda: camera.detect_sift(D["img"][:800, :800]),
+    "match_descriptors": lambda: camera.match_descriptors(
+        rng.random((3000, 128)).astype(np.float32), rng.random((3000, 128)).astype(np.float32)
+    ),
+    "detect_markers": lambda: camera.detect_markers(D["img"][:1000, :1000]),
+    "undistort_image": lambda: camera.undistort_image(D["img"], D["K"], [0.1, 0.01, 0, 0, 0]),
+}
+
+
+@pytest.mark.parametrize("name", list(CALLS))
+def test_a_python_thread_runs_during_the_call(name):
+    took, stall = longest_stall(CALLS[name])
+    assert stall < allowed_stall(took), f"{name}: a {took * 1e3:.1f} ms call stalled the thread {stall * 1e3:.1f} ms"
