@@ -318,7 +318,7 @@ class UniversalRobot(SerialRobot):
         """
     def ik_batch(self, T: numpy.typing.ArrayLike) -> IkBatch:
         """
-        Analytic IK of (N, 4, 4) poses: solutions (N, 8, 6) padded with NaN and counts (N,).
+        Analytic IK of (N, 4, 4) poses: solutions (N, 8, 6) padded with NaN and counts (N,); an unreachable pose has count 0, a pose whose rotation block is not a rotation raises rvc.InvalidInputError for the batch.
         """
     def ik_nearest(self, T: numpy.typing.ArrayLike, q_ref: numpy.typing.ArrayLike) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, 1]"]:
         """

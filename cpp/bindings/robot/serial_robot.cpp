@@ -366,8 +366,12 @@ one's [z, 0], for its axis z through p.
             const IkNumericOptions o = options(restarts, seed, tolerance, candidates);
             const Eigen::Isometry3d P = pose_at(T, 0);
             const Eigen::VectorXd s = row(q, 0, r.dof());
-            py::gil_scoped_release release;
-            return r.ik_numeric(P, s, o);
+            IkNumericResult res;
+            {
+              py::gil_scoped_release release;
+              res = r.ik_numeric(P, s, o);
+            }
+            return res;
           },
           py::arg("T"), py::arg("q_seed"), py::kw_only(), py::arg("restarts") = 50, py::arg("seed") = 0,
           py::arg("tolerance") = 1e-9, py::arg("candidates") = 1, R"doc(
@@ -399,11 +403,13 @@ succeeds). T[:3, :3] must be a rotation (rvc.InvalidInputError otherwise).
                    *re = out.rotation_error.mutable_data();
             bool* ok = out.success.mutable_data();
             int* at = out.attempts.mutable_data();
-            py::gil_scoped_release release;
-            for (py::ssize_t i = 0; i < n; ++i) {
-              const IkNumericResult res = r.ik_numeric(P[i], row(q, seeds ? i : 0, r.dof()), o);
-              Eigen::Map<Eigen::VectorXd>(qo + d * i, d) = res.q;
-              pe[i] = res.position_error, re[i] = res.rotation_error, ok[i] = res.success, at[i] = res.attempts;
+            {
+              py::gil_scoped_release release;
+              for (py::ssize_t i = 0; i < n; ++i) {
+                const IkNumericResult res = r.ik_numeric(P[i], row(q, seeds ? i : 0, r.dof()), o);
+                Eigen::Map<Eigen::VectorXd>(qo + d * i, d) = res.q;
+                pe[i] = res.position_error, re[i] = res.rotation_error, ok[i] = res.success, at[i] = res.attempts;
+              }
             }
             return out;
           },

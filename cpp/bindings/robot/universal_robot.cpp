@@ -116,7 +116,9 @@ rvc.UnreachablePoseError saying how far outside the workspace the pose is.
             }
             return IkBatch{out, count};
           },
-          py::arg("T"), "Analytic IK of (N, 4, 4) poses: solutions (N, 8, 6) padded with NaN and counts (N,).")
+          py::arg("T"),
+          "Analytic IK of (N, 4, 4) poses: solutions (N, 8, 6) padded with NaN and counts (N,); an unreachable pose "
+          "has count 0, a pose whose rotation block is not a rotation raises rvc.InvalidInputError for the batch.")
       .def(
           "ik_nearest",
           [](const UniversalRobot& r, const ArrayLike& T_obj, const ArrayLike& q_ref) {

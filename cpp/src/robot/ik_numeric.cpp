@@ -43,8 +43,12 @@ IkNumericResult SerialRobot::ik_numeric(const Eigen::Isometry3d& T, const Eigen:
   Eigen::VectorXd q(n), dq(n);
   Jacobian J(6, n);
   std::mt19937 rng(opt.seed);
+  // The fallback is the best attempt within the limits: the seed itself only if it is inside.
+  bool seed_inside = true;
+  for (int i = 0; i < n; ++i) seed_inside &= q_seed[i] >= joints_[i].lower && q_seed[i] <= joints_[i].upper;
   const Eigen::Isometry3d F0 = fk(q_seed);
-  IkNumericResult best{q_seed, false, 0, position_error(F0, T), rotation_error(F0, T)};
+  IkNumericResult best{q_seed, false, 0, seed_inside ? position_error(F0, T) : INFINITY,
+                       seed_inside ? rotation_error(F0, T) : INFINITY};
   IkNumericResult chosen;
   int found = 0, runs = 0;
   double chosen_distance = INFINITY;

@@ -62,16 +62,20 @@ def _trajectory(tr, what: str = "trajectory"):
 
 
 def samples(trajectory, dt: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """(t, q, qd, qdd) of `trajectory` at t0, t0 + dt, ... and t1; q etc. are (N, dof)."""
+    """(t, q, qd, qdd) of `trajectory` at t0, t0 + dt, ... and t1; q etc. are (N, dof). The
+    last step lies between dt / 2 and 1.5 dt (the sample nearest t1 is moved onto it)."""
     tr = _trajectory(trajectory)
     dt = _number(dt, "dt", 1e-6, 3600.0)
     n = int(math.floor(tr.duration / dt + 1e-9))
     if n + 2 > 50_000_000:
         raise rvc.InvalidInputError(f"dt={dt} gives {n + 2} samples of a {tr.duration:g} s trajectory (at most 5e7)")
     t = tr.t0 + dt * np.arange(n + 1)
-    if tr.t1 - t[-1] > 1e-9 * max(1.0, abs(tr.t1)):
-        t = np.append(t, tr.t1)
-    t[-1] = min(t[-1], tr.t1)
+    gap = tr.t1 - t[-1]
+    if gap > 0.5 * dt or (len(t) == 1 and gap > 0):
+        t = np.append(t, tr.t1)  # a last step of dt / 2 to dt
+    elif len(t) > 1:
+        t[-1] = tr.t1  # a last step of dt to 1.5 dt, never a sliver
+    t[-1] = tr.t1
     q, qd, qdd = tr.evaluate(t, up_to=2)
     shape = (len(t), tr.dof)
     return t, q.reshape(shape), qd.reshape(shape), qdd.reshape(shape)
@@ -172,7 +176,8 @@ def to_urscript(
     ``mode="movej"`` it visits each trajectory's breaks with ``movej(q, a, v, r)`` (the
     largest speed and acceleration of each piece, `blend_radius` in m), with
     ``mode="movel"`` with ``movel(p[x, y, z, rx, ry, rz], a, v, r)`` of robot.fk at the
-    breaks (set the controller's TCP to robot.tool). A GripperAction becomes
+    breaks, in the robot's base frame (set the controller's TCP to robot.tool). Each
+    trajectory must start where the one before it ends. A GripperAction becomes
     ``rvc_gripper(True|False)`` and ``sleep(duration)``: rvc_gripper is defined at the top
     of the program with a textmsg only; replace its body with your gripper's calls.
 
@@ -204,11 +209,20 @@ def to_urscript(
         raise rvc.InvalidInputError(f"name={name!r} must be an identifier")
     trajectories = [it for it in items if isinstance(it, rvc.traj.Trajectory)]
     sampled = {}
+    previous = None
     for k, it in enumerate(items):  # check every move before writing a line
         if isinstance(it, rvc.traj.Trajectory):
             t, q, qd, qdd = samples(it, dt)
             _check_limits(robot, t, q)
-            sampled[k] = (t, q, qd, qdd)
+            if previous is not None:
+                jump = np.abs(q[0] - sampled[previous][1][-1])
+                if jump.max() > 1e-6:
+                    i = int(jump.argmax())
+                    raise rvc.InvalidInputError(
+                        f"item {k} starts {jump[i]:.4g} away from where item {previous} ends (joint {i}, "
+                        f"{robot.joint_names[i]}): the moves must join"
+                    )
+            sampled[k], previous = (t, q, qd, qdd), k
     steps = sum(len(s[0]) - 1 for s in sampled.values())
     out = [
         f"# {name}: written by rvc {rvc.__version__} for a {robot.name or 'robot'}; {len(trajectories)} moves, "
@@ -262,10 +276,11 @@ def _waypoints(tr, robot, mode: str, blend: float, t, q, qd, qdd) -> list[str]:
             v = max(float(np.abs(qd[piece]).max()) if piece.any() else 0.0, 1e-3)
             a = max(float(np.abs(qdd[piece]).max()) if piece.any() else 0.0, 1e-3)
             lines.append(f"  movej({_vector(qb)}, a={a:.6g}, v={v:.6g}, r={r:g})")
-        else:
-            T = robot.fk(qb)
+        else:  # poses in the controller's base frame: without robot.base
+            base_inv = np.linalg.inv(robot.base)
+            T = base_inv @ robot.fk(qb)
             rv = axis_angle(T[:3, :3])
-            P = robot.fk(q[piece]) if piece.any() else T[None]
+            P = base_inv @ robot.fk(q[piece]) if piece.any() else T[None]
             dP = np.linalg.norm(np.diff(P[:, :3, 3], axis=0), axis=1)
             dtp = np.diff(t[piece]) if piece.sum() > 1 else np.array([1.0])
             v = max(float((dP / dtp).max()) if len(dP) else 0.0, 1e-3)

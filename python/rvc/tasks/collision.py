@@ -67,13 +67,16 @@ def always_in_contact(model, arm, *, samples: int = 300, fraction: float = 0.95,
 
 
 def _offending(model, data, is_arm: np.ndarray, allowed_body: int | None):
-    """(geom1, geom2) of the arm's contacts in `data` that do not involve `allowed_body`."""
+    """(geom1, geom2) of the arm's contacts in `data` that do not involve `allowed_body`.
+    Two parts of the arm count only when they touch: a safety margin applies to what the
+    arm could hit, not to parts that pass close to each other by construction."""
     n = data.ncon
     if n == 0:
         return []
     g1 = np.array(data.contact.geom1[:n])
     g2 = np.array(data.contact.geom2[:n])
-    hit = is_arm[g1] | is_arm[g2]
+    self_contact = is_arm[g1] & is_arm[g2]
+    hit = (is_arm[g1] | is_arm[g2]) & ~(self_contact & (np.array(data.contact.dist[:n]) > 0))
     if allowed_body is not None:
         hit &= (model.geom_bodyid[g1] != allowed_body) & (model.geom_bodyid[g2] != allowed_body)
     return list(zip(g1[hit].tolist(), g2[hit].tolist()))

@@ -167,3 +167,23 @@ def test_message_definitions_resolve_every_type():
         assert used <= defined, (name, used - defined)
     with pytest.raises(rvc.InvalidInputError, match="no ROS 2 message"):
         ros2.definition("std_msgs/msg/String")
+
+
+def test_moves_must_join_and_the_last_step_is_never_a_sliver():
+    with pytest.raises(rvc.InvalidInputError, match=r"item 1 starts .* from where item 0 ends"):
+        export.to_urscript([MOVE, traj.polynomial(Q0, Q1, duration=1.0)])
+    for duration in (1.0, 1.0 + 1e-7, 1.004, 1.0041, 0.003):
+        t, q, _, _ = export.samples(traj.polynomial(Q0, Q1, duration=duration), 0.008)
+        assert t[-1] == duration and t[0] == 0
+        steps = np.diff(t)
+        assert np.all(steps[:-1] == pytest.approx(0.008)) and (
+            0.004 - 1e-12 <= steps[-1] <= 0.012 + 1e-12 or len(t) == 2
+        )
+
+
+def test_movel_poses_are_in_the_robot_base_frame():
+    base = np.eye(4)
+    base[:3, 3] = [1.0, 2.0, 0.5]
+    ur5 = robot.UR5(base=base)
+    poses = [v for k, v, _ in parse_script(export.to_urscript(MOVE, mode="movel", robot=ur5)) if k == "movel"]
+    np.testing.assert_allclose(poses[-1][:3], robot.UR5().fk(Q1)[:3, 3], atol=1e-9)

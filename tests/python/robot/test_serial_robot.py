@@ -195,3 +195,10 @@ def test_bad_input_names_the_cause():
         r.ik_numeric(np.eye(4), np.zeros(4))
     with pytest.raises(rvc.InvalidInputError, match="tolerance"):
         r.ik_numeric(np.eye(4), np.zeros(3), tolerance=0.5)
+
+
+def test_a_failed_solve_never_reports_a_seed_outside_the_limits_as_its_best():
+    r = panda_like()
+    outside = np.zeros(7)  # joint 4's limits are [-3.07, -0.07]: 0 is outside
+    res = r.ik_numeric(tr(3.0, 0, 0), outside, restarts=0)
+    assert not res.success and np.isinf(res.position_error)
