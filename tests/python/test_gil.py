@@ -76,7 +76,23 @@ def _inputs():
     return dict(t=t, q=q, depth=depth, img=img, plane=plane, ur5=ur5, Q=Q, X3=X3, X2=X2, K=K)
 
 
+def _stereo_pair():
+    """Two rendered views of the textured box on its floor, and the depth range they span."""
+    from rvc.synthetic import models
+
+    mesh = models.with_floor(models.textured_box(subdivisions=4))
+    K = vision.intrinsics_from_35mm(35.0, 640, 480)
+    poses = models.orbit_poses(20, distance=0.45, elevation_deg=(30,), seed=0)
+    a, b = (models.render(mesh, K, poses[i], 640, 480) for i in (0, 1))
+    z = a.depth[np.isfinite(a.depth)]
+    return K, a, b, float(z.min()) * 0.9, float(np.percentile(z, 99))
+
+
 D = _inputs()
+SK, SA, SB, ZMIN, ZMAX = _stereo_pair()
+SPHERE = rng.normal(size=(4000, 3))
+SPHERE /= np.linalg.norm(SPHERE, axis=1, keepdims=True)
+DEPTHS = (1 + rng.uniform(0, 0.01, (2000, 2000))).astype(np.float32)
 SPLINE = traj.cubic_spline(D["t"], D["q"], v0=0, vn=0)
 CLOUD = vision.cloud_from_depth(D["depth"][:600, :800], vision.Intrinsics(500, 500, 400, 300))
 LABELS = image.label(D["img"] > 128).labels
@@ -116,6 +132,10 @@ CALLS = {
     ),
     "detect_markers": lambda: camera.detect_markers(D["img"][:1000, :1000]),
     "undistort_image": lambda: camera.undistort_image(D["img"], D["K"], [0.1, 0.01, 0, 0, 0]),
+    "pair_depth": lambda: camera.pair_depth(SA.image, SK, SA.pose, SB.image, SK, SB.pose, zmin=ZMIN, zmax=ZMAX),
+    "consistent_depth": lambda: camera.consistent_depth(DEPTHS, DEPTHS[::-1]),
+    "fuse_voxels": lambda: camera.fuse_voxels(D["plane"], np.tile([0.0, 0.0, 1.0], (len(D["plane"]), 1)), voxel=0.01),
+    "poisson_mesh": lambda: camera.poisson_mesh(0.5 * SPHERE[:2000], SPHERE[:2000], depth=5),
 }
 
 

@@ -49,7 +49,13 @@ disparities that the depth range [zmin, zmax] implies, triangulated and written 
         if (a.ndim() != 2 || b.ndim() != 2 || a.shape(0) != b.shape(0) || a.shape(1) != b.shape(1))
           throw InvalidInput(str("depth maps must be 2-D of one shape, got ", shape_of(a), " and ", shape_of(b)));
         py::array_t<float> out({a.shape(0), a.shape(1)});
-        camera::consistent_depth(a.data(), b.data(), static_cast<int>(a.size()), tolerance, out.mutable_data());
+        const float *pa = a.data(), *pb = b.data();
+        float* po = out.mutable_data();
+        const int n = static_cast<int>(a.size());
+        {
+          py::gil_scoped_release release;
+          camera::consistent_depth(pa, pb, n, tolerance, po);
+        }
         return out;
       },
       py::arg("a"), py::arg("b"), py::kw_only(), py::arg("tolerance") = 0.01,
