@@ -305,10 +305,7 @@ def run(
     path = scan_path(config, min_x=1.25 * ur5.dh[3, 2])
     R_scan = R_DOWN
     start = transform(R_scan, path.evaluate(0.0, up_to=0)[0])
-    scan_blocked = ""
-    ct = traj.cartesian(
-        path, traj.trapezoidal(0.0, path.length, amax=config.acceleration, vmax=config.scan_speed), orientation=R_scan
-    )
+    scan_blocked, ct = "", None
     try:
         to_start = _line(ur5, T_home, start, q_home, config)
         scan, ct = _along(ur5, path, R_scan, to_start.q[-1], config, config.scan_speed, config.acceleration)
@@ -316,6 +313,9 @@ def run(
     except (rvc.UnreachablePoseError, rvc.InfeasibleTrajectoryError) as e:
         scan_blocked, scan = f"the scan cannot be planned for the {ur5.model}: {e}", None
         say(scan_blocked)
+        if ct is None:  # the scan path at its nominal timing, for the plots
+            timing = traj.trapezoidal(0.0, path.length, amax=config.acceleration, vmax=config.scan_speed)
+            ct = traj.cartesian(path, timing, orientation=R_scan)
     K = _cell.wrist_intrinsics()
     T_tcp_cam = _cell.camera_in_tcp()
     detections: list[Detection] = []

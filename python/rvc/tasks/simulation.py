@@ -10,6 +10,7 @@ import numpy as np
 
 from rvc import robot as _robot
 from rvc import traj
+from rvc.robot.export import GripperAction, Wait
 from rvc.tasks import cell as _cell
 from rvc.tasks import collision as _collision
 
@@ -143,8 +144,6 @@ class Simulation:
     def hold(self, duration: float, q: np.ndarray, gripper: float | None = None) -> None:
         """Holds the arm at q for `duration` s, the gripper commanded to `gripper` (m of
         finger travel; 0 is open) from the start."""
-        from rvc.robot.export import GripperAction, Wait
-
         if gripper is not None and gripper != self.gripper:
             self.program.append((self.t, GripperAction(open=gripper == 0.0, duration=duration)))
         else:
