@@ -58,13 +58,18 @@ std::vector<py::ssize_t> out_shape(const DoubleArray& t, int dof) {
   return s;
 }
 
-void evaluate(const PiecewisePolynomial& pp, const DoubleArray& t, int max_derivative, double* const* outs) {
+// `given`: the outputs are the caller's arrays (already mapped), which non-temporal stores
+// fill faster once they outgrow the cache.
+void evaluate(const PiecewisePolynomial& pp, const DoubleArray& t, int max_derivative, double* const* outs,
+              bool given = false) {
   const std::size_t n = static_cast<std::size_t>(t.size());
+  constexpr std::size_t kStreamBytes = std::size_t{64} << 20;
+  const bool stream = given && n * sizeof(double) * (max_derivative + 1) >= kStreamBytes;
   if (n >= kReleaseGil) {
     py::gil_scoped_release release;
-    pp.evaluate(t.data(), n, max_derivative, outs);
+    pp.evaluate(t.data(), n, max_derivative, outs, stream);
   } else {
-    pp.evaluate(t.data(), n, max_derivative, outs);
+    pp.evaluate(t.data(), n, max_derivative, outs, stream);
   }
 }
 
@@ -143,7 +148,7 @@ Arrays evaluate_up_to(const PiecewisePolynomial& pp, const ArrayLike& t_obj, con
           throw InvalidInput(str("out[", k, "] shares memory with out[", j, "]; give one array per derivative"));
     }
   }
-  evaluate(pp, t, up_to, outs);
+  evaluate(pp, t, up_to, outs, out_obj && !out_obj->h.is_none());
   return py::reinterpret_borrow<Arrays>(result);
 }
 

@@ -1,11 +1,17 @@
 // Cartesian trajectories: a path sampled through a timing law, with orientation.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
+#include "../parallel.hpp"
 #include "rvc/error.hpp"
 #include "rvc/traj/path.hpp"
 
 namespace rvc::traj {
 namespace {
+
+// Times per thread below which one thread samples faster (a thread starts in about 30 us).
+constexpr std::size_t kParallelTimes = 16384;
 
 void require_rotation(const Eigen::Matrix3d& R, const char* name) {
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
@@ -31,7 +37,30 @@ CartesianTrajectory::CartesianTrajectory(Path path, PiecewisePolynomial timing, 
 
 void CartesianTrajectory::sample(const double* t, std::size_t n, double* s_out, double* p, double* v, double* a,
                                  double* j, double* R, double* frame) const {
-  std::vector<double> sd(4 * n), d(12 * n), fr;
+  // Blocks of kBlock times keep the timing's and the path's intermediate values in cache;
+  // large calls spread the blocks over threads.
+  constexpr std::size_t kBlock = 512;
+  auto run = [&](int, std::size_t begin, std::size_t end) {
+    for (std::size_t b = begin; b < end; b += kBlock) {
+      const std::size_t m = std::min(kBlock, end - b);
+      auto at = [b](double* x, int width) { return x ? x + width * b : nullptr; };
+      try {
+        sample_block(t + b, m, at(s_out, 1), at(p, 3), at(v, 3), at(a, 3), at(j, 3), at(R, 9), at(frame, 9));
+      } catch (const InvalidInput&) {  // name the time by its index in the whole call
+        for (std::size_t i = b; i < b + m; ++i)
+          if (!std::isfinite(t[i])) throw InvalidInput(str("t[", i, "]=", t[i], " is not finite"));
+        throw;
+      }
+    }
+  };
+  detail::for_parts(n >= 2 * kParallelTimes ? detail::parts_for(n, kParallelTimes) : 1, n, kBlock, run);
+}
+
+void CartesianTrajectory::sample_block(const double* t, std::size_t n, double* s_out, double* p, double* v, double* a,
+                                       double* j, double* R, double* frame) const {
+  thread_local std::vector<double> sd, d, fr;
+  sd.resize(4 * n);
+  d.resize(12 * n);
   double* sdk[5] = {sd.data(), sd.data() + n, sd.data() + 2 * n, sd.data() + 3 * n, nullptr};
   timing_.evaluate(t, n, 3, sdk);
   const bool need_frame = frame || (R && (orientation_ == Orientation::Frenet || orientation_ == Orientation::Normal));

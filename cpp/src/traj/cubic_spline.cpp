@@ -13,6 +13,7 @@
 //   with end rows 2 T_0 w_0 + T_0 w_1 = 6 [(q_1 - q_0) / T_0 - v_0] and
 //   T_{n-2} w_{n-2} + 2 T_{n-2} w_{n-1} = 6 [v_n - (q_{n-1} - q_{n-2}) / T_{n-2}].
 #include <cmath>
+#include <memory>
 
 #include "rvc/error.hpp"
 #include "rvc/traj/linear_solvers.hpp"
@@ -104,8 +105,8 @@ PiecewisePolynomial cubic_spline_velocities(Times t, Points q, AxisValues v0, Ax
   const Eigen::Index n = t.size(), dof = q.cols();
   const std::size_t m = static_cast<std::size_t>(n - 2);  // unknowns v_1 .. v_{n-2}
   if (m > 0) {
-    std::vector<double> band(3 * m);
-    double *sub = band.data(), *diag = sub + m, *sup = diag + m;
+    const std::unique_ptr<double[]> band(new double[3 * m]);  // every entry is written below
+    double *sub = band.get(), *diag = sub + m, *sup = diag + m;
     RowMatrix rhs(static_cast<Eigen::Index>(m), dof);
     double Tl = t[1] - t[0];
     for (Eigen::Index k = 1; k + 1 < n; ++k) {

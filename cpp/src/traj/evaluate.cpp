@@ -7,10 +7,16 @@
 // coefficients and a compile-time degree, so it vectorises.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "../clones.hpp"
+#include "../parallel.hpp"
 #include "rvc/error.hpp"
 #include "rvc/traj/piecewise_polynomial.hpp"
 
@@ -18,6 +24,8 @@ namespace rvc::traj {
 namespace {
 
 constexpr int kChunk = 512;
+// Output values (samples x dof x derivatives) per thread below which one thread is faster.
+constexpr std::size_t kParallelValues = std::size_t{1} << 17;
 constexpr int kW = PiecewisePolynomial::kMaxDegree + 1;
 
 // kFactor[k][j] = (j + k)! / j!: the k-th derivative of c_{j+k} tau^{j+k} has
@@ -245,15 +253,33 @@ RVC_CLONES int locate(const std::vector<double>& breaks, const double* t, int n,
   return -1;
 }
 
+// Copies n doubles with non-temporal stores (no read of the destination's cache lines), for
+// outputs too large to stay in cache.
+inline void stream_copy(double* __restrict dst, const double* __restrict src, int n) {
+  int i = 0;
+#if defined(__SSE2__)
+  for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15) != 0; ++i) dst[i] = src[i];
+  for (; i + 2 <= n; i += 2) _mm_stream_pd(dst + i, _mm_loadu_pd(src + i));
+#endif
+  for (; i < n; ++i) dst[i] = src[i];
+}
+
+// Orders this thread's non-temporal stores before what follows (the join, the caller's reads).
+inline void stream_fence() {
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
+}
+
 RVC_CLONES void sweep(const PiecewisePolynomial& pp, const Chunk& ch, int n, int max_derivative, double* const* out,
-                      std::size_t start) {
+                      std::size_t start, bool stream) {
   const int dof = pp.dof(), degree = pp.degree(), width = degree + 1;
   const double* coeffs = pp.coefficients().data();
   alignas(64) double buf[PiecewisePolynomial::kMaxDerivative + 1][kChunk];
   for (int a = 0; a < dof; ++a) {
     double* ys[PiecewisePolynomial::kMaxDerivative + 1] = {};
     for (int k = 0; k <= max_derivative; ++k)
-      if (out[k]) ys[k] = dof == 1 ? out[k] + start : buf[k];
+      if (out[k]) ys[k] = dof == 1 && !stream ? out[k] + start : buf[k];
     if (ch.uniform) {
       for (int k = 0; k <= max_derivative; ++k) {
         if (!ys[k]) continue;
@@ -277,7 +303,9 @@ RVC_CLONES void sweep(const PiecewisePolynomial& pp, const Chunk& ch, int n, int
       if (!y) continue;
       if (k > 0 && ch.outside)
         for (int i = 0; i < n; ++i) y[i] *= ch.live[i];
-      if (dof > 1) {
+      if (dof == 1 && stream) {
+        stream_copy(out[k] + start, y, n);
+      } else if (dof > 1) {
         double* o = out[k] + start * dof + a;
         for (int i = 0; i < n; ++i) o[static_cast<std::size_t>(i) * dof] = y[i];
       }
@@ -287,17 +315,26 @@ RVC_CLONES void sweep(const PiecewisePolynomial& pp, const Chunk& ch, int n, int
 
 }  // namespace
 
-void PiecewisePolynomial::evaluate(const double* t, std::size_t n, int max_derivative, double* const* out) const {
+void PiecewisePolynomial::evaluate(const double* t, std::size_t n, int max_derivative, double* const* out,
+                                   bool stream) const {
   if (max_derivative < 0 || max_derivative > kMaxDerivative)
     throw InvalidInput(str("max_derivative=", max_derivative, " must be in [0, ", kMaxDerivative, "]"));
-  Chunk ch;
-  int cache = 0;
-  for (std::size_t start = 0; start < n; start += kChunk) {
-    const int m = static_cast<int>(std::min<std::size_t>(kChunk, n - start));
-    const int bad = locate(breaks_, t + start, m, cache, ch);
-    if (bad >= 0) throw InvalidInput(str("t[", start + bad, "]=", t[start + bad], " is not finite"));
-    sweep(*this, ch, m, max_derivative, out, start);
-  }
+  auto run = [&](int, std::size_t begin, std::size_t end) {
+    Chunk ch;
+    int cache = 0;
+    for (std::size_t start = begin; start < end; start += kChunk) {
+      const int m = static_cast<int>(std::min<std::size_t>(kChunk, end - start));
+      const int bad = locate(breaks_, t + start, m, cache, ch);
+      if (bad >= 0) throw InvalidInput(str("t[", start + bad, "]=", t[start + bad], " is not finite"));
+      sweep(*this, ch, m, max_derivative, out, start, stream);
+    }
+    if (stream) stream_fence();
+  };
+  // Each part costs a thread start (about 30 us); a part of kParallelValues output values
+  // takes several times that on one core.
+  const std::size_t values = n * static_cast<std::size_t>(dof_) * (max_derivative + 1);
+  const int parts = values >= 2 * kParallelValues ? detail::parts_for(values, kParallelValues) : 1;
+  detail::for_parts(parts, n, kChunk, run);
 }
 
 }  // namespace rvc::traj

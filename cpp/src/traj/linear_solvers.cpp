@@ -8,9 +8,88 @@
 
 namespace rvc::traj {
 
+namespace {
+
+// One right-hand side, eliminated from both ends at once (the "twisted" factorisation):
+// rows 0..p-1 lose their sub-diagonal entry top-down while rows n-1..p+1 lose their
+// super-diagonal entry bottom-up, row p then has x_p alone, and the substitutions run
+// outwards from p. The two latency chains of divisions are independent, so the core
+// overlaps them: about twice the speed of one sweep, with the pivots of Thomas's
+// algorithm on each side (as stable on diagonally dominant systems).
+void thomas_twisted(const double* __restrict sub, double* __restrict diag, const double* __restrict sup,
+                    double* __restrict rhs, std::size_t n) {
+  const std::size_t p = n / 2;  // 1 <= p <= n - 2 for n >= 3
+  bool zero = diag[0] == 0.0 || diag[n - 1] == 0.0;
+  double fi = 1.0 / diag[0], bi = 1.0 / diag[n - 1];
+  double fr = rhs[0], br = rhs[n - 1];
+  diag[0] = fi;
+  diag[n - 1] = bi;
+  const std::size_t steps = std::min(p - 1, n - 2 - p);
+  std::size_t f = 1, b = n - 2;
+  for (std::size_t s = 0; s < steps; ++s, ++f, --b) {
+    const double mf = sub[f] * fi, df = diag[f] - mf * sup[f - 1];
+    const double mb = sup[b] * bi, db = diag[b] - mb * sub[b + 1];
+    zero |= (df == 0.0) | (db == 0.0);
+    fi = 1.0 / df;
+    bi = 1.0 / db;
+    diag[f] = fi;
+    diag[b] = bi;
+    fr = rhs[f] - mf * fr;
+    br = rhs[b] - mb * br;
+    rhs[f] = fr;
+    rhs[b] = br;
+  }
+  for (; f < p; ++f) {  // the longer side's last row (n even)
+    const double mf = sub[f] * fi, df = diag[f] - mf * sup[f - 1];
+    zero |= df == 0.0;
+    fi = 1.0 / df;
+    diag[f] = fi;
+    fr = rhs[f] - mf * fr;
+    rhs[f] = fr;
+  }
+  for (; b > p; --b) {
+    const double mb = sup[b] * bi, db = diag[b] - mb * sub[b + 1];
+    zero |= db == 0.0;
+    bi = 1.0 / db;
+    diag[b] = bi;
+    br = rhs[b] - mb * br;
+    rhs[b] = br;
+  }
+  // Row p: sub_p x_{p-1} + diag_p x_p + sup_p x_{p+1}, with x_{p-1} = (r'_{p-1} - sup_{p-1} x_p) / d'_{p-1}
+  // and x_{p+1} = (r'_{p+1} - sub_{p+1} x_p) / d'_{p+1}.
+  const double mf = sub[p] * diag[p - 1], mb = sup[p] * diag[p + 1];
+  const double dp = diag[p] - mf * sup[p - 1] - mb * sub[p + 1];
+  zero |= dp == 0.0;
+  if (zero) throw InvalidInput("tridiagonal system: zero pivot");
+  const double xp = (rhs[p] - mf * rhs[p - 1] - mb * rhs[p + 1]) / dp;
+  rhs[p] = xp;
+  double xf = xp, xb = xp;
+  std::size_t u = p - 1, d = p + 1;
+  for (std::size_t s = 0; s < steps + 1; ++s, --u, ++d) {
+    xf = (rhs[u] - sup[u] * xf) * diag[u];
+    xb = (rhs[d] - sub[d] * xb) * diag[d];
+    rhs[u] = xf;
+    rhs[d] = xb;
+  }
+  for (; u + 1 > 0 && u < p; --u) {  // rows above left after the paired steps (n even)
+    xf = (rhs[u] - sup[u] * xf) * diag[u];
+    rhs[u] = xf;
+  }
+  for (; d < n; ++d) {
+    xb = (rhs[d] - sub[d] * xb) * diag[d];
+    rhs[d] = xb;
+  }
+}
+
+}  // namespace
+
 void thomas(const double* __restrict sub, double* __restrict diag, const double* __restrict sup, double* __restrict rhs,
             std::size_t n, std::size_t nrhs) {
   if (n == 0) return;
+  if (nrhs == 1 && n >= 3) {
+    thomas_twisted(sub, diag, sup, rhs, n);
+    return;
+  }
   // Forward elimination: row k loses its sub-diagonal entry; diag keeps the reciprocal
   // pivots for the backward pass (one division per row). The previous pivot and right-hand
   // side travel in registers: the loop is a latency chain, and a trip through memory

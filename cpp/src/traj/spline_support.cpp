@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../clones.hpp"
 #include "rvc/error.hpp"
 
 namespace rvc::traj::detail {
@@ -59,12 +60,30 @@ PiecewisePolynomial adopt(Times t, Eigen::Index dof, std::vector<double> c, doub
                                         std::move(c));
 }
 
+// One axis: independent iterations over contiguous arrays, which the compiler vectorises.
+RVC_CLONES double hermite_pieces(const double* __restrict t, const double* __restrict s, const double* __restrict v,
+                                 Eigen::Index n, double* __restrict p) {
+  double bad = 0.0;
+  for (Eigen::Index k = 0; k + 1 < n; ++k) {
+    const double T = t[k + 1] - t[k], iT = 1.0 / T;
+    const double d = (s[k + 1] - s[k]) * iT, v0 = v[k], v1 = v[k + 1];
+    double* c = p + 4 * k;
+    c[0] = s[k];
+    c[1] = v0;
+    c[2] = (3.0 * d - 2.0 * v0 - v1) * iT;
+    c[3] = (-2.0 * d + v0 + v1) * iT * iT;
+    bad += overflow_flag(c, T);
+  }
+  return bad;
+}
+
 }  // namespace
 
 PiecewisePolynomial from_velocities(Times t, Points s, Points v) {
   const Eigen::Index n = t.size(), dof = s.cols();
   std::vector<double> c(static_cast<std::size_t>(n - 1) * dof * 4);
   double* p = c.data();
+  if (dof == 1) return adopt(t, dof, std::move(c), hermite_pieces(t.data(), s.data(), v.data(), n, p));
   double bad = 0.0;
   for (Eigen::Index k = 0; k + 1 < n; ++k) {
     const double iT = 1.0 / (t[k + 1] - t[k]);

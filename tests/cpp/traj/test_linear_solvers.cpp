@@ -54,9 +54,28 @@ TEST(Thomas, MatchesDenseSolveOnRandomDominantSystems) {
   }
 }
 
+TEST(Thomas, OneRightHandSideMatchesDenseSolveForEveryParity) {
+  // One right-hand side is eliminated from both ends; even and odd sizes meet differently.
+  std::mt19937 rng(12);
+  for (int n = 1; n <= 41; ++n) {
+    Tri t = random_dominant(n, rng);
+    const Eigen::MatrixXd A = t.dense(false);
+    const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
+    Eigen::VectorXd x = b;
+    thomas(t.sub.data(), t.diag.data(), t.sup.data(), x.data(), n);
+    const Eigen::VectorXd ref = A.partialPivLu().solve(b);
+    EXPECT_LT((x - ref).norm(), 1e-12 * (1.0 + ref.norm())) << "n=" << n;
+  }
+}
+
 TEST(Thomas, ZeroPivotThrows) {
   std::vector<double> sub{0, 1}, diag{0, 1}, sup{1, 0}, rhs{1, 1};
   EXPECT_THROW(thomas(sub.data(), diag.data(), sup.data(), rhs.data(), 2), rvc::InvalidInput);
+  // A zero pivot where the two eliminations meet, and one on the bottom-up side.
+  std::vector<double> s3{0, 1, 1}, d3{1, 2, 1}, u3{1, 1, 0}, r3{1, 1, 1};
+  EXPECT_THROW(thomas(s3.data(), d3.data(), u3.data(), r3.data(), 3), rvc::InvalidInput);
+  std::vector<double> s5{0, 0, 0, 0, 0}, d5{1, 1, 1, 0, 1}, u5{0, 0, 0, 0, 0}, r5{1, 1, 1, 1, 1};
+  EXPECT_THROW(thomas(s5.data(), d5.data(), u5.data(), r5.data(), 5), rvc::InvalidInput);
 }
 
 TEST(CyclicThomas, MatchesDenseSolve) {

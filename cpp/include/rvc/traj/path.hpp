@@ -90,10 +90,15 @@ class CartesianTrajectory {
 
   /// At n times: s (n), p, v, a, j (n, 3), R and the Frenet frame (n, 3, 3), all row-major;
   /// any output may be null. v = p' s', a = p'' s'^2 + p' s'', j = p''' s'^3 + 3 p'' s' s'' + p' s'''.
+  /// Large calls run on several threads (RVC_NUM_THREADS caps them); throws rvc::InvalidInput
+  /// naming the first non-finite time.
   void sample(const double* t, std::size_t n, double* s, double* p, double* v, double* a, double* j, double* R,
               double* frame) const;
 
  private:
+  void sample_block(const double* t, std::size_t n, double* s, double* p, double* v, double* a, double* j, double* R,
+                    double* frame) const;
+
   Path path_;
   PiecewisePolynomial timing_;
   Orientation orientation_;

@@ -51,7 +51,12 @@ class PiecewisePolynomial {
   /// Evaluates derivatives 0..max_derivative at n times (sorted or not) in one pass.
   /// out[k] receives derivative k as a row-major (n, dof) block; out[k] may be null
   /// to skip that derivative. Throws rvc::InvalidInput on a non-finite time.
-  void evaluate(const double* t, std::size_t n, int max_derivative, double* const* out) const;
+  ///
+  /// Large evaluations run on several threads (RVC_NUM_THREADS caps them). `stream` writes a
+  /// one-dof trajectory's outputs with non-temporal stores, which do not read the outputs'
+  /// cache lines first: faster for outputs already mapped and larger than the cache (about
+  /// 64 MB and up), slower for small ones or for freshly allocated memory.
+  void evaluate(const double* t, std::size_t n, int max_derivative, double* const* out, bool stream = false) const;
 
   /// Derivative `derivative` (0 = position) at one time.
   Eigen::VectorXd operator()(double t, int derivative = 0) const;
