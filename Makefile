@@ -22,12 +22,12 @@ deps:
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
 	fi
 
-# The virtualenv holds the build requirements, the runtime and the test dependencies, all
-# read from pyproject.toml.
+# The virtualenv holds the build requirements, the runtime and the test dependencies (with
+# the optional Dask integration, which the tests cover), all read from pyproject.toml.
 $(VENV)/.stamp: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q ninja $$($(PY) tools/requirements.py build runtime test)
+	$(PY) -m pip install -q ninja $$($(PY) tools/requirements.py build runtime test dask)
 	touch $@
 
 venv: deps $(VENV)/.stamp

@@ -89,9 +89,13 @@ class Intrinsics:
     """
     Pinhole intrinsics in pixels (OpenCV convention: pixel centres at integers).
     """
+    def __getstate__(self) -> tuple[float, float, float, float]:
+        ...
     def __init__(self, fx: float, fy: float, cx: float, cy: float) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def K(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
@@ -181,9 +185,13 @@ class Pose:
         """
         From a 4 x 4 world-to-camera matrix (rvc.geometry.look_at gives one), a Pose or (R, t).
         """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+        ...
     def __init__(self, R: numpy.typing.ArrayLike, t: numpy.typing.ArrayLike) -> None:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def inverse(self) -> Pose:
         """

@@ -13,6 +13,7 @@ from __future__ import annotations
 import difflib
 import functools
 import re
+import sys
 from typing import Callable, TypeVar
 
 from rvc._traj import _checked
@@ -40,4 +41,8 @@ def checked(f: F) -> F:
     """``f`` with a Python-style TypeError for unknown keyword arguments."""
     wrapper = _checked(f, _explain)
     functools.update_wrapper(wrapper, f)
+    # The module that exports the wrapper, under the function's own name: pickle (Dask,
+    # multiprocessing) finds it there by reference.
+    wrapper.__module__ = sys._getframe(1).f_globals.get("__name__", f.__module__)
+    wrapper.__qualname__ = f.__name__
     return wrapper  # type: ignore[return-value]

@@ -187,11 +187,15 @@ class Trajectory:
         """
         Derivative `derivative` (0 position .. 4 snap) at t (a number or an array of any shape).
         """
+    def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+        ...
     def __init__(self, breaks: numpy.typing.ArrayLike, coefficients: numpy.typing.ArrayLike) -> None:
         """
         From breaks (n+1,) and coefficients (n, dof, degree+1) or (n, degree+1), ascending powers.
         """
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def evaluate(self, t: numpy.typing.ArrayLike, *, up_to: int = 2, out: collections.abc.Sequence[numpy.typing.NDArray[numpy.float64]] | None = None) -> tuple[numpy.typing.NDArray[numpy.float64], ...]:
         """

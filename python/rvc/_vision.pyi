@@ -11,6 +11,10 @@ class Boundary:
     """
     Outer contour of a mask, its 3D points, side lines and corners.
     """
+    def __getstate__(self) -> tuple[numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.int32], list, list]:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def contour(self) -> numpy.typing.NDArray[numpy.int32]:
         """
@@ -40,7 +44,11 @@ class Frame:
     """
     Canonical frame of a point set (PCA of its covariance).
     """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def axes(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"]:
@@ -72,7 +80,11 @@ class Line:
     """
     3D line point + s direction; point is the inliers' centroid.
     """
+    def __getstate__(self) -> tuple:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def direction(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
@@ -106,7 +118,11 @@ class Plane:
     """
     Plane n . p + d = 0, |n| = 1, n towards the origin (d >= 0).
     """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], float, numpy.typing.NDArray[numpy.int64], float, int]:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def distance(self, points: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """

@@ -45,6 +45,15 @@ void bind_intrinsics(py::module_& m) {
             return M;
           },
           "The 3 x 3 camera matrix.")
+      .def(py::pickle(
+          [](const camera::Intrinsics& K) { return py::make_tuple(K.fx, K.fy, K.cx, K.cy); },
+          [](const py::tuple& t) {
+            if (t.size() != 4)
+              throw InvalidInput(str("cannot unpickle Intrinsics: its state has ", t.size(), " entries, 4 expected"));
+            camera::Intrinsics K{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(), t[3].cast<double>()};
+            K.validate();
+            return K;
+          }))
       .def("__repr__", [](const camera::Intrinsics& K) {
         return str("Intrinsics(fx=", K.fx, ", fy=", K.fy, ", cx=", K.cx, ", cy=", K.cy, ")");
       });

@@ -82,6 +82,8 @@ void bind_pose(py::module_& m) {
             return q;
           },
           "The camera-to-world pose.")
+      .def(py::pickle([](const camera::Pose& p) { return py::make_tuple(Eigen::Matrix3d(p.R), Eigen::Vector3d(p.t)); },
+                      [](const py::tuple& t) { return pose_of(t); }))
       .def("__repr__", [](const camera::Pose& p) {
         const Eigen::AngleAxisd aa(p.R);
         return str("Pose(angle=", aa.angle() * 180.0 / M_PI, " deg about [", aa.axis()[0], ", ", aa.axis()[1], ", ",

@@ -80,6 +80,14 @@ PyObject* checked_repr(PyObject* self) {
   return r;
 }
 
+// Pickled by reference, as functions are: the name under which the module that made the
+// wrapper (its __module__) exports it. pickle checks that the name finds this object.
+PyObject* checked_reduce(PyObject* self, PyObject*) { return PyObject_GetAttrString(self, "__qualname__"); }
+
+PyMethodDef checked_methods[] = {
+    {"__reduce__", checked_reduce, METH_NOARGS, "The wrapper's qualified name: pickled by reference."},
+    {nullptr, nullptr, 0, nullptr}};
+
 PyGetSetDef checked_getset[] = {
     {const_cast<char*>("__dict__"), PyObject_GenericGetDict, PyObject_GenericSetDict, nullptr, nullptr},
     {nullptr, nullptr, nullptr, nullptr, nullptr}};
@@ -89,6 +97,7 @@ PyType_Slot checked_slots[] = {{Py_tp_dealloc, reinterpret_cast<void*>(checked_d
                                {Py_tp_clear, reinterpret_cast<void*>(checked_clear)},
                                {Py_tp_call, reinterpret_cast<void*>(PyVectorcall_Call)},
                                {Py_tp_members, checked_members},
+                               {Py_tp_methods, checked_methods},
                                {Py_tp_getset, checked_getset},
                                {Py_tp_repr, reinterpret_cast<void*>(checked_repr)},
                                {0, nullptr}};

@@ -215,6 +215,18 @@ equal breaks, one piece: a constant position) is allowed.
             return readonly(py::array_t<double>(shape, p.coefficients().data()));
           },
           "Coefficients, shape (pieces, dof, degree+1), ascending powers of (t - breaks[k]).")
+      .def(py::pickle(
+          [](const PiecewisePolynomial& p) {
+            std::vector<py::ssize_t> shape{p.pieces(), p.dof(), p.degree() + 1};
+            return py::make_tuple(py::array_t<double>(p.breaks().size(), p.breaks().data()),
+                                  py::array_t<double>(shape, p.coefficients().data()));
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 2)
+              throw InvalidInput(str("cannot unpickle Trajectory: its state has ", t.size(), " entries, 2 expected"));
+            return from_arrays(ArrayLike{py::reinterpret_borrow<py::object>(t[0])},
+                               ArrayLike{py::reinterpret_borrow<py::object>(t[1])});
+          }))
       .def("__call__", &call, py::arg("t"), py::arg("derivative") = 0,
            "Derivative `derivative` (0 position .. 4 snap) at t (a number or an array of any shape).")
       .def("evaluate", &evaluate_up_to, py::arg("t"), py::kw_only(), py::arg("up_to") = 2, py::arg("out") = py::none(),

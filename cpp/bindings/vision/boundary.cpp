@@ -4,6 +4,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "../common/pickle.hpp"
 #include "vision.hpp"
 
 namespace rvc::bindings {
@@ -42,7 +43,25 @@ void bind_boundary(py::module_& m) {
               for (int k = 0; k < 3; ++k) c.mutable_data()[3 * i + k] = b.corners[i][k];
             return c;
           },
-          "(C, 3): corner i is where lines i and i + 1 (cyclically) meet.");
+          "(C, 3): corner i is where lines i and i + 1 (cyclically) meet.")
+      .def(py::pickle(
+          [](const v::Boundary& b) {
+            py::list lines, corners;
+            for (const v::Line& l : b.lines) lines.append(py::cast(l));
+            for (const Eigen::Vector3d& c : b.corners) corners.append(py::cast(c));
+            return py::make_tuple(state_array(b.contour), state_array(b.points), state_array(b.polygon), lines,
+                                  corners);
+          },
+          [](const py::tuple& s) {
+            const py::tuple t = state_tuple(s, 5, "Boundary");
+            v::Boundary b;
+            b.contour = state_vector<int>(t[0]);
+            b.points = state_vector<double>(t[1]);
+            b.polygon = state_vector<int>(t[2]);
+            for (const py::handle l : t[3]) b.lines.push_back(l.cast<v::Line>());
+            for (const py::handle c : t[4]) b.corners.push_back(c.cast<Eigen::Vector3d>());
+            return b;
+          }));
   m.def(
       "fit_boundary",
       [](const ArrayLike& xyz_obj, const ArrayLike& valid_obj, const ArrayLike& mask_obj, std::optional<v::Plane> plane,

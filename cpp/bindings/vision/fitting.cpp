@@ -4,6 +4,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include "../common/pickle.hpp"
 #include "vision.hpp"
 
 namespace rvc::bindings {
@@ -13,6 +14,23 @@ namespace v = rvc::vision;
 namespace {
 constexpr char kBackends[] = "'rvc', 'pcl'";
 }  // namespace
+
+py::tuple line_state(const v::Line& l) {
+  return py::make_tuple(l.point, l.direction, state_array(l.inliers), l.rms, l.iterations, l.s_min, l.s_max);
+}
+
+v::Line line_from_state(const py::tuple& s) {
+  const py::tuple t = state_tuple(s, 7, "Line");
+  v::Line l;
+  l.point = t[0].cast<Eigen::Vector3d>();
+  l.direction = t[1].cast<Eigen::Vector3d>();
+  l.inliers = state_vector<std::int64_t>(t[2]);
+  l.rms = t[3].cast<double>();
+  l.iterations = t[4].cast<int>();
+  l.s_min = t[5].cast<double>();
+  l.s_max = t[6].cast<double>();
+  return l;
+}
 
 void bind_fitting(py::module_& m) {
   py::class_<v::Plane>(m, "Plane", "Plane n . p + d = 0, |n| = 1, n towards the origin (d >= 0).")
@@ -37,6 +55,18 @@ void bind_fitting(py::module_& m) {
             return out;
           },
           py::arg("points"), "Signed distances (N,) of points (N, 3); positive on the normal's side.")
+      .def(py::pickle(
+          [](const v::Plane& p) { return py::make_tuple(p.normal, p.d, state_array(p.inliers), p.rms, p.iterations); },
+          [](const py::tuple& s) {
+            const py::tuple t = state_tuple(s, 5, "Plane");
+            v::Plane p;
+            p.normal = t[0].cast<Eigen::Vector3d>();
+            p.d = t[1].cast<double>();
+            p.inliers = state_vector<std::int64_t>(t[2]);
+            p.rms = t[3].cast<double>();
+            p.iterations = t[4].cast<int>();
+            return p;
+          }))
       .def("__repr__", [](const v::Plane& p) {
         return str("Plane(normal=[", p.normal[0], ", ", p.normal[1], ", ", p.normal[2], "], d=", p.d,
                    ", inliers=", p.inliers.size(), ", rms=", p.rms, ")");
@@ -63,6 +93,8 @@ void bind_fitting(py::module_& m) {
             return e;
           },
           "(2, 3): the segment the inliers span.")
+      .def(py::pickle([](const v::Line& l) { return line_state(l); },
+                      [](const py::tuple& s) { return line_from_state(s); }))
       .def("__repr__", [](const v::Line& l) {
         return str("Line(point=[", l.point[0], ", ", l.point[1], ", ", l.point[2], "], direction=[", l.direction[0],
                    ", ", l.direction[1], ", ", l.direction[2], "], inliers=", l.inliers.size(), ")");

@@ -23,10 +23,12 @@ every image has one size and ``"per_size"`` otherwise.
 
 Reproducibility: the same photos, options and ``seed`` give the same model (the same
 registered images and points, the same poses) on one machine and pycolmap build. With
-``deterministic=True`` (the default) every COLMAP stage (SIFT extraction, matching,
-mapping) runs on one thread and every random choice is seeded from ``seed`` (pycolmap's
-generator, the RANSAC of the geometric verification, the mapper). On several threads
-COLMAP's results depend on the order in which its threads finish: two runs of 8 small
+``deterministic=True`` (the default) matching and mapping run on one thread and every
+random choice is seeded from ``seed`` (pycolmap's generator, the RANSAC of the geometric
+verification, the mapper). SIFT extraction uses every core either way: each image's
+features do not depend on it, only the ids COLMAP gives the images (in the order its
+threads finish), and those are renumbered in input order afterwards. Matching and
+mapping on several threads depend on the order in which the threads finish: two runs of 8 small
 photos gave poses 1e-4 of the scene apart, and on hard sets a different number of
 registered images. ``deterministic=False`` uses every core (faster on large sets on an
 idle machine) and gives up that promise. Nothing is promised across pycolmap versions,
@@ -277,6 +279,9 @@ def reconstruct(
     intrinsics=None,
     camera_mode: str | None = None,
     matcher: str = "exhaustive",
+    overlap: int = 10,
+    loop: bool = False,
+    upsample: bool | None = None,
     dense: bool = True,
     mesh: bool = True,
     texture: bool = True,
@@ -290,6 +295,14 @@ def reconstruct(
 ) -> Reconstruction:
     """Cameras and a sparse cloud from photos: pycolmap on the CPU (SIFT, exhaustive or
     sequential matching, incremental mapping).
+
+    `matcher="sequential"` matches each image only with the next `overlap` ones in the
+    order of `images` (a folder: sorted file names) and with those 2^k further on
+    (:func:`rvc.camera.matching.sequential_pairs`); `loop` closes the sequence (photos all
+    around an object). For photos taken in order it is much faster than ``"exhaustive"``.
+    `upsample` doubles every image before SIFT's first octave (COLMAP's default); None
+    (the default) does so for images under 0.5 Mpx only
+    (:data:`rvc.camera.matching.UPSAMPLE_BELOW_PIXELS`).
 
     `camera_mode` is ``"single"`` (one camera for every image; they must share one size),
     ``"per_size"`` (one camera per image size) or ``"per_image"``; by default ``"single"``
@@ -312,10 +325,15 @@ def reconstruct(
     import pycolmap
 
     from rvc.camera.dense import DenseOptions, densify
+    from rvc.camera.matching import renumber_images, sequential_pairs, upsamples, write_pairs
     from rvc.camera.reconstruction_io import export, write_report
 
     if matcher not in ("exhaustive", "sequential"):
         raise InvalidInputError(f"matcher='{matcher}' must be 'exhaustive' or 'sequential'")
+    if matcher == "sequential":
+        sequential_pairs([], overlap)  # InvalidInputError for a bad overlap, before any work
+    if upsample is not None and not isinstance(upsample, (bool, np.bool_)):
+        raise InvalidInputError(f"upsample={upsample!r} must be True, False or None")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed < 2**31:
         raise InvalidInputError(f"seed={seed!r} must be an integer in [0, 2**31)")
     if isinstance(max_features, bool) or not isinstance(max_features, (int, np.integer)) or max_features < 16:
@@ -343,7 +361,7 @@ def reconstruct(
     extraction = pycolmap.FeatureExtractionOptions()
     threads = 1 if deterministic else -1
     extraction.sift.max_num_features = int(max_features)
-    extraction.num_threads = threads
+    extraction.num_threads = -1  # every core: the features do not depend on it (renumbered below)
     matching = pycolmap.FeatureMatchingOptions()
     matching.num_threads = threads
     verification = pycolmap.TwoViewGeometryOptions()
@@ -363,6 +381,9 @@ def reconstruct(
         bar.update(f"SIFT features of {len(paths)} images")
         for (w, h), group in groups:
             reader = pycolmap.ImageReaderOptions()
+            extraction.sift.first_octave = -1 if upsamples(w, h, upsample) else 0
+            if extraction.sift.first_octave < 0:
+                report.setdefault("sift_upsampled_sizes", []).append(f"{w} x {h}")
             if K_of_size is not None:
                 K = K_of_size[(w, h)]
                 reader.camera_model = "PINHOLE"
@@ -377,11 +398,25 @@ def reconstruct(
                 extraction_options=extraction,
                 device=cpu,
             )
+        renumber_images(db, [os.path.basename(p) for _, group in groups for p in group])
         report["times_s"]["features"] = time.perf_counter() - t
         t = time.perf_counter()
         bar.update(f"{matcher} matching")
-        match = pycolmap.match_exhaustive if matcher == "exhaustive" else pycolmap.match_sequential
-        match(db, matching_options=matching, verification_options=verification, device=cpu)
+        if matcher == "exhaustive":
+            pycolmap.match_exhaustive(db, matching_options=matching, verification_options=verification, device=cpu)
+            report["pairs"] = len(paths) * (len(paths) - 1) // 2
+        else:
+            pairs = sequential_pairs(report["images"], overlap, bool(loop))
+            pairs_file = os.path.join(work, "pairs.txt")
+            write_pairs(pairs_file, pairs)
+            pycolmap.match_image_pairs(
+                db,
+                matching_options=matching,
+                pairing_options=pycolmap.ImportedPairingOptions(match_list_path=pairs_file),
+                verification_options=verification,
+                device=cpu,
+            )
+            report["pairs"] = len(pairs)
         report["times_s"]["matching"] = time.perf_counter() - t
         t = time.perf_counter()
         bar.update("incremental mapping")

@@ -42,6 +42,7 @@ __all__ = [
     "PartsCalibration",
     "calibrate_parts",
     "analyze_washers_bolts",
+    "analyze_many",
     "bolt_shank",
     "CLASS_COLORS",
     "plot_analysis",
@@ -402,3 +403,71 @@ def plot_analysis(ax, analysis: Analysis, *, fontsize: float = 7.0) -> None:
             bbox={"boxstyle": "round,pad=0.15", "fc": "black", "alpha": 0.55, "lw": 0},
         )
     ax.set_axis_off()
+
+
+def _read_grey(data) -> np.ndarray:
+    """An image given as array, or as the bytes of an image file (decoded here, grey)."""
+    if isinstance(data, (bytes, bytearray)):
+        import io
+
+        from PIL import Image
+
+        with Image.open(io.BytesIO(data)) as im:
+            return np.asarray(im.convert("L") if im.mode not in ("L", "I;16", "I", "F") else im)
+    return np.asarray(data)
+
+
+def _analyze_one(kind: str, data, params, calibration) -> Analysis:
+    image = _read_grey(data)
+    if kind == "coins":
+        return analyze_coins(image, params or CoinParams())
+    return analyze_washers_bolts(image, calibration, params or PartsParams())
+
+
+def analyze_many(
+    images: Sequence,
+    kind: str = "coins",
+    *,
+    params: CoinParams | PartsParams | None = None,
+    calibration: PartsCalibration | None = None,
+    client=None,
+    progress=True,
+    stream=None,
+) -> list[Analysis]:
+    """:func:`analyze_coins` (``kind="coins"``) or :func:`analyze_washers_bolts`
+    (``kind="washers_bolts"``, with `calibration`) of many images, in their order.
+
+    `images` holds file paths (read here as bytes, decoded as grey where the task runs, so
+    remote workers need not see the files) or grey (H, W) arrays. With `client` (a
+    ``dask.distributed.Client``, install ``rvc[dask]``) every image is one task
+    (:func:`rvc.batch.run_many`): the file's bytes go out, the Analysis (its images and
+    region table, about 5 bytes per pixel) comes back; the results equal the serial run's."""
+    import os
+
+    from rvc.batch import run_many
+    from rvc.progress import track
+
+    if kind not in ("coins", "washers_bolts"):
+        raise InvalidInputError(f"kind={kind!r} must be 'coins' or 'washers_bolts'")
+    if kind == "washers_bolts" and not isinstance(calibration, PartsCalibration):
+        raise InvalidInputError("kind='washers_bolts' needs calibration= (a PartsCalibration: calibrate_parts)")
+    want = CoinParams if kind == "coins" else PartsParams
+    if params is not None and not isinstance(params, want):
+        raise InvalidInputError(f"params for kind={kind!r} must be a {want.__name__}, got {type(params).__name__}")
+    data = []
+    for k, item in enumerate(images):
+        if isinstance(item, (str, os.PathLike)):
+            try:
+                with open(item, "rb") as fh:
+                    data.append(fh.read())
+            except OSError as e:
+                raise InvalidInputError(f"images[{k}]: cannot read {os.fspath(item)!r}: {e.strerror}") from None
+        else:
+            data.append(_grey(item))
+    with track(progress, len(data), f"rvc analyze {kind}", stream) as bar:
+        return run_many(
+            _analyze_one,
+            [(kind, d, params, calibration) for d in data],
+            client=client,
+            done=lambda i: bar.update(f"image {i}"),
+        )

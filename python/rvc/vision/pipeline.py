@@ -195,3 +195,33 @@ def axis_angle_deg(a: np.ndarray, b: np.ndarray) -> float:
     a = np.asarray(a, float) / np.linalg.norm(a)
     b = np.asarray(b, float) / np.linalg.norm(b)
     return float(np.degrees(np.arccos(min(1.0, abs(float(a @ b))))))
+
+
+def analyze_many(
+    frames, K: IntrinsicsLike, params: PipelineParams | None = None, *, client=None, progress=True, stream=None
+) -> list[SceneAnalysis]:
+    """:func:`analyze` of many RGB-D frames of one camera, in their order. `frames` holds
+    (rgb or None, depth) pairs or objects with ``.rgb`` and ``.depth``.
+
+    With `client` (a ``dask.distributed.Client``, install ``rvc[dask]``) every frame is
+    one task (:func:`rvc.batch.run_many`): its rgb and depth go out (7 bytes per pixel
+    with float32 depth), the SceneAnalysis comes back (its cloud, height and masks: about
+    25 bytes per pixel, plus each object's points); the results equal the serial run's."""
+    from rvc.batch import run_many
+    from rvc.progress import track
+
+    pairs = []
+    for k, f in enumerate(frames):
+        if hasattr(f, "depth"):
+            pairs.append((getattr(f, "rgb", None), f.depth))
+        elif isinstance(f, (tuple, list)) and len(f) == 2:
+            pairs.append((f[0], f[1]))
+        else:
+            raise InvalidInputError(f"frames[{k}] must be an (rgb, depth) pair or have .rgb and .depth")
+    with track(progress, len(pairs), "rvc analyze frames", stream) as bar:
+        return run_many(
+            analyze,
+            [(rgb, depth, K, params) for rgb, depth in pairs],
+            client=client,
+            done=lambda i: bar.update(f"frame {i}"),
+        )
