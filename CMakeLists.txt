@@ -119,6 +119,9 @@ rvc_add_module(camera
   PRIVATE Threads::Threads opencv_core opencv_imgproc opencv_features2d opencv_calib3d opencv_aruco pcl_common
           pcl_surface pcl_kdtree)
 target_include_directories(rvc_camera PRIVATE ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+# Fiore's per-point loops take square roots of numbers >= 1: without errno they become
+# plain (and vectorisable) instructions.
+set_source_files_properties(cpp/src/camera/pnp_fiore.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 rvc_add_module(vision
   SOURCES

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "../clones.hpp"
 #include "pose_support.hpp"
 #include "rvc/camera/pose.hpp"
 #include "rvc/error.hpp"
@@ -80,6 +81,16 @@ Eigen::Matrix<double, D, 1> leading_eigenvector(const Eigen::Matrix<double, D, D
   return eig.eigenvectors().col(D - 1);
 }
 
+/// 1 / |(K^-1 [u v 1]^T)| of every pixel: a loop of independent square roots and
+/// divisions, which the compiler vectorises (the per-point loop then has neither).
+RVC_CLONES void ray_scales(const double* __restrict x, std::size_t n, double ifx, double ify, double cx, double cy,
+                           double* __restrict out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = (x[2 * i] - cx) * ifx, b = (x[2 * i + 1] - cy) * ify;
+    out[i] = 1.0 / std::sqrt(a * a + b * b + 1.0);
+  }
+}
+
 /// The pose from Fiore's depths for a row space of dimension M (4 general, 3 coplanar).
 template <int M>
 Pose fiore_pose(const double* points3d, const double* points2d, std::size_t n, const Intrinsics& K, const Spread& s) {
@@ -100,21 +111,37 @@ Pose fiore_pose(const double* points3d, const double* points2d, std::size_t n, c
   Eigen::Matrix<double, P, 3> proj;
   for (int k = 0; k < P; ++k) proj.row(k) = s.axes.col(2 - k).transpose() / s.sigma(2 - k);
   const double ifx = 1.0 / K.fx, ify = 1.0 / K.fy;
+  thread_local std::vector<double> scales;
+  scales.resize(n);
+  double* const scale_of = scales.data();
+  ray_scales(points2d, n, ifx, ify, K.cx, K.cy, scale_of);
   Eigen::Matrix<double, 6, F> S = Eigen::Matrix<double, 6, F>::Zero();
-  for (Index i = 0; i < nn; ++i) {
-    const Eigen::Matrix<double, P, 1> q = proj * (Eigen::Vector3d::Map(points3d + 3 * i) - s.mean);
+  // Point i + 1's ray products w and monomials f are written (as scalars) while point i's,
+  // written one iteration earlier, are accumulated (as packets): a packet read right after
+  // the scalar writes under it would wait for them on store forwarding, every point.
+  Eigen::Matrix<double, 6, 1> w[2];
+  Eigen::Matrix<double, F, 1> f[2];
+  auto point = [&](Index i, Eigen::Matrix<double, 6, 1>& wi, Eigen::Matrix<double, F, 1>& fi) {
+    // Plain scalars: the products below then come from registers, not from a vector's
+    // copy on the stack (whose packed reload would wait on store forwarding).
+    const double d0 = points3d[3 * i] - s.mean(0), d1 = points3d[3 * i + 1] - s.mean(1),
+                 d2 = points3d[3 * i + 2] - s.mean(2);
+    double q[P];
+    for (int a = 0; a < P; ++a) q[a] = proj(a, 0) * d0 + proj(a, 1) * d1 + proj(a, 2) * d2;
     Eigen::Vector3d u((points2d[2 * i] - K.cx) * ifx, (points2d[2 * i + 1] - K.cy) * ify, 1.0);
-    u *= 1.0 / u.norm();
-    Eigen::Matrix<double, P, 1>::Map(q_out + P * i) = q;
+    u *= scale_of[i];
+    for (int a = 0; a < P; ++a) q_out[P * i + a] = q[a];
     Eigen::Vector3d::Map(u_out + 3 * i) = u;
-    Eigen::Matrix<double, 6, 1> w;
-    w << u(0) * u(0), u(0) * u(1), u(0) * u(2), u(1) * u(1), u(1) * u(2), u(2) * u(2);
-    Eigen::Matrix<double, F, 1> f;
-    f(0) = 1.0;
-    f.template segment<P>(1) = q;
+    wi << u(0) * u(0), u(0) * u(1), u(0) * u(2), u(1) * u(1), u(1) * u(2), u(2) * u(2);
+    fi(0) = 1.0;
+    for (int a = 0; a < P; ++a) fi(1 + a) = q[a];
     for (int a = 0, k = 1 + P; a < P; ++a)
-      for (int b = a; b < P; ++b) f(k++) = q(a) * q(b);
-    S.noalias() += w * f.transpose();
+      for (int b = a; b < P; ++b) fi(k++) = q[a] * q[b];
+  };
+  point(0, w[0], f[0]);
+  for (Index i = 0; i < nn; ++i) {
+    if (i + 1 < nn) point(i + 1, w[(i + 1) & 1], f[(i + 1) & 1]);
+    S.noalias() += w[i & 1] * f[i & 1].transpose();
   }
   const double q0 = 1.0 / std::sqrt(static_cast<double>(n));
   int pair_index[P][P];
