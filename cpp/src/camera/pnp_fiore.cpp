@@ -93,7 +93,8 @@ RVC_CLONES void ray_scales(const double* __restrict x, std::size_t n, double ifx
 
 /// The pose from Fiore's depths for a row space of dimension M (4 general, 3 coplanar).
 template <int M>
-Pose fiore_pose(const double* points3d, const double* points2d, std::size_t n, const Intrinsics& K, const Spread& s) {
+inline __attribute__((always_inline)) Pose fiore_core(const double* points3d, const double* points2d, std::size_t n,
+                                                      const Intrinsics& K, const Spread& s, double& scale_out) {
   constexpr int D = 3 * M;
   constexpr int P = M - 1;                    // centred coordinates in the row-space basis
   constexpr int F = 1 + P + P * (P + 1) / 2;  // monomials 1, q_a, q_a q_b (a <= b)
@@ -202,9 +203,30 @@ Pose fiore_pose(const double* points3d, const double* points2d, std::size_t n, c
   Pose pose;
   pose.R = svd.matrixU() * d.asDiagonal() * svd.matrixV().transpose();
   const double scale = svd.singularValues().dot(d) / xvar;  // ymean + scale R (x - mean) = y
+  scale_out = scale;
+  pose.t = ymean / scale - pose.R * s.mean;
+  return pose;
+}
+
+// Built for AVX2 + FMA too (the per-point sums are most of the time); no exception may leave
+// a clone, so the degenerate case is reported through `scale` and thrown by the caller.
+RVC_CLONES Pose fiore_core4(const double* points3d, const double* points2d, std::size_t n, const Intrinsics& K,
+                            const Spread& s, double& scale) {
+  return fiore_core<4>(points3d, points2d, n, K, s, scale);
+}
+
+RVC_CLONES Pose fiore_core3(const double* points3d, const double* points2d, std::size_t n, const Intrinsics& K,
+                            const Spread& s, double& scale) {
+  return fiore_core<3>(points3d, points2d, n, K, s, scale);
+}
+
+Pose fiore_pose(const double* points3d, const double* points2d, std::size_t n, const Intrinsics& K, const Spread& s,
+                bool planar) {
+  double scale = 0.0;
+  const Pose pose =
+      planar ? fiore_core3(points3d, points2d, n, K, s, scale) : fiore_core4(points3d, points2d, n, K, s, scale);
   if (!(scale > 0.0) || !std::isfinite(scale))
     throw InvalidInput(str("the depth system of the n=", n, " points is degenerate (scale ", scale, ")"));
-  pose.t = ymean / scale - pose.R * s.mean;
   return pose;
 }
 
@@ -244,7 +266,7 @@ Pose pnp_fiore(const double* points3d, const double* points2d, std::size_t n, co
     throw InvalidInput(str("Fiore's method needs at least 6 points that are not coplanar, got n=", n,
                            " (4 suffice when they are coplanar)"));
 
-  return planar ? fiore_pose<3>(points3d, points2d, n, K, s) : fiore_pose<4>(points3d, points2d, n, K, s);
+  return fiore_pose(points3d, points2d, n, K, s, planar);
 }
 
 void project(const double* points3d, std::size_t n, const Intrinsics& K, const Pose& pose, double* uv) {
