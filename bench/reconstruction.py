@@ -13,12 +13,13 @@ import numpy as np
 from PIL import Image
 from rvc import vision
 from rvc.camera import reconstruction as rc
+from rvc.camera.dense import DenseOptions
 from rvc.synthetic import models
 
 HALF = np.array([0.12, 0.09, 0.06])
 
 
-def reconstruction_bench(best, row) -> None:
+def reconstruction_bench(best, row):
     W, H, n, dist = 1024, 768, 40, 0.5
     K = vision.intrinsics_from_35mm(35.0, W, H)
     scene = models.with_floor(models.textured_box(subdivisions=4))
@@ -33,8 +34,18 @@ def reconstruction_bench(best, row) -> None:
         )
         truth[name] = p
     t0 = time.perf_counter()
+    # The photos are taken in order around the object: sequential matching over a closed
+    # loop, two stereo partners per view and a tight depth search (the defaults are
+    # exhaustive matching, three partners and a 10 % margin).
     rec = rc.reconstruct(
-        os.path.join(work, "photos"), os.path.join(work, "model"), intrinsics=K, max_features=2048, progress=False
+        os.path.join(work, "photos"),
+        os.path.join(work, "model"),
+        intrinsics=K,
+        max_features=2048,
+        matcher="sequential",
+        loop=True,
+        dense_options=DenseOptions(neighbours=2, depth_margin=0.05),
+        progress=False,
     )
     total = time.perf_counter() - t0
     names = rec.registered
@@ -63,3 +74,4 @@ def reconstruction_bench(best, row) -> None:
         f"{r_err:.3f} deg; dense median distance {100 * np.median(d[near]) / size:.3f} % of the size; "
         f"stages {times}"
     )
+    return rec

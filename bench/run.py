@@ -3,7 +3,9 @@
 Each line prints rvc's best time over repeats and the ratio peer/rvc (> 1: rvc faster).
 rtb's trapezoidal_func only builds a closure (its work happens per evaluation), so the
 construction lines compare rvc's full planning with that closure.
-Single-threaded: rvc evaluates on one core; numpy's elementwise kernels do too.
+rvc evaluates large calls on every core (above about 90,000 samples of q, qd, qdd);
+numpy's elementwise kernels use one. The bandwidth lines set evaluation against the
+machine's copy bandwidth.
 """
 
 from __future__ import annotations
@@ -260,6 +262,9 @@ def main() -> int:
     )
     splines(rtb)
     cartesian_bench()
+    from bandwidth import bandwidth_bench
+
+    bandwidth_bench(best)
     robot_bench(rtb)
     from imports import imports_bench
 
@@ -278,7 +283,10 @@ def main() -> int:
     markers_bench(best, row)
     from reconstruction import reconstruction_bench
 
-    reconstruction_bench(best, row)
+    rec = reconstruction_bench(best, row)
+    from dask_scaling import dask_bench
+
+    dask_bench(rec)
     print(f"(best of repeats; {time.strftime('%Y-%m-%d %H:%M')}; numpy {np.__version__})")
     return 0
 
