@@ -122,7 +122,14 @@ def _parser() -> tuple[_Parser, dict[str, _Parser]]:
         help="one camera for all photos, per image size or per photo (default: single if the sizes agree, "
         "else per_size)",
     )
-    rec.add_argument("--matcher", choices=("exhaustive", "sequential"), default="exhaustive")
+    rec.add_argument(
+        "--matcher",
+        choices=("exhaustive", "sequential"),
+        default="exhaustive",
+        help="every pair, or each photo with the next --overlap ones in file-name order (default: exhaustive)",
+    )
+    rec.add_argument("--overlap", type=_count(1), default=10, metavar="K", help="sequential neighbours (default: 10)")
+    rec.add_argument("--loop", action="store_true", help="sequential matching closes the loop (photos all around)")
     rec.add_argument("--max-features", type=_count(16), default=8192, metavar="N", help="SIFT features per image")
     rec.add_argument("--seed", type=_seed, default=0, help="seed of every random choice (default: 0)")
     rec.add_argument("--no-dense", action="store_true", help="stop after the sparse stage")
@@ -239,6 +246,8 @@ def _reconstruct(args, name: str) -> int:
                 intrinsics=K,
                 camera_mode=args.camera_mode,
                 matcher=args.matcher,
+                overlap=args.overlap,
+                loop=args.loop,
                 max_features=args.max_features,
                 seed=args.seed,
                 dense=not args.no_dense,

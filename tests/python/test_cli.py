@@ -67,6 +67,7 @@ BAD = {
     "reconstruct --seed -2": (["reconstruct", "{photos}", "--out", "{out}", "--seed", "-2"], "--seed: -2"),
     "reconstruct --camera-mode": (["reconstruct", "{photos}", "--out", "{out}", "--camera-mode", "x"], "choice"),
     "reconstruct --matcher": (["reconstruct", "{photos}", "--out", "{out}", "--matcher", "x"], "invalid choice"),
+    "reconstruct --overlap 0": (["reconstruct", "{photos}", "--out", "{out}", "--overlap", "0"], "minimum 1"),
     "reconstruct no --out": (["reconstruct", "{photos}"], "--out"),
     "reconstruct no folder": (["reconstruct", "{file}", "--out", "{out}"], "is not a folder"),
     "reconstruct too few photos": (["reconstruct", "{out}", "--out", "{out}"], "holds 0 photos"),
