@@ -1,7 +1,8 @@
 """Evaluation against the machine's own limit (make bench): the bytes an evaluation moves
 (the times read, every output written) per second, beside what numpy's copy moves on one
 and on two threads in the same run, and beside a fresh-page fill on two threads (the
-kernel zeroing pages a fresh output must pay). Large calls run on every core
+kernel zeroing pages a fresh output must pay; rvc's new arrays come from a pool of blocks
+given back by arrays that died, so a loop of calls pays it once). Large calls run on every core
 (RVC_NUM_THREADS caps them); outputs given with out= above 64 MB are written with
 streaming stores."""
 
@@ -58,7 +59,6 @@ def bandwidth_bench(best) -> None:
     moved = 8 * (1 + 1 + 4 * 3 + 2 * 9) * len(t)  # t; s, p, v, a, j, R, frame
     print(
         f"cartesian p,v,a,j,R,frame at 1,000,000 times: {seconds * 1e3:.2f} ms, {moved / seconds / 1e9:.1f} GB/s "
-        f"= {moved / seconds / copy2:4.0%} of the two-thread copy, {moved / seconds / fill2:4.0%} of the fresh fill "
-        "(its 248 MB of outputs are new pages)"
+        f"= {moved / seconds / copy2:4.0%} of the two-thread copy, {moved / seconds / fill2:4.0%} of the fresh fill"
     )
     pool.shutdown()

@@ -1,5 +1,6 @@
 #include "buffer_pool.hpp"
 
+#include <cstdint>
 #include <cstdlib>
 #include <iterator>
 #include <map>
@@ -26,7 +27,7 @@ class BufferPool {
       std::lock_guard<std::mutex> lock(mutex_);
       auto it = free_.lower_bound(bytes);
       if (it != free_.end() && it->first <= bytes + bytes / 4) {
-        char* block = it->second;
+        char* block = it->second.block;
         cached_ -= it->first;
         free_.erase(it);
         return block + kHeader;
@@ -42,24 +43,34 @@ class BufferPool {
     char* block = static_cast<char*>(data) - kHeader;
     const std::size_t bytes = *reinterpret_cast<std::size_t*>(block);
     std::lock_guard<std::mutex> lock(mutex_);
-    while (cached_ + bytes > kCapBytes && !free_.empty()) {  // evict the largest
-      auto last = std::prev(free_.end());
-      cached_ -= last->first;
-      std::free(last->second);
-      free_.erase(last);
+    // Evict the blocks given back longest ago: a loop that evaluates the same sizes again
+    // finds its own blocks (evicting the largest first would drop exactly those of a large
+    // call whenever smaller blocks are cached beside them).
+    while (cached_ + bytes > kCapBytes && !free_.empty()) {
+      auto oldest = free_.begin();
+      for (auto it = free_.begin(); it != free_.end(); ++it)
+        if (it->second.age < oldest->second.age) oldest = it;
+      cached_ -= oldest->first;
+      std::free(oldest->second.block);
+      free_.erase(oldest);
     }
     if (cached_ + bytes > kCapBytes) {
       std::free(block);
       return;
     }
-    free_.emplace(bytes, block);
+    free_.emplace(bytes, Cached{block, ++clock_});
     cached_ += bytes;
   }
 
  private:
+  struct Cached {
+    char* block;
+    std::uint64_t age;  // when it was given back
+  };
   std::mutex mutex_;
-  std::multimap<std::size_t, char*> free_;
+  std::multimap<std::size_t, Cached> free_;
   std::size_t cached_ = 0;
+  std::uint64_t clock_ = 0;
 };
 
 }  // namespace

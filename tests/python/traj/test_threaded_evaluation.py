@@ -88,3 +88,19 @@ def test_a_non_finite_time_is_named_by_its_index_in_the_whole_call(where):
     t2[where] = np.inf
     with pytest.raises(rvc.InvalidInputError, match=rf"t\[{where}\]=inf"):
         ct.sample(t2)
+
+
+def test_pooled_outputs_are_never_handed_out_while_alive():
+    # Output blocks of dead arrays are reused (least recently returned evicted first): the
+    # arrays still alive must keep their values whatever sizes are asked for in between.
+    quintic = traj.polynomial(0.0, 1.0, duration=1.0, order=5)
+    kept = []
+    for n in (200_000, 3_000_000, 200_000, 5_000_000, 1_000_000, 3_000_000):
+        t = np.linspace(0.0, 1.0, n)
+        q = quintic.evaluate(t, up_to=1)
+        if n != 1_000_000:  # some die at once, the others stay
+            kept.append((t, q[0].copy(), q))
+        for _ in range(2):
+            quintic.evaluate(np.linspace(0.0, 1.0, n // 2), up_to=2)
+    for t, expected, q in kept:
+        assert np.array_equal(q[0], expected) and np.array_equal(q[0], quintic(t))
