@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <exception>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -38,8 +39,9 @@ inline int parts_for(std::size_t n, std::size_t grain) {
 }
 
 /// Calls f(part, begin, end) on `parts` contiguous ranges covering [0, n), every boundary
-/// but n a multiple of `align`; part 0 runs on the calling thread. All parts finish before
-/// it returns; then the exception of the lowest part that threw, if any, is rethrown.
+/// but n a multiple of `align`; part 0 runs on the calling thread, and so do the parts no
+/// thread could be started for. All parts finish before it returns; then the exception of
+/// the lowest part that threw, if any, is rethrown.
 template <class F>
 void for_parts(int parts, std::size_t n, std::size_t align, F&& f) {
   align = std::max<std::size_t>(align, 1);
@@ -52,21 +54,22 @@ void for_parts(int parts, std::size_t n, std::size_t align, F&& f) {
     return;
   }
   std::vector<std::exception_ptr> errors(parts);
+  auto run = [&](int p) {
+    try {
+      f(p, bound(p), bound(p + 1));
+    } catch (...) {
+      errors[p] = std::current_exception();
+    }
+  };
   std::vector<std::thread> workers;
   workers.reserve(parts - 1);
-  for (int p = 1; p < parts; ++p)
-    workers.emplace_back([&, p] {
-      try {
-        f(p, bound(p), bound(p + 1));
-      } catch (...) {
-        errors[p] = std::current_exception();
-      }
-    });
+  int spawned = 1;
   try {
-    f(0, std::size_t{0}, bound(1));
-  } catch (...) {
-    errors[0] = std::current_exception();
+    for (; spawned < parts; ++spawned) workers.emplace_back(run, spawned);
+  } catch (const std::system_error&) {  // no more threads (a process limit): the rest run here
   }
+  run(0);
+  for (int p = spawned; p < parts; ++p) run(p);
   for (auto& w : workers) w.join();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);

@@ -42,6 +42,10 @@ class BufferPool {
   void give(void* data) {
     char* block = static_cast<char*>(data) - kHeader;
     const std::size_t bytes = *reinterpret_cast<std::size_t*>(block);
+    if (bytes > kCapBytes) {  // never cached: keep the others
+      std::free(block);
+      return;
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     // Evict the blocks given back longest ago: a loop that evaluates the same sizes again
     // finds its own blocks (evicting the largest first would drop exactly those of a large

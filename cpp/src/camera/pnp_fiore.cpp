@@ -94,7 +94,8 @@ RVC_CLONES void ray_scales(const double* __restrict x, std::size_t n, double ifx
 /// The pose from Fiore's depths for a row space of dimension M (4 general, 3 coplanar).
 template <int M>
 inline __attribute__((always_inline)) Pose fiore_core(const double* points3d, const double* points2d, std::size_t n,
-                                                      const Intrinsics& K, const Spread& s, double& scale_out) {
+                                                      const Intrinsics& K, const Spread& s, double* work,
+                                                      double& scale_out) {
   constexpr int D = 3 * M;
   constexpr int P = M - 1;                    // centred coordinates in the row-space basis
   constexpr int F = 1 + P + P * (P + 1) / 2;  // monomials 1, q_a, q_a q_b (a <= b)
@@ -103,18 +104,12 @@ inline __attribute__((always_inline)) Pose fiore_core(const double* points3d, co
   // coordinates q_a along the P largest principal axes, each of unit norm. Row i of
   // C = [D_1 Q, D_2 Q, D_3 Q] is kron(u_i, q_i), so block (r, s) of C^T C is
   // sum_i u_ri u_si q_i q_i^T: 6 ray products times F monomials, accumulated in O(n).
-  thread_local Eigen::Matrix<double, P, Eigen::Dynamic> Q;
-  thread_local Eigen::Matrix3Xd rays;
-  Q.resize(P, nn);
-  rays.resize(3, nn);
-  double* const q_out = Q.data();  // plain pointers: no thread_local access in the loops
-  double* const u_out = rays.data();
+  double* const q_out = work;  // (P, n) column-major, then the unit rays (3, n), then the ray scales
+  double* const u_out = work + P * n;
   Eigen::Matrix<double, P, 3> proj;
   for (int k = 0; k < P; ++k) proj.row(k) = s.axes.col(2 - k).transpose() / s.sigma(2 - k);
   const double ifx = 1.0 / K.fx, ify = 1.0 / K.fy;
-  thread_local std::vector<double> scales;
-  scales.resize(n);
-  double* const scale_of = scales.data();
+  double* const scale_of = work + (P + 3) * n;
   ray_scales(points2d, n, ifx, ify, K.cx, K.cy, scale_of);
   Eigen::Matrix<double, 6, F> S = Eigen::Matrix<double, 6, F>::Zero();
   // Point i + 1's ray products w and monomials f are written (as scalars) while point i's,
@@ -211,20 +206,23 @@ inline __attribute__((always_inline)) Pose fiore_core(const double* points3d, co
 // Built for AVX2 + FMA too (the per-point sums are most of the time); no exception may leave
 // a clone, so the degenerate case is reported through `scale` and thrown by the caller.
 RVC_CLONES Pose fiore_core4(const double* points3d, const double* points2d, std::size_t n, const Intrinsics& K,
-                            const Spread& s, double& scale) {
-  return fiore_core<4>(points3d, points2d, n, K, s, scale);
+                            const Spread& s, double* work, double& scale) {
+  return fiore_core<4>(points3d, points2d, n, K, s, work, scale);
 }
 
 RVC_CLONES Pose fiore_core3(const double* points3d, const double* points2d, std::size_t n, const Intrinsics& K,
-                            const Spread& s, double& scale) {
-  return fiore_core<3>(points3d, points2d, n, K, s, scale);
+                            const Spread& s, double* work, double& scale) {
+  return fiore_core<3>(points3d, points2d, n, K, s, work, scale);
 }
 
 Pose fiore_pose(const double* points3d, const double* points2d, std::size_t n, const Intrinsics& K, const Spread& s,
                 bool planar) {
+  // The scratch is allocated here, outside the clones: nothing inside them can throw.
+  thread_local std::vector<double> work;
+  work.resize(7 * n);
   double scale = 0.0;
-  const Pose pose =
-      planar ? fiore_core3(points3d, points2d, n, K, s, scale) : fiore_core4(points3d, points2d, n, K, s, scale);
+  const Pose pose = planar ? fiore_core3(points3d, points2d, n, K, s, work.data(), scale)
+                           : fiore_core4(points3d, points2d, n, K, s, work.data(), scale);
   if (!(scale > 0.0) || !std::isfinite(scale))
     throw InvalidInput(str("the depth system of the n=", n, " points is degenerate (scale ", scale, ")"));
   return pose;

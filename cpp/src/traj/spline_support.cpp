@@ -83,7 +83,8 @@ PiecewisePolynomial from_velocities(Times t, Points s, Points v) {
   const Eigen::Index n = t.size(), dof = s.cols();
   std::vector<double> c(static_cast<std::size_t>(n - 1) * dof * 4);
   double* p = c.data();
-  if (dof == 1) return adopt(t, dof, std::move(c), hermite_pieces(t.data(), s.data(), v.data(), n, p));
+  if (dof == 1 && s.outerStride() == 1 && v.outerStride() == 1 && t.innerStride() == 1)
+    return adopt(t, dof, std::move(c), hermite_pieces(t.data(), s.data(), v.data(), n, p));
   double bad = 0.0;
   for (Eigen::Index k = 0; k + 1 < n; ++k) {
     const double iT = 1.0 / (t[k + 1] - t[k]);

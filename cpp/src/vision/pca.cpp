@@ -26,13 +26,11 @@ namespace {
 struct Moments {
   double m1[3] = {0, 0, 0};
   double m2[6] = {0, 0, 0, 0, 0, 0};  // xx xy xz yy yz zz
-  double m3[10] = {};                 // xxx xxy xxz xyy xyz xzz yyy yyz yzz zzz
   double bad = 0;
 
   void add(const Moments& o) {
     for (int k = 0; k < 3; ++k) m1[k] += o.m1[k];
     for (int k = 0; k < 6; ++k) m2[k] += o.m2[k];
-    for (int k = 0; k < 10; ++k) m3[k] += o.m3[k];
     bad += o.bad;
   }
 };
@@ -43,58 +41,69 @@ constexpr int kLanes = 4;
 // k the position in the block, f[k] is coordinate k % 3, f[k] f[k + 1] is xy (k % 3 = 0) or
 // yz (k % 3 = 1), and f[k] f[k + 2] is xz (k % 3 = 0); the other lanes are discarded. No
 // transposition, and the 48 lanes of accumulators fit in the vector registers.
-// Blocks of kBlock points are moved to three coordinate arrays about the shift (in L1),
-// then the 19 sums run over them kLanes points at a time into lane accumulators (19
-// vectors), which the compiler keeps in registers.
-constexpr int kBlock = 256;
-
 RVC_CLONES Moments accumulate(const double* p, std::size_t i0, std::size_t i1, const double* s) {
-  double acc[19][kLanes] = {};
-  alignas(64) double X[kBlock], Y[kBlock], Z[kBlock];
+  constexpr int B = 3 * kLanes;
+  double sh[B + 2];
+  for (int k = 0; k < B + 2; ++k) sh[k] = s[k % 3];
+  double a1[B] = {}, a2[B] = {}, a3[B] = {}, a4[B] = {};
   std::size_t i = i0;
-  for (; i + kBlock <= i1; i += kBlock) {
+  // f[k + 1], f[k + 2] of the block's last lanes belong to the next point: stop a block early.
+  for (; i + kLanes + 1 <= i1; i += kLanes) {
     const double* f = p + 3 * i;
-    for (int j = 0; j < kBlock; ++j) {
-      X[j] = f[3 * j] - s[0];
-      Y[j] = f[3 * j + 1] - s[1];
-      Z[j] = f[3 * j + 2] - s[2];
-    }
-    for (int j = 0; j < kBlock; j += kLanes) {
-      for (int l = 0; l < kLanes; ++l) {
-        const double x = X[j + l], y = Y[j + l], z = Z[j + l];
-        const double xx = x * x, yy = y * y, zz = z * z;
-        acc[0][l] += x, acc[1][l] += y, acc[2][l] += z;
-        acc[3][l] += xx, acc[4][l] += x * y, acc[5][l] += x * z;
-        acc[6][l] += yy, acc[7][l] += y * z, acc[8][l] += zz;
-        acc[9][l] += xx * x, acc[10][l] += xx * y, acc[11][l] += xx * z;
-        acc[12][l] += x * yy, acc[13][l] += x * y * z, acc[14][l] += x * zz;
-        acc[15][l] += yy * y, acc[16][l] += yy * z, acc[17][l] += y * zz;
-        acc[18][l] += zz * z;
-      }
+    double d[B + 2];
+    for (int k = 0; k < B + 2; ++k) d[k] = f[k] - sh[k];
+    for (int k = 0; k < B; ++k) {
+      a1[k] += d[k];
+      a2[k] += d[k] * d[k];
+      a3[k] += d[k] * d[k + 1];
+      a4[k] += d[k] * d[k + 2];
     }
   }
-  double sum[19];
-  for (int q = 0; q < 19; ++q) {
-    sum[q] = 0.0;
-    for (int l = 0; l < kLanes; ++l) sum[q] += acc[q][l];
+  Moments m;
+  for (int k = 0; k < B; ++k) {
+    const int c = k % 3;
+    m.m1[c] += a1[k];
+    m.m2[c == 0 ? 0 : c == 1 ? 3 : 5] += a2[k];
+    if (c == 0) m.m2[1] += a3[k], m.m2[2] += a4[k];
+    if (c == 1) m.m2[4] += a3[k];
   }
   for (; i < i1; ++i) {
     const double x = p[3 * i] - s[0], y = p[3 * i + 1] - s[1], z = p[3 * i + 2] - s[2];
-    const double v[19] = {x,         y,         z,         x * x,     x * y,     x * z,     y * y,
-                          y * z,     z * z,     x * x * x, x * x * y, x * x * z, x * y * y, x * y * z,
-                          x * z * z, y * y * y, y * y * z, y * z * z, z * z * z};
-    for (int q = 0; q < 19; ++q) sum[q] += v[q];
+    m.m1[0] += x, m.m1[1] += y, m.m1[2] += z;
+    m.m2[0] += x * x, m.m2[1] += x * y, m.m2[2] += x * z, m.m2[3] += y * y, m.m2[4] += y * z, m.m2[5] += z * z;
   }
-  Moments m;
-  for (int k = 0; k < 3; ++k) m.m1[k] = sum[k];
-  for (int k = 0; k < 6; ++k) m.m2[k] = sum[3 + k];
-  for (int k = 0; k < 10; ++k) m.m3[k] = sum[9 + k];
   // A NaN or infinite coordinate makes a first or second moment NaN (inf - inf or inf * 0 at worst).
   double bad = 0;
   for (double v : m.m1) bad += v * 0.0;
   for (double v : m.m2) bad += v * 0.0;
   m.bad = bad;
   return m;
+}
+
+// Third central moments along two unit axes e0, e1 about the centroid c, over [i0, i1).
+RVC_CLONES void cubes(const double* p, std::size_t i0, std::size_t i1, const double* c, const double* e0,
+                      const double* e1, double* out) {
+  double a0[kLanes] = {}, a1[kLanes] = {};
+  std::size_t i = i0;
+  for (; i + kLanes <= i1; i += kLanes) {
+    for (int j = 0; j < kLanes; ++j) {
+      const double x = p[3 * (i + j)] - c[0], y = p[3 * (i + j) + 1] - c[1], z = p[3 * (i + j) + 2] - c[2];
+      const double u = x * e0[0] + y * e0[1] + z * e0[2];
+      const double w = x * e1[0] + y * e1[1] + z * e1[2];
+      a0[j] += u * u * u;
+      a1[j] += w * w * w;
+    }
+  }
+  double s0 = 0, s1 = 0;
+  for (int j = 0; j < kLanes; ++j) s0 += a0[j], s1 += a1[j];
+  for (; i < i1; ++i) {
+    const double x = p[3 * i] - c[0], y = p[3 * i + 1] - c[1], z = p[3 * i + 2] - c[2];
+    const double u = x * e0[0] + y * e0[1] + z * e0[2];
+    const double w = x * e1[0] + y * e1[1] + z * e1[2];
+    s0 += u * u * u;
+    s1 += w * w * w;
+  }
+  out[0] = s0, out[1] = s1;
 }
 
 constexpr std::size_t kThreaded = 200000;  // below: one thread
@@ -156,21 +165,17 @@ Frame canonical_frame(const double* p, std::size_t n) {
     throw InvalidInput(str("the points span less than a plane (covariance eigenvalues ", f.eigenvalues[0], ", ",
                            f.eigenvalues[1], ", ", f.eigenvalues[2], ")"));
 
-  // Third central moments along the first two axes, from the same pass's raw third
-  // moments about s: with x = e . (p - s) and m = E[x] = e . mu,
-  // E[(x - m)^3] = E[x^3] - 3 m E[x^2] + 2 m^3. (s lies within the cloud, so m is small
-  // against the spread and nothing cancels.)
+  // Third central moments along the first two axes: a second pass (the data is cache-warm).
+  const Eigen::Vector3d e0 = f.axes.col(0), e1 = f.axes.col(1);
   double t3[2];
-  for (int a = 0; a < 2; ++a) {
-    const Eigen::Vector3d e = f.axes.col(a);
-    const double x = e[0], y = e[1], z = e[2];
-    const double* c = m.m3;
-    const double ex3 =
-        (c[0] * x * x * x + 3 * c[1] * x * x * y + 3 * c[2] * x * x * z + 3 * c[3] * x * y * y + 6 * c[4] * x * y * z +
-         3 * c[5] * x * z * z + c[6] * y * y * y + 3 * c[7] * y * y * z + 3 * c[8] * y * z * z + c[9] * z * z * z) *
-        inv;
-    const double mm = e.dot(mu), ex2 = e.dot(S * e);
-    t3[a] = (ex3 - 3 * mm * ex2 + 2 * mm * mm * mm) * static_cast<double>(n);
+  if (n >= kThreaded) {
+    double second[2];
+    std::thread worker([&] { cubes(p, n / 2, n, f.centroid.data(), e0.data(), e1.data(), second); });
+    cubes(p, 0, n / 2, f.centroid.data(), e0.data(), e1.data(), t3);
+    worker.join();
+    t3[0] += second[0], t3[1] += second[1];
+  } else {
+    cubes(p, 0, n, f.centroid.data(), e0.data(), e1.data(), t3);
   }
   for (int a = 0; a < 2; ++a) {
     const Eigen::Vector3d e = f.axes.col(a);

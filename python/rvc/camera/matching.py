@@ -71,34 +71,42 @@ def renumber_images(database: str | os.PathLike, names: Sequence[str]) -> bool:
     COLMAP's extraction on several threads writes each image when its features are done,
     so the ids (and with them the order of matching and mapping) depend on which thread
     finished first; the features themselves do not. Renumbered in the order one thread
-    would have used, the database is the one-thread database. The ids appear in the
-    images, keypoints and descriptors tables and, with one frame per image (its rig
-    kept), in frames and frame_data. Returns whether anything changed; InvalidInputError when the database
-    holds other images or a layout this does not know (a frame with several images)."""
+    would have read them, the database is the one-thread database. The ids appear in the
+    images, keypoints and descriptors tables, in the pose priors of camera data (GPS from
+    EXIF) and, with one frame per image (its rig kept), in frames and frame_data. Returns
+    whether anything changed; InvalidInputError when the database holds other images or a
+    layout this does not know (a frame with several images, tables missing)."""
     import sqlite3
 
-    with contextlib.closing(sqlite3.connect(os.fspath(database))) as db, db:
-        ids = dict(db.execute("SELECT name, image_id FROM images"))
-        if sorted(ids) != sorted(names):
-            raise InvalidInputError(f"the database holds {len(ids)} images, not the {len(names)} named")
-        want = {n: k + 1 for k, n in enumerate(names)}
-        if all(ids[n] == want[n] for n in names):
-            return False
-        frames = dict(db.execute("SELECT data_id, frame_id FROM frame_data WHERE sensor_type = 0"))
-        if sorted(frames) != sorted(ids.values()) or any(frames[i] != i for i in frames):
-            raise InvalidInputError("the database's frames are not one per image: cannot renumber its images")
-        shift = 1 + max(max(ids.values()), len(names))
-        pairs = [(ids[n], want[n]) for n in names]
-        for table, column in (
-            ("images", "image_id"),
-            ("keypoints", "image_id"),
-            ("descriptors", "image_id"),
-            ("frame_data", "data_id"),
-            ("frame_data", "frame_id"),
-            ("frames", "frame_id"),
-        ):
-            db.executemany(
-                f"UPDATE {table} SET {column} = ? WHERE {column} = ?", [(new + shift, old) for old, new in pairs]
-            )
-            db.execute(f"UPDATE {table} SET {column} = {column} - ? WHERE {column} >= ?", (shift, shift))
+    try:
+        with contextlib.closing(sqlite3.connect(os.fspath(database))) as db, db:
+            ids = dict(db.execute("SELECT name, image_id FROM images"))
+            if sorted(ids) != sorted(names):
+                raise InvalidInputError(f"the database holds {len(ids)} images, not the {len(names)} named")
+            want = {n: k + 1 for k, n in enumerate(names)}
+            if all(ids[n] == want[n] for n in names):
+                return False
+            frames = dict(db.execute("SELECT data_id, frame_id FROM frame_data WHERE sensor_type = 0"))
+            others = db.execute("SELECT COUNT(*) FROM frame_data WHERE sensor_type != 0").fetchone()[0]
+            if sorted(frames) != sorted(ids.values()) or any(frames[i] != i for i in frames) or others:
+                raise InvalidInputError("the database's frames are not one per image: cannot renumber its images")
+            shift = 1 + max(max(ids.values()), len(names))
+            pairs = [(ids[n], want[n]) for n in names]
+            camera = " AND sensor_type = 0"
+            for table, column, where in (
+                ("images", "image_id", ""),
+                ("keypoints", "image_id", ""),
+                ("descriptors", "image_id", ""),
+                ("frame_data", "data_id", camera),
+                ("frame_data", "frame_id", camera),
+                ("frames", "frame_id", ""),
+                ("pose_priors", "corr_data_id", " AND corr_sensor_type = 0"),
+            ):
+                db.executemany(
+                    f"UPDATE {table} SET {column} = ? WHERE {column} = ?{where}",
+                    [(new + shift, old) for old, new in pairs],
+                )
+                db.execute(f"UPDATE {table} SET {column} = {column} - ? WHERE {column} >= ?{where}", (shift, shift))
+    except sqlite3.Error as e:
+        raise InvalidInputError(f"cannot renumber the images of {os.fspath(database)!r}: {e}") from None
     return True

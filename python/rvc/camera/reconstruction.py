@@ -27,7 +27,8 @@ registered images and points, the same poses) on one machine and pycolmap build.
 random choice is seeded from ``seed`` (pycolmap's generator, the RANSAC of the geometric
 verification, the mapper). SIFT extraction uses every core either way: each image's
 features do not depend on it, only the ids COLMAP gives the images (in the order its
-threads finish), and those are renumbered in input order afterwards. Matching and
+threads finish), and those are renumbered afterwards in the order one thread reads the
+images (by image size, then in input order). Matching and
 mapping on several threads depend on the order in which the threads finish: two runs of 8 small
 photos gave poses 1e-4 of the scene apart, and on hard sets a different number of
 registered images. ``deterministic=False`` uses every core (faster on large sets on an

@@ -80,3 +80,20 @@ def test_a_symmetric_shape_gets_a_deterministic_sign():
 def test_pca_bad_input(points, match):
     with pytest.raises(rvc.InvalidInputError, match=match):
         vision.canonical_frame(points)
+
+
+def test_third_moment_of_an_elongated_symmetric_cloud_is_not_rounding_noise():
+    # 500:1 elongated, mirrored across the second axis: its third central moment there is 0.
+    # Expanding it from raw xyz moments would leave eps sqrt(n) sd0^3 of rounding, far above
+    # sd1^3; projecting each point first leaves none of that.
+    rng = np.random.default_rng(5)
+    A = rng.normal(size=(100_000, 3)) * [1.0, 0.02, 0.002]
+    A[:, 0] = np.abs(A[:, 0]) ** 1.5
+    B = A * [1.0, -1.0, 1.0]
+    R = random_rotation(np.random.default_rng(6))  # the axes mix every coordinate
+    P = np.r_[A, B] @ R.T + [3.0, -1.0, 2.0]
+    f = vision.canonical_frame(P)
+    c = P - P.mean(axis=0)
+    sd1 = np.sqrt(f.eigenvalues[1])
+    assert abs(f.skewness[1]) < 1e-9 * sd1**3
+    np.testing.assert_allclose(f.skewness[0], np.mean((c @ f.axes[:, 0]) ** 3), rtol=1e-9)

@@ -10,8 +10,11 @@ namespace rvc::traj {
 /// (sub[0] and sup[n-1] are ignored) for `nrhs` right-hand sides at once, by the Thomas
 /// algorithm (forward elimination, backward substitution, B&M section 4.4.1).
 /// `rhs` is row-major (n, nrhs) and is overwritten by the solution; `diag` is used as
-/// workspace and overwritten (by the reciprocal pivots). No pivoting: meant for diagonally dominant systems (every
-/// spline system is). Throws rvc::InvalidInput on a zero pivot.
+/// workspace and overwritten. With one right-hand side (n >= 3) the elimination runs from
+/// both ends at once and meets in the middle row (twice as fast: two independent chains of
+/// divisions), so its pivots are not the one-sided ones. No pivoting: meant for diagonally
+/// dominant systems (every spline system is), on which both orders are stable. Throws
+/// rvc::InvalidInput on a zero pivot.
 void thomas(const double* sub, double* diag, const double* sup, double* rhs, std::size_t n, std::size_t nrhs = 1);
 
 /// Solves the cyclic tridiagonal system of `thomas` with the corner entries
