@@ -111,34 +111,39 @@ inline __attribute__((always_inline)) Pose fiore_core(const double* points3d, co
   const double ifx = 1.0 / K.fx, ify = 1.0 / K.fy;
   double* const scale_of = work + (P + 3) * n;
   ray_scales(points2d, n, ifx, ify, K.cx, K.cy, scale_of);
-  Eigen::Matrix<double, 6, F> S = Eigen::Matrix<double, 6, F>::Zero();
-  // Point i + 1's ray products w and monomials f are written (as scalars) while point i's,
-  // written one iteration earlier, are accumulated (as packets): a packet read right after
-  // the scalar writes under it would wait for them on store forwarding, every point.
-  Eigen::Matrix<double, 6, 1> w[2];
-  Eigen::Matrix<double, F, 1> f[2];
-  auto point = [&](Index i, Eigen::Matrix<double, 6, 1>& wi, Eigen::Matrix<double, F, 1>& fi) {
-    // Plain scalars: the products below then come from registers, not from a vector's
-    // copy on the stack (whose packed reload would wait on store forwarding).
-    const double d0 = points3d[3 * i] - s.mean(0), d1 = points3d[3 * i + 1] - s.mean(1),
-                 d2 = points3d[3 * i + 2] - s.mean(2);
+  // S = sum_i w_i f_i^T (w: the 6 ray products, f: the F monomials), with f held in 4-lane
+  // vectors built from registers: the products are one multiply-add per 4 entries in the
+  // vector builds (this function is one), and no value is stored and read back.
+  typedef double Lanes __attribute__((vector_size(32)));
+  constexpr int L = (F + 3) / 4;
+  Lanes acc[6][L];
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < L; ++c) acc[r][c] = Lanes{0.0, 0.0, 0.0, 0.0};
+  const double m0 = s.mean(0), m1 = s.mean(1), m2 = s.mean(2);
+  for (Index i = 0; i < nn; ++i) {
+    const double d0 = points3d[3 * i] - m0, d1 = points3d[3 * i + 1] - m1, d2 = points3d[3 * i + 2] - m2;
     double q[P];
     for (int a = 0; a < P; ++a) q[a] = proj(a, 0) * d0 + proj(a, 1) * d1 + proj(a, 2) * d2;
-    Eigen::Vector3d u((points2d[2 * i] - K.cx) * ifx, (points2d[2 * i + 1] - K.cy) * ify, 1.0);
-    u *= scale_of[i];
+    const double k = scale_of[i];
+    const double u0 = (points2d[2 * i] - K.cx) * ifx * k, u1 = (points2d[2 * i + 1] - K.cy) * ify * k, u2 = k;
     for (int a = 0; a < P; ++a) q_out[P * i + a] = q[a];
-    Eigen::Vector3d::Map(u_out + 3 * i) = u;
-    wi << u(0) * u(0), u(0) * u(1), u(0) * u(2), u(1) * u(1), u(1) * u(2), u(2) * u(2);
-    fi(0) = 1.0;
-    for (int a = 0; a < P; ++a) fi(1 + a) = q[a];
-    for (int a = 0, k = 1 + P; a < P; ++a)
-      for (int b = a; b < P; ++b) fi(k++) = q[a] * q[b];
-  };
-  point(0, w[0], f[0]);
-  for (Index i = 0; i < nn; ++i) {
-    if (i + 1 < nn) point(i + 1, w[(i + 1) & 1], f[(i + 1) & 1]);
-    S.noalias() += w[i & 1] * f[i & 1].transpose();
+    u_out[3 * i] = u0, u_out[3 * i + 1] = u1, u_out[3 * i + 2] = u2;
+    Lanes fv[L];
+    if constexpr (P == 3) {
+      fv[0] = Lanes{1.0, q[0], q[1], q[2]};
+      fv[1] = Lanes{q[0] * q[0], q[0] * q[1], q[0] * q[2], q[1] * q[1]};
+      fv[2] = Lanes{q[1] * q[2], q[2] * q[2], 0.0, 0.0};
+    } else {
+      fv[0] = Lanes{1.0, q[0], q[1], q[0] * q[0]};
+      fv[1] = Lanes{q[0] * q[1], q[1] * q[1], 0.0, 0.0};
+    }
+    const double w[6] = {u0 * u0, u0 * u1, u0 * u2, u1 * u1, u1 * u2, u2 * u2};
+    for (int r = 0; r < 6; ++r)
+      for (int c = 0; c < L; ++c) acc[r][c] += w[r] * fv[c];
   }
+  Eigen::Matrix<double, 6, F> S;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < F; ++c) S(r, c) = acc[r][c / 4][c % 4];
   const double q0 = 1.0 / std::sqrt(static_cast<double>(n));
   int pair_index[P][P];
   for (int a = 0, k = 1 + P; a < P; ++a)
