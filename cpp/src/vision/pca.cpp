@@ -41,24 +41,40 @@ constexpr int kLanes = 4;
 // k the position in the block, f[k] is coordinate k % 3, f[k] f[k + 1] is xy (k % 3 = 0) or
 // yz (k % 3 = 1), and f[k] f[k + 2] is xz (k % 3 = 0); the other lanes are discarded. No
 // transposition, and the 48 lanes of accumulators fit in the vector registers.
+typedef double Lanes __attribute__((vector_size(32)));
+
+inline Lanes load4(const double* p) {
+  Lanes v;
+  __builtin_memcpy(&v, p, sizeof v);  // an unaligned vector load
+  return v;
+}
+
 RVC_CLONES Moments accumulate(const double* p, std::size_t i0, std::size_t i1, const double* s) {
   constexpr int B = 3 * kLanes;
+  static_assert(kLanes == 4, "the lanes are 4-wide vectors");
   double sh[B + 2];
   for (int k = 0; k < B + 2; ++k) sh[k] = s[k % 3];
-  double a1[B] = {}, a2[B] = {}, a3[B] = {}, a4[B] = {};
+  // The shift under lanes k, k + 1, k + 2 of each of the block's three vectors.
+  Lanes s0[3], s1[3], s2[3];
+  for (int j = 0; j < 3; ++j) s0[j] = load4(sh + 4 * j), s1[j] = load4(sh + 4 * j + 1), s2[j] = load4(sh + 4 * j + 2);
+  Lanes v1[3], v2[3], v3[3], v4[3];
+  for (int j = 0; j < 3; ++j) v1[j] = v2[j] = v3[j] = v4[j] = Lanes{0.0, 0.0, 0.0, 0.0};
   std::size_t i = i0;
   // f[k + 1], f[k + 2] of the block's last lanes belong to the next point: stop a block early.
   for (; i + kLanes + 1 <= i1; i += kLanes) {
     const double* f = p + 3 * i;
-    double d[B + 2];
-    for (int k = 0; k < B + 2; ++k) d[k] = f[k] - sh[k];
-    for (int k = 0; k < B; ++k) {
-      a1[k] += d[k];
-      a2[k] += d[k] * d[k];
-      a3[k] += d[k] * d[k + 1];
-      a4[k] += d[k] * d[k + 2];
+    for (int j = 0; j < 3; ++j) {
+      const Lanes d = load4(f + 4 * j) - s0[j], d1 = load4(f + 4 * j + 1) - s1[j], d2 = load4(f + 4 * j + 2) - s2[j];
+      v1[j] += d;
+      v2[j] += d * d;
+      v3[j] += d * d1;
+      v4[j] += d * d2;
     }
   }
+  double a1[B], a2[B], a3[B], a4[B];
+  for (int j = 0; j < 3; ++j)
+    for (int l = 0; l < 4; ++l)
+      a1[4 * j + l] = v1[j][l], a2[4 * j + l] = v2[j][l], a3[4 * j + l] = v3[j][l], a4[4 * j + l] = v4[j][l];
   Moments m;
   for (int k = 0; k < B; ++k) {
     const int c = k % 3;
