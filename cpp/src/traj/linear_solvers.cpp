@@ -24,37 +24,29 @@ void thomas_twisted(const double* __restrict sub, double* __restrict diag, const
   double fr = rhs[0], br = rhs[n - 1];
   diag[0] = fi;
   diag[n - 1] = bi;
+  // One elimination step from the top (row f) and from the bottom (row b); the previous
+  // pivot and right-hand side travel in registers (the loops are latency chains).
+  auto down = [&](std::size_t f) {
+    const double m = sub[f] * fi, d = diag[f] - m * sup[f - 1];
+    zero |= d == 0.0;
+    fi = 1.0 / d;
+    diag[f] = fi;
+    fr = rhs[f] - m * fr;
+    rhs[f] = fr;
+  };
+  auto up = [&](std::size_t b) {
+    const double m = sup[b] * bi, d = diag[b] - m * sub[b + 1];
+    zero |= d == 0.0;
+    bi = 1.0 / d;
+    diag[b] = bi;
+    br = rhs[b] - m * br;
+    rhs[b] = br;
+  };
   const std::size_t steps = std::min(p - 1, n - 2 - p);
   std::size_t f = 1, b = n - 2;
-  for (std::size_t s = 0; s < steps; ++s, ++f, --b) {
-    const double mf = sub[f] * fi, df = diag[f] - mf * sup[f - 1];
-    const double mb = sup[b] * bi, db = diag[b] - mb * sub[b + 1];
-    zero |= (df == 0.0) | (db == 0.0);
-    fi = 1.0 / df;
-    bi = 1.0 / db;
-    diag[f] = fi;
-    diag[b] = bi;
-    fr = rhs[f] - mf * fr;
-    br = rhs[b] - mb * br;
-    rhs[f] = fr;
-    rhs[b] = br;
-  }
-  for (; f < p; ++f) {  // the longer side's last row (n even)
-    const double mf = sub[f] * fi, df = diag[f] - mf * sup[f - 1];
-    zero |= df == 0.0;
-    fi = 1.0 / df;
-    diag[f] = fi;
-    fr = rhs[f] - mf * fr;
-    rhs[f] = fr;
-  }
-  for (; b > p; --b) {
-    const double mb = sup[b] * bi, db = diag[b] - mb * sub[b + 1];
-    zero |= db == 0.0;
-    bi = 1.0 / db;
-    diag[b] = bi;
-    br = rhs[b] - mb * br;
-    rhs[b] = br;
-  }
+  for (std::size_t s = 0; s < steps; ++s, ++f, --b) down(f), up(b);  // the two chains interleaved
+  for (; f < p; ++f) down(f);                                        // the longer side's last row (n even)
+  for (; b > p; --b) up(b);
   // Row p: sub_p x_{p-1} + diag_p x_p + sup_p x_{p+1}, with x_{p-1} = (r'_{p-1} - sup_{p-1} x_p) / d'_{p-1}
   // and x_{p+1} = (r'_{p+1} - sub_{p+1} x_p) / d'_{p+1}.
   const double mf = sub[p] * diag[p - 1], mb = sup[p] * diag[p + 1];
@@ -64,21 +56,12 @@ void thomas_twisted(const double* __restrict sub, double* __restrict diag, const
   const double xp = (rhs[p] - mf * rhs[p - 1] - mb * rhs[p + 1]) / dp;
   rhs[p] = xp;
   double xf = xp, xb = xp;
+  auto above = [&](std::size_t u) { rhs[u] = xf = (rhs[u] - sup[u] * xf) * diag[u]; };
+  auto below = [&](std::size_t d) { rhs[d] = xb = (rhs[d] - sub[d] * xb) * diag[d]; };
   std::size_t u = p - 1, d = p + 1;
-  for (std::size_t s = 0; s < steps + 1; ++s, --u, ++d) {
-    xf = (rhs[u] - sup[u] * xf) * diag[u];
-    xb = (rhs[d] - sub[d] * xb) * diag[d];
-    rhs[u] = xf;
-    rhs[d] = xb;
-  }
-  for (; u + 1 > 0 && u < p; --u) {  // rows above left after the paired steps (n even)
-    xf = (rhs[u] - sup[u] * xf) * diag[u];
-    rhs[u] = xf;
-  }
-  for (; d < n; ++d) {
-    xb = (rhs[d] - sub[d] * xb) * diag[d];
-    rhs[d] = xb;
-  }
+  for (std::size_t s = 0; s < steps + 1; ++s, --u, ++d) above(u), below(d);
+  for (; u + 1 > 0 && u < p; --u) above(u);  // the row left above after the paired steps (n even)
+  for (; d < n; ++d) below(d);
 }
 
 }  // namespace
@@ -91,31 +74,10 @@ void thomas(const double* __restrict sub, double* __restrict diag, const double*
     return;
   }
   // Forward elimination: row k loses its sub-diagonal entry; diag keeps the reciprocal
-  // pivots for the backward pass (one division per row). The previous pivot and right-hand
-  // side travel in registers: the loop is a latency chain, and a trip through memory
-  // would lengthen it.
+  // pivots for the backward pass (one division per row).
   bool zero = diag[0] == 0.0;
   double inv = 1.0 / diag[0];
   diag[0] = inv;
-  if (nrhs == 1) {
-    double r = rhs[0];
-    for (std::size_t k = 1; k < n; ++k) {
-      const double m = sub[k] * inv, d = diag[k] - m * sup[k - 1];
-      zero |= d == 0.0;
-      inv = 1.0 / d;
-      diag[k] = inv;
-      r = rhs[k] - m * r;
-      rhs[k] = r;
-    }
-    if (zero) throw InvalidInput("tridiagonal system: zero pivot");
-    double x = rhs[n - 1] * diag[n - 1];
-    rhs[n - 1] = x;
-    for (std::size_t k = n - 1; k-- > 0;) {
-      x = (rhs[k] - sup[k] * x) * diag[k];
-      rhs[k] = x;
-    }
-    return;
-  }
   for (std::size_t k = 1; k < n; ++k) {
     const double m = sub[k] * inv, d = diag[k] - m * sup[k - 1];
     zero |= d == 0.0;

@@ -441,7 +441,7 @@ def analyze_many(
     remote workers need not see the files) or grey (H, W) arrays. With `client` (a
     ``dask.distributed.Client``, install ``rvc[dask]``) every image is one task
     (:func:`rvc.batch.run_many`): the file's bytes go out, the Analysis (its images and
-    region table, about 5 bytes per pixel) comes back; the results equal the serial run's."""
+    region table: 4 MB for a 640 x 480 image) comes back; the results equal the serial run's."""
     import os
 
     from rvc.batch import run_many

@@ -205,8 +205,8 @@ def analyze_many(
 
     With `client` (a ``dask.distributed.Client``, install ``rvc[dask]``) every frame is
     one task (:func:`rvc.batch.run_many`): its rgb and depth go out (7 bytes per pixel
-    with float32 depth), the SceneAnalysis comes back (its cloud, height and masks: about
-    25 bytes per pixel, plus each object's points); the results equal the serial run's."""
+    with float32 depth), the SceneAnalysis comes back (its cloud, height and masks: 13.4 MB
+    for a 640 x 480 frame, 44 bytes per pixel); the results equal the serial run's."""
     from rvc.batch import run_many
     from rvc.progress import track
 
