@@ -70,9 +70,12 @@ rvc_add_module(traj
     cpp/src/traj/piecewise_polynomial.cpp
     cpp/src/traj/evaluate.cpp
     cpp/src/traj/polynomial.cpp
+    cpp/src/traj/phases.cpp
     cpp/src/traj/trapezoidal_profile.cpp
     cpp/src/traj/trapezoidal.cpp
     cpp/src/traj/multipoint_trapezoidal.cpp
+    cpp/src/traj/double_s_profile.cpp
+    cpp/src/traj/double_s.cpp
     cpp/src/traj/linear_solvers.cpp
     cpp/src/traj/spline_support.cpp
     cpp/src/traj/cubic_spline.cpp

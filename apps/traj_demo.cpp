@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "rvc/traj/cubic_spline.hpp"
+#include "rvc/traj/double_s.hpp"
 #include "rvc/traj/path.hpp"
 #include "rvc/traj/polynomial.hpp"
 #include "rvc/traj/trapezoidal.hpp"
@@ -26,6 +27,14 @@ int main() {
   r.v1 = Eigen::VectorXd::Constant(1, 2.0);
   print("trapezoid 5 -> -5 (amax=3, vmax=4, v0=-3, v1=2)",
         trapezoidal(Eigen::VectorXd::Constant(1, 5.0), Eigen::VectorXd::Constant(1, -5.0), r));
+
+  DoubleSRequest ds;
+  ds.vmax = Eigen::VectorXd::Constant(1, 5.0);
+  ds.amax = Eigen::VectorXd::Constant(1, 10.0);
+  ds.jmax = Eigen::VectorXd::Constant(1, 30.0);
+  ds.v0 = Eigen::VectorXd::Constant(1, 1.0);
+  print("double S 0 -> 10 (vmax=5, amax=10, jmax=30, v0=1)",
+        double_s(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 10.0), ds));
 
   PolynomialEnd start{Eigen::VectorXd::Constant(1, 2.0), Eigen::VectorXd::Constant(1, 1.0),
                       Eigen::VectorXd::Constant(1, 2.0), Eigen::VectorXd::Constant(1, 2.0)};

@@ -30,6 +30,7 @@ std::vector<py::ssize_t> with_tail(const DoubleArray& t, std::initializer_list<p
 void bind_piecewise_polynomial(py::module_& m);
 void bind_polynomial(py::module_& m);
 void bind_trapezoidal(py::module_& m);
+void bind_double_s(py::module_& m);
 void bind_cubic_spline(py::module_& m);
 void bind_path(py::module_& m);
 

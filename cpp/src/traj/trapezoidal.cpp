@@ -3,85 +3,37 @@
 #include <cmath>
 #include <limits>
 
+#include "phases.hpp"
 #include "rvc/error.hpp"
 #include "rvc/traj/trapezoidal.hpp"
 
 namespace rvc::traj {
 namespace {
 
-struct Phase {
-  double start, end;  // time relative to t0
-  double p, v, acc;   // position and velocity at `start` (or at `end` when from_end), acceleration
-  bool from_end;
-};
-
-// The three phases of a profile that starts at time `ts`, in the real frame.
-void append_phases(const TrapezoidProfile& pr, double ts, std::vector<Phase>& out) {
+// The three phases of a profile that starts at time `ts`, in the real frame: acceleration
+// and cruise from their start state, deceleration from the end state (q1, v1).
+void append_phases(const TrapezoidProfile& pr, double ts, std::vector<detail::Phase>& out) {
   const double s = pr.sigma;
   const double p1 = pr.v0 * pr.ta + 0.5 * pr.a_acc * pr.ta * pr.ta;  // planning frame
   const double b1 = ts + pr.ta, b2 = ts + pr.T - pr.td, b3 = ts + pr.T;
-  out.push_back({ts, b1, pr.q0, s * pr.v0, s * pr.a_acc, false});
-  out.push_back({b1, b2, pr.q0 + s * p1, s * pr.vc, 0.0, false});
-  out.push_back({b2, b3, pr.q1, s * pr.v1, s * pr.a_dec, true});
+  out.push_back({ts, b1, pr.q0, s * pr.v0, s * pr.a_acc, 0.0, false});
+  out.push_back({b1, b2, pr.q0 + s * p1, s * pr.vc, 0.0, 0.0, false});
+  out.push_back({b2, b3, pr.q1, s * pr.v1, s * pr.a_dec, 0.0, true});
 }
 
 }  // namespace
 
 PiecewisePolynomial to_trajectory(const std::vector<TrapezoidProfile>& segments, double t0) {
   if (segments.empty()) throw InvalidInput("to_trajectory needs at least one profile");
-  if (!(std::abs(t0) <= PiecewisePolynomial::kMaxTime))
-    throw InvalidInput(str("t0=", t0, " is not a finite time within +-", PiecewisePolynomial::kMaxTime, " s"));
-  std::vector<Phase> phases;
+  std::vector<detail::Phase> phases;
   phases.reserve(3 * segments.size());
-  double ts = 0.0;
+  double ts = 0.0, vscale = 0.0;
   for (const auto& seg : segments) {
     append_phases(seg, ts, phases);
     ts += seg.T;
+    vscale = std::max({vscale, std::abs(seg.v0), std::abs(seg.vc), std::abs(seg.v1)});
   }
-  const double total = ts;
-  // Only phases a few ulps long are absorbed (they would give equal breaks); anything
-  // longer stays a piece, so continuity holds to rounding.
-  const double min_len = 16 * std::numeric_limits<double>::epsilon() * (std::abs(t0) + std::max(1.0, total));
-  double vscale = 0.0;
-  for (const auto& seg : segments) vscale = std::max({vscale, std::abs(seg.v0), std::abs(seg.vc), std::abs(seg.v1)});
-  std::vector<const Phase*> kept;
-  for (const Phase& ph : phases) {
-    const double len = ph.end - ph.start;
-    if (len > min_len) {
-      kept.push_back(&ph);
-    } else if (std::abs(ph.acc) * len > std::max(1e-9 * vscale, 1e-9)) {
-      // Absorbing it would lose a velocity step beyond rounding: an acceleration the time
-      // grid cannot resolve. (Steps below 1e-9 per second are kept as rounding: they come
-      // from displacements so small that the profile is a hold to any precision.)
-      throw InvalidInput(str("a phase of ", len, " s at t=", t0 + ph.start, " accelerates at ", std::abs(ph.acc),
-                             " to change the velocity by ", std::abs(ph.acc) * len,
-                             ", but times there resolve only to ", min_len, " s: accelerations up to about ",
-                             std::abs(ph.acc) * len / min_len,
-                             " can be represented (lower amax or vmax, or lengthen tc or the duration)"));
-    }
-  }
-  if (kept.empty()) {  // no motion at all
-    return PiecewisePolynomial({t0, t0 + total}, 1, 2, {segments.back().q1, 0.0, 0.0});
-  }
-  // Breaks: each kept phase ends at its own end, the last one at t0 + total; a dropped
-  // sliver is absorbed by the phase after it.
-  std::vector<double> breaks{t0}, coeffs;
-  breaks.reserve(kept.size() + 1);
-  coeffs.reserve(3 * kept.size());
-  for (std::size_t k = 0; k < kept.size(); ++k) breaks.push_back(k + 1 == kept.size() ? t0 + total : t0 + kept[k]->end);
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    const Phase& ph = *kept[k];
-    const double c2 = 0.5 * ph.acc;
-    if (ph.from_end) {
-      // q(L) = p, q'(L) = v with L the piece length as the evaluator will see it.
-      const double L = breaks[k + 1] - breaks[k];
-      coeffs.insert(coeffs.end(), {ph.p - ph.v * L + c2 * L * L, ph.v - ph.acc * L, c2});
-    } else {
-      const double d = (breaks[k] - t0) - ph.start;  // < 0 only after an absorbed sliver
-      coeffs.insert(coeffs.end(), {ph.p + ph.v * d + c2 * d * d, ph.v + ph.acc * d, c2});
-    }
-  }
-  return PiecewisePolynomial(std::move(breaks), 1, 2, std::move(coeffs));
+  return detail::phases_to_trajectory(phases, t0, ts, vscale, 2, segments.back().q1);
 }
 
 PiecewisePolynomial trapezoidal(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, const TrapezoidalRequest& r,

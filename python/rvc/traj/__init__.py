@@ -22,7 +22,9 @@ from rvc._traj import (
     compose,
     concatenate,
     cubic_spline,
+    double_s,
     line,
+    multipoint_double_s,
     multipoint_trapezoidal,
     polynomial,
     smoothing_spline,
@@ -35,6 +37,8 @@ from rvc.traj.plot import plot_trajectory
 polynomial = checked(polynomial)
 trapezoidal = checked(trapezoidal)
 multipoint_trapezoidal = checked(multipoint_trapezoidal)
+double_s = checked(double_s)
+multipoint_double_s = checked(multipoint_double_s)
 cubic_spline = checked(cubic_spline)
 smoothing_spline = checked(smoothing_spline)
 arc = checked(arc)
@@ -54,7 +58,9 @@ __all__ = [
     "compose",
     "concatenate",
     "cubic_spline",
+    "double_s",
     "line",
+    "multipoint_double_s",
     "multipoint_trapezoidal",
     "plot_trajectory",
     "polynomial",
