@@ -7,7 +7,7 @@ import matplotlib.figure
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CartesianSample', 'CartesianTrajectory', 'Path', 'Sample', 'Trajectory', 'arc', 'arc_through', 'cartesian', 'compose', 'concatenate', 'cubic_spline', 'line', 'multipoint_trapezoidal', 'polynomial', 'smoothing_spline', 'sphere_path', 'trapezoidal']
+__all__: list[str] = ['CartesianSample', 'CartesianTrajectory', 'Path', 'Sample', 'Trajectory', 'arc', 'arc_through', 'cartesian', 'compose', 'concatenate', 'cubic_spline', 'double_s', 'line', 'multipoint_double_s', 'multipoint_trapezoidal', 'polynomial', 'smoothing_spline', 'sphere_path', 'trapezoidal']
 class CartesianSample:
     """
     Samples of a Cartesian trajectory.
@@ -286,9 +286,41 @@ def cubic_spline(t: numpy.typing.ArrayLike, q: numpy.typing.ArrayLike, *, veloci
     - bc="natural": end accelerations a0, an (default 0);
     - bc="periodic": q[0] == q[-1], velocity and acceleration wrap around.
     """
+def double_s(q0: numpy.typing.ArrayLike, q1: numpy.typing.ArrayLike, *, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike, v0: numpy.typing.ArrayLike = 0.0, v1: numpy.typing.ArrayLike = 0.0, duration: float | None = None, t0: float = 0.0) -> Trajectory:
+    """
+    Double-S (seven-segment, jerk-limited) profile from q0 to q1 starting at t0 (B&M 3.4).
+    
+    |qd| <= vmax, |qdd| <= amax, |qddd| <= jmax per axis; v0, v1 are the end velocities, the end
+    accelerations are zero. The result is a piecewise cubic Trajectory (jerk piecewise
+    constant: +-jmax or 0).
+    
+    Without duration it is the minimum-time profile of B&M's class (the peak velocity at least
+    both end velocities): it cruises at vmax when the displacement allows, otherwise its peak
+    velocity solves the displacement equation exactly (closed form when amax is reached on both
+    sides, a Newton iteration to rounding otherwise). With duration it takes exactly that long:
+    the velocity changes keep jmax and amax and the cruise velocity is lowered (re-solved, not
+    time-scaled, so non-zero end velocities are kept). For several dof every axis is limited and
+    all finish together: the slowest axis sets the duration, the others are re-solved for it.
+    
+    Raises rvc.InfeasibleTrajectoryError naming the value and the limit for |v0| or |v1| > vmax,
+    a displacement below the least one that changes the velocity from v0 to v1 under amax and
+    jmax (B&M's feasibility condition), a duration below the minimum time, or a duration too
+    long for non-zero end velocities; rvc.InvalidInputError for limits <= 0, NaN or inf, and
+    magnitudes beyond 1e15.
+    """
 def line(p0: numpy.typing.ArrayLike, p1: numpy.typing.ArrayLike) -> Path:
     """
     The straight path from p0 to p1.
+    """
+def multipoint_double_s(q: numpy.typing.ArrayLike, *, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike, v0: numpy.typing.ArrayLike = 0.0, vn: numpy.typing.ArrayLike = 0.0, heuristic: bool = True, t0: float = 0.0) -> Trajectory:
+    """
+    Double-S segments through the waypoints q, shape (n,) or (n, dof).
+    
+    Waypoint velocities are zero, or with heuristic=True sign(dq) * vmax where the motion keeps
+    its direction and zero where it reverses (as multipoint_trapezoidal); v0, vn are imposed at
+    the ends. Each segment is the minimum-time double-S under vmax, amax, jmax, synchronised
+    across axes; the accelerations at the waypoints are zero. A heuristic velocity that would
+    make a segment infeasible is halved until it is feasible (down to zero).
     """
 def multipoint_trapezoidal(q: numpy.typing.ArrayLike, *, amax: numpy.typing.ArrayLike, vmax: numpy.typing.ArrayLike, v0: numpy.typing.ArrayLike = 0.0, vn: numpy.typing.ArrayLike = 0.0, heuristic: bool = True, t0: float = 0.0) -> Trajectory:
     """

@@ -108,6 +108,12 @@ def _parser() -> tuple[_Parser, dict[str, _Parser]]:
         help="the UR arm; the cell is scaled to its reach (default: ur5)",
     )
     pp.add_argument("--no-animation", action="store_true", help="skip the animation (faster)")
+    pp.add_argument(
+        "--timing",
+        choices=("trapezoid", "double_s", "time_optimal"),
+        default="trapezoid",
+        help="how the moves are timed (default: trapezoid)",
+    )
     rec = sub.add_parser("reconstruct", help="cameras, sparse and dense clouds and a mesh from photos (CPU)")
     rec.add_argument("images", metavar="IMAGES_DIR", help="folder of photos (png, jpg, tif, bmp)")
     rec.add_argument("--out", required=True, metavar="DIR", help="output directory")
@@ -201,7 +207,7 @@ def _demo(args) -> int:
 def _pick_and_place(args) -> int:
     from rvc.tasks import outputs, pick_and_place
 
-    config = pick_and_place.TaskConfig(seed=args.seed, robot=args.robot)
+    config = pick_and_place.TaskConfig(seed=args.seed, robot=args.robot, timing=args.timing)
     if args.no_animation:
         config.animation_period = 0.0
     result = pick_and_place.run(config, progress=lambda _done, _total, msg: print(msg, flush=True))
@@ -217,7 +223,7 @@ def _pick_and_place(args) -> int:
     print(
         f"{result.robot}: {result.cubes_placed}/{len(result.cubes)} cubes placed, {result.arm_contacts} arm contacts"
         f"{', ' + str(len(result.replanned)) + ' moves replanned' if result.replanned else ''}; "
-        f"simulated {result.simulated_time_s:.1f} s "
+        f"{result.timing} timing, cycle {result.cycle_time_s:.1f} s simulated "
         f"in {result.wall_time_s:.1f} s; outputs in {os.path.abspath(args.out)} ({len(paths)} files)"
     )
     return 0 if result.cubes_placed == len(result.cubes) and result.arm_contacts == 0 else 1

@@ -48,6 +48,17 @@ CASES = {
     "traj.trapezoidal": (traj.trapezoidal, (0.0, 1.0), dict(amax=1.0, vmax=0.5)),
     "traj.trapezoidal/duration": (traj.trapezoidal, (0.0, 1.0), dict(duration=3.0, amax=1.0)),
     "traj.trapezoidal/tc": (traj.trapezoidal, (0.0, 1.0), dict(duration=3.0, tc=1.0)),
+    "traj.double_s": (traj.double_s, (0.0, 1.0), dict(vmax=1.0, amax=2.0, jmax=10.0, v0=0.2)),
+    "traj.double_s/duration": (
+        traj.double_s,
+        ([0.0, 1.0], [1.0, 0.5]),
+        dict(vmax=1.0, amax=2.0, jmax=10.0, duration=4.0),
+    ),
+    "traj.multipoint_double_s": (
+        traj.multipoint_double_s,
+        ([0.0, 1.0, 0.5],),
+        dict(vmax=1.0, amax=2.0, jmax=10.0),
+    ),
     "traj.polynomial": (traj.polynomial, (0.0, 1.0), dict(duration=2.0, order=5, v0=0.1)),
     "traj.multipoint_trapezoidal": (traj.multipoint_trapezoidal, ([0.0, 1.0, 0.5],), dict(amax=1.0, vmax=0.5)),
     "traj.cubic_spline": (traj.cubic_spline, ([0.0, 1.0, 2.0], [0.0, 1.0, 0.0]), dict(v0=0.1)),

@@ -110,8 +110,7 @@ void plan_segment(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, const Do
 
 }  // namespace
 
-PiecewisePolynomial double_s(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, const DoubleSRequest& r,
-                             double t0) {
+PiecewisePolynomial double_s(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, const DoubleSRequest& r, double t0) {
   const Eigen::Index dof = q0.size();
   if (dof < 1) throw InvalidInput("q0 is empty");
   if (q1.size() != dof) throw InvalidInput(str("q1 has ", q1.size(), " entries but q0 has ", dof));

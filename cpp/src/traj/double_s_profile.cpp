@@ -180,7 +180,8 @@ DoubleSProfile plan_double_s(double q0, double q1, const DoubleSSpec& spec) {
 
   const double sigma = q1 >= q0 ? 1.0 : -1.0;
   const double h = std::abs(q1 - q0);
-  const double v0 = std::clamp(sigma * spec.v0, -spec.vmax, spec.vmax), v1 = std::clamp(sigma * spec.v1, -spec.vmax, spec.vmax);
+  const double v0 = std::clamp(sigma * spec.v0, -spec.vmax, spec.vmax),
+               v1 = std::clamp(sigma * spec.v1, -spec.vmax, spec.vmax);
   const Limits L{spec.amax, spec.jmax};
   DoubleSProfile p;
   if (h == 0.0 && v0 == 0.0 && v1 == 0.0) {

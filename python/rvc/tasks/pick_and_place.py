@@ -11,7 +11,7 @@ because the fingers squeeze them.
 from __future__ import annotations
 
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
@@ -22,6 +22,7 @@ from rvc._repr import short_repr
 from rvc.geometry import rot_y, rot_z, transform
 from rvc.progress import ProgressLike, track
 from rvc.tasks import cell as _cell
+from rvc.tasks import timing as _timing
 from rvc.tasks.markers import MARKER_PLANES, Detection, detect, fuse
 from rvc.tasks.simulation import Simulation
 
@@ -67,11 +68,16 @@ class TaskConfig:
     animation_size: tuple[int, int] = (640, 480)
     sample_period: float = 0.02  # s between IK samples of a move
     orientations: tuple[str, ...] = ORIENTATIONS
+    # How moves are timed (rvc.tasks.timing): "trapezoid", "double_s" or "time_optimal".
+    timing: str = "trapezoid"
+    jerk: float = 8.0  # m/s^3 along the path, for "double_s" (and the scan of "time_optimal")
+    # Joint limits of "double_s" and "time_optimal" beside the arm's velocity limits (UR does
+    # not publish per-joint acceleration or jerk limits: these are the cell's choice).
+    joint_acceleration: float = 3.0  # rad/s^2
+    joint_jerk: float = 30.0  # rad/s^3
 
     def scaled(self, s: float) -> TaskConfig:
         """This configuration for a cell `s` times the UR5's."""
-        from dataclasses import replace
-
         return replace(
             self,
             home=tuple(s * v for v in self.home),
@@ -81,6 +87,7 @@ class TaskConfig:
             scan_speed=s * self.scan_speed,
             speed=s * self.speed,
             acceleration=s * self.acceleration,
+            jerk=s * self.jerk,
             approach_height=max(self.approach_height, s * self.approach_height),
         )
 
@@ -116,7 +123,25 @@ def _pose_dict(x, y, z, yaw) -> dict[str, float]:
 SPEED_MARGIN = 0.85  # joint speeds stay below this fraction of the arm's limits
 
 
-def _along(ur5, path, orientation, q_start, config: TaskConfig, v: float, a: float):
+def joint_limits(ur5, config: TaskConfig) -> dict[str, np.ndarray]:
+    """The limits the jerk-limited timings keep: SPEED_MARGIN of the arm's velocity limits,
+    the configuration's joint acceleration and jerk."""
+    return {
+        "qd": SPEED_MARGIN * np.asarray(ur5.velocity_limits, float),
+        "qdd": np.full(6, config.joint_acceleration),
+        "qddd": np.full(6, config.joint_jerk),
+    }
+
+
+def _along(ur5, path, orientation, q_start, config: TaskConfig, v: float, a: float, scan: bool = False):
+    """Joint trajectory of `path` under the configuration's timing, one IK branch from
+    q_start, and its Cartesian trajectory (None for a time-optimal move)."""
+    if config.timing != "trapezoid":
+        return _along_limited(ur5, path, orientation, q_start, config, v, a, scan)
+    return _along_trapezoid(ur5, path, orientation, q_start, config, v, a)
+
+
+def _along_trapezoid(ur5, path, orientation, q_start, config: TaskConfig, v: float, a: float):
     """Joint trajectory of `path` with a trapezoidal timing (cruise v, acceleration a), one
     IK branch from q_start; slowed down, by scaling time, until every joint stays below
     SPEED_MARGIN of its velocity limit (the peak of the sampled joint speeds)."""
@@ -133,6 +158,34 @@ def _along(ur5, path, orientation, q_start, config: TaskConfig, v: float, a: flo
         k = 1.02 * peak / SPEED_MARGIN  # time scaled by k: speeds / k, accelerations / k^2
         v, a = v / k, a / k**2
     raise rvc.InfeasibleTrajectoryError(f"the move needs {peak:.2f} of a joint's speed limit even slowed down")
+
+
+def _along_limited(ur5, path, orientation, q_start, config: TaskConfig, v: float, a: float, scan: bool):
+    """The joint path q(s) of `path` (IK at arc-length samples about sample_period * speed
+    apart, a C2 spline through them clamped to the Jacobian's end tangents), timed by a
+    double-S along the arc length (slowed down until the joints keep joint_limits) or, for
+    "time_optimal" moves other than the scan, by rvc.traj.time_optimal."""
+    L = path.length
+    unit = traj.cubic_spline([0.0, L], [0.0, L], v0=1.0, vn=1.0)  # s = t: dq/dt is dq/ds
+    n = max(4, int(np.ceil(L / (config.sample_period * config.speed))) + 1)
+    jt = _robot.joint_trajectory(
+        ur5, traj.cartesian(path, unit, orientation=orientation), np.linspace(0, L, n), q_start
+    )
+    q_path = traj.cubic_spline(jt.t, jt.q, v0=jt.qd[0], vn=jt.qd[-1])
+    limits = joint_limits(ur5, config)
+    if config.timing == "time_optimal" and not scan:
+        tr = traj.time_optimal(q_path, vmax=limits["qd"], amax=limits["qdd"], jmax=limits["qddd"])
+        return replace(jt, trajectory=tr), None
+    j = config.jerk
+    for _ in range(8):
+        timing = traj.double_s(0.0, L, vmax=v, amax=a, jmax=j)
+        tr = _timing.compose(q_path, timing, config.sample_period / 4)
+        k = _timing.slow_down(_timing.joint_peaks([tr]), limits)
+        if k <= 1.0:
+            return replace(jt, trajectory=tr), traj.cartesian(path, timing, orientation=orientation)
+        k *= 1.02  # time scaled by k: speeds / k, accelerations / k^2, jerks / k^3
+        v, a, j = v / k, a / k**2, j / k**3
+    raise rvc.InfeasibleTrajectoryError(f"the move needs {k:.2f} times longer than its timing even slowed down")
 
 
 def _line(ur5, T0, T1, q_start, config: TaskConfig, speed: float | None = None):
@@ -211,9 +264,32 @@ class TaskResult:
     program: list[tuple[float, object]] = field(default_factory=list)  # what ran: (start, move or gripper)
     phases: list[tuple[float, str]] = field(default_factory=list)  # (start, "scan" | "pick cube 0" | ...)
     q_start: np.ndarray | None = None  # the configuration the run starts from
+    timing: str = "trapezoid"
+    # Largest |qd|, |qdd|, |qddd| per joint over the commanded moves (rvc.tasks.timing.joint_peaks),
+    # and the limits the jerk-limited timings keep.
+    joint_peaks: dict[str, np.ndarray] = field(default_factory=dict)
+    joint_limits: dict[str, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def cycle_time_s(self) -> float:
+        """Simulated time from the start to the last cube back home (scan included)."""
+        return self.simulated_time_s
 
     def to_json(self) -> dict:
+        joints = {
+            key: {
+                "peak": [float(x) for x in self.joint_peaks.get(key, [])],
+                "limit": [float(x) for x in self.joint_limits.get(key, [])],
+                "within": bool(np.all(self.joint_peaks[key] <= self.joint_limits[key] * (1 + 1e-9)))
+                if key in self.joint_peaks and key in self.joint_limits
+                else None,
+            }
+            for key in ("qd", "qdd", "qddd")
+        }
         return {
+            "timing": self.timing,
+            "cycle_time_s": self.cycle_time_s,
+            "joints": joints,
             "robot": self.robot,
             "cubes": [asdict(c) for c in self.cubes],
             "cubes_placed": self.cubes_placed,
@@ -244,6 +320,7 @@ def run(
     ``progress``: True for a line per stage on stderr, a callable ``(done, total, label)``,
     or None for silence (see :mod:`rvc.progress`)."""
     config = config or TaskConfig()
+    _timing.check_timing(config.timing)
     wall0 = time.perf_counter()
     bar = track(progress, 0, "rvc pick-and-place")
     say = bar.update
@@ -308,7 +385,7 @@ def run(
     scan_blocked, ct = "", None
     try:
         to_start = _line(ur5, T_home, start, q_home, config)
-        scan, ct = _along(ur5, path, R_scan, to_start.q[-1], config, config.scan_speed, config.acceleration)
+        scan, ct = _along(ur5, path, R_scan, to_start.q[-1], config, config.scan_speed, config.acceleration, True)
         back = _line(ur5, transform(R_scan, path.evaluate(path.length, up_to=0)[0]), T_home, scan.q[-1], config)
     except (rvc.UnreachablePoseError, rvc.InfeasibleTrajectoryError) as e:
         scan_blocked, scan = f"the scan cannot be planned for the {ur5.model}: {e}", None
@@ -492,4 +569,7 @@ def run(
         sim.program,
         sim.phases,
         q_home,
+        config.timing,
+        _timing.joint_peaks([m for _, m in sim.program if isinstance(m, traj.Trajectory)]),
+        joint_limits(ur5, config),
     )

@@ -41,7 +41,9 @@ void check(const PiecewisePolynomial& p, double q0, double q1, const DoubleSSpec
   }
 }
 
-PiecewisePolynomial one(double q0, double q1, const DoubleSSpec& s) { return to_trajectory({plan_double_s(q0, q1, s)}, 0.0); }
+PiecewisePolynomial one(double q0, double q1, const DoubleSSpec& s) {
+  return to_trajectory({plan_double_s(q0, q1, s)}, 0.0);
+}
 
 }  // namespace
 
@@ -108,7 +110,8 @@ TEST(DoubleS, SynchronisedAxesShareTheSlowestDuration) {
   const Eigen::Vector3d q0(0, 1, -2), q1(2, 0.5, 3);
   const PiecewisePolynomial p = double_s(q0, q1, r);
   double slowest = 0;
-  for (int i = 0; i < 3; ++i) slowest = std::max(slowest, plan_double_s(q0[i], q1[i], spec(r.vmax[i], r.amax[i], r.jmax[i])).T);
+  for (int i = 0; i < 3; ++i)
+    slowest = std::max(slowest, plan_double_s(q0[i], q1[i], spec(r.vmax[i], r.amax[i], r.jmax[i])).T);
   EXPECT_NEAR(p.duration(), slowest, 1e-14);
   EXPECT_TRUE(p(p.t1()).isApprox(q1, 1e-13));
 }

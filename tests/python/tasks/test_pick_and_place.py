@@ -139,7 +139,12 @@ def test_task_places_every_cube_end_to_end(tmp_path):
         "replanned",
         "simulated_time_s",
         "wall_time_s",
+        "timing",
+        "cycle_time_s",
+        "joints",
     }
+    assert data["timing"] == "trapezoid" and data["cycle_time_s"] == pytest.approx(r.simulated_time_s)
+    assert set(data["joints"]) == {"qd", "qdd", "qddd"} and len(data["joints"]["qd"]["peak"]) == 6
     assert data["robot"] == "UR5" and data["arm_contacts"] == 0 and data["arm_contact_events"] == []
     assert set(data["cubes"][0]) >= {
         "id",

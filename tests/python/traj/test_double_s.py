@@ -4,6 +4,8 @@ campaigns, limits on dense samples, synchronisation, given durations, multipoint
 import numpy as np
 import pytest
 import rvc
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from rvc import traj
 
 ruckig = pytest.importorskip("ruckig")
@@ -197,8 +199,13 @@ def test_multipoint_through_waypoints():
         tr = traj.multipoint_double_s(q, vmax=vmax, amax=amax, jmax=jmax, heuristic=heuristic)
         check_profile(tr, q[0], q[-1], [0, 0], [0, 0], vmax, amax, jmax, n=2001)
         # Every waypoint is passed at a segment boundary, with zero acceleration.
-        ends = np.cumsum([0.0] + [traj.double_s(q[k], q[k + 1], vmax=vmax, amax=amax, jmax=jmax).duration for k in
-                                  range(3)]) if not heuristic else None
+        ends = (
+            np.cumsum(
+                [0.0] + [traj.double_s(q[k], q[k + 1], vmax=vmax, amax=amax, jmax=jmax).duration for k in range(3)]
+            )
+            if not heuristic
+            else None
+        )
         if ends is not None:
             np.testing.assert_allclose(tr.sample(ends).q, q, atol=1e-12)
             np.testing.assert_allclose(tr.sample(ends).qdd, 0.0, atol=1e-9)
@@ -226,3 +233,20 @@ def test_bad_input(kwargs, error, match):
     q1 = args.pop("q1")
     with pytest.raises(error, match=match):
         traj.double_s(0.0, q1, **args)
+
+
+finite = st.floats(-1e3, 1e3, allow_nan=False)
+positive = st.floats(1e-3, 1e3)
+
+
+@settings(max_examples=300, deadline=None)
+@given(q0=finite, q1=finite, v0=finite, v1=finite, vmax=positive, amax=positive, jmax=positive)
+def test_fuzz_valid_or_rvc_error(q0, q1, v0, v1, vmax, amax, jmax):
+    try:
+        tr = traj.double_s(q0, q1, v0=v0, v1=v1, vmax=vmax, amax=amax, jmax=jmax)
+    except rvc.Error:
+        return
+    s = tr.sample(n=33)
+    assert np.isfinite(s.q).all() and np.isfinite(s.qddd).all()
+    assert np.abs(s.qd).max() <= vmax * (1 + 1e-9)
+    assert np.abs(s.qdd).max() <= amax * (1 + 1e-9)
