@@ -37,20 +37,19 @@ void append_phases(const DoubleSProfile& pr, double ts, std::vector<detail::Phas
     t += L;
   }
   // Backwards from the end: phase k ends where phase k + 1 starts.
-  const double tend = ts + pr.T;
   double ends[3];
   State end_states[3];
   State e{pr.q1, s * pr.v1, 0.0};
-  double te = tend;
+  double t_end = ts + pr.T;
   for (int k = 2; k >= 0; --k) {
-    ends[k] = te, end_states[k] = e;
+    ends[k] = t_end, end_states[k] = e;
     const double L = std::max(0.0, second[k][0]);
     e = advance(e, second[k][1], -L);
-    te -= L;
+    t_end -= L;
   }
-  // The first change and the cruise end where the second change starts (te, up to rounding
+  // The first change and the cruise end where the second change starts (t_end, up to rounding
   // of the sums of phase lengths).
-  out.back().end = std::max(out.back().start, te);
+  out.back().end = std::max(out.back().start, t_end);
   double start = out.back().end;
   for (int k = 0; k < 3; ++k) {
     out.push_back({start, ends[k], end_states[k].p, end_states[k].v, end_states[k].a, second[k][1], true});
