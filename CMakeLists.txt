@@ -198,6 +198,9 @@ if(RVC_BUILD_TESTS)
   target_link_libraries(rvc_vision_bench PRIVATE rvc::vision rvc::camera pcl_surface pcl_segmentation)
   target_include_directories(rvc_vision_bench PRIVATE ${PCL_INCLUDE_DIRS})
 
+  add_executable(rvc_traj_bench bench/traj_bench.cpp)
+  target_link_libraries(rvc_traj_bench PRIVATE rvc::traj)
+
   add_executable(rvc_robot_bench bench/robot_bench.cpp)
   target_link_libraries(rvc_robot_bench PRIVATE rvc::robot ${orocos_kdl_LIBRARIES})
   target_include_directories(rvc_robot_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
