@@ -31,6 +31,7 @@ void bind_piecewise_polynomial(py::module_& m);
 void bind_polynomial(py::module_& m);
 void bind_trapezoidal(py::module_& m);
 void bind_double_s(py::module_& m);
+void bind_time_optimal(py::module_& m);
 void bind_cubic_spline(py::module_& m);
 void bind_path(py::module_& m);
 

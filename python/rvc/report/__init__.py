@@ -46,6 +46,7 @@ SECTIONS = [
     ("1.1 Polynomial trajectories", "traj_section", "polynomials"),
     ("1.2 Trapezoidal velocity profiles", "traj_section", "trapezoids"),
     ("1.2 Multipoint trapezoidal trajectories", "traj_section", "multipoint"),
+    ("Jerk-limited and time-optimal motion", "jerk_section", "section"),
     ("1.3-1.4 Cubic splines", "traj_section", "splines"),
     ("1.4 Smoothing cubic splines", "traj_section", "smoothing"),
     ("1.5 Operational-space trajectories", "cartesian_section", "section"),

@@ -29,6 +29,7 @@ from rvc._traj import (
     polynomial,
     smoothing_spline,
     sphere_path,
+    time_optimal,
     trapezoidal,
 )
 from rvc.traj.plot import plot_trajectory
@@ -39,6 +40,7 @@ trapezoidal = checked(trapezoidal)
 multipoint_trapezoidal = checked(multipoint_trapezoidal)
 double_s = checked(double_s)
 multipoint_double_s = checked(multipoint_double_s)
+time_optimal = checked(time_optimal)
 cubic_spline = checked(cubic_spline)
 smoothing_spline = checked(smoothing_spline)
 arc = checked(arc)
@@ -66,5 +68,6 @@ __all__ = [
     "polynomial",
     "smoothing_spline",
     "sphere_path",
+    "time_optimal",
     "trapezoidal",
 ]
