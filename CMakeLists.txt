@@ -82,6 +82,10 @@ rvc_add_module(traj
     cpp/src/traj/smoothing_spline.cpp
     cpp/src/traj/path.cpp
     cpp/src/traj/cartesian.cpp
+    cpp/src/traj/time_optimal.cpp
+    cpp/src/traj/time_optimal_solve.cpp
+    cpp/src/traj/time_optimal_output.cpp
+    cpp/src/traj/time_optimal_filter.cpp
   PUBLIC Eigen3::Eigen)
 
 rvc_add_module(robot
