@@ -7,7 +7,7 @@ import matplotlib.figure
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CartesianSample', 'CartesianTrajectory', 'Path', 'Sample', 'Trajectory', 'arc', 'arc_through', 'cartesian', 'compose', 'concatenate', 'cubic_spline', 'double_s', 'line', 'multipoint_double_s', 'multipoint_trapezoidal', 'polynomial', 'smoothing_spline', 'sphere_path', 'trapezoidal']
+__all__: list[str] = ['CartesianSample', 'CartesianTrajectory', 'Path', 'Sample', 'Trajectory', 'arc', 'arc_through', 'cartesian', 'compose', 'concatenate', 'cubic_spline', 'double_s', 'line', 'multipoint_double_s', 'multipoint_trapezoidal', 'polynomial', 'smoothing_spline', 'sphere_path', 'time_optimal', 'trapezoidal']
 class CartesianSample:
     """
     Samples of a Cartesian trajectory.
@@ -356,6 +356,32 @@ def sphere_path(center: numpy.typing.ArrayLike, radius: float, points: numpy.typ
     principal normal, which on a great circle points to the centre (n = d^2 gamma / ds^2).
     Points off the sphere (relative tolerance), coincident or antipodal neighbours raise
     rvc.InvalidInputError with the reason.
+    """
+def time_optimal(path: Trajectory, *, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike | None = None, grid: int = 1000, profile: bool = False) -> typing.Any:
+    """
+    Minimum-time timing of a geometric joint path under per-joint limits (TOPP-RA).
+    
+    path is any Trajectory read as a path q(s) in its own parameter s (its time axis); the
+    result is a Trajectory q(t), t from 0, that follows the same path at rest at both ends with
+    |qd| <= vmax and |qdd| <= amax per joint: at every point, to 1e-9 relative (the extrema of
+    each piece are checked, and the limits lowered where the grid alone would overshoot them).
+    
+    Method: the reachability formulation of H. Pham and Q.-C. Pham (IEEE T-RO 2018) on a
+    uniform grid of `grid` intervals in s, with the acceleration limits imposed at both ends of
+    every interval; O(grid) work. Each grid interval becomes one quintic piece through
+    path(s_i) at its breaks.
+    
+    With jmax, a documented approximation: the time-optimal s(t) is averaged over the shortest
+    window tau (searched from amax/jmax) for which |qddd| <= jmax everywhere, B&M's view of a
+    double-S as a filtered trapezoid; the duration grows by about tau. It is a jerk-bounded
+    timing near the optimum, not the jerk-limited optimum.
+    
+    With profile=True, returns (trajectory, {"s", "sd", "u", "t"}): the timing law at the grid
+    points (sd = ds/dt, u = d2s/dt2 on each interval).
+    
+    Raises rvc.InvalidInputError for limits <= 0, NaN or of the wrong size, a grid outside
+    [2, 1e6], a path of zero duration, or a path whose derivative vanishes (a cusp) or jumps (a
+    corner) inside it, naming s; rvc.InfeasibleTrajectoryError when no timing exists.
     """
 def trapezoidal(q0: numpy.typing.ArrayLike, q1: numpy.typing.ArrayLike, *, t0: float = 0.0, duration: float | None = None, tc: float | None = None, amax: numpy.typing.ArrayLike | None = None, vmax: numpy.typing.ArrayLike | None = None, v0: numpy.typing.ArrayLike = 0.0, v1: numpy.typing.ArrayLike = 0.0) -> Trajectory:
     """

@@ -59,6 +59,16 @@ CASES = {
         ([0.0, 1.0, 0.5],),
         dict(vmax=1.0, amax=2.0, jmax=10.0),
     ),
+    "traj.time_optimal": (
+        traj.time_optimal,
+        (traj.cubic_spline([0.0, 0.5, 1.0], [[0.0, 0.0], [1.0, 0.5], [0.5, 2.0]], bc="natural"),),
+        dict(vmax=1.0, amax=2.0, grid=50),
+    ),
+    "traj.time_optimal/jmax": (
+        traj.time_optimal,
+        (traj.cubic_spline([0.0, 0.5, 1.0], [0.0, 1.0, 0.5], bc="natural"),),
+        dict(vmax=1.0, amax=2.0, jmax=10.0, grid=50),
+    ),
     "traj.polynomial": (traj.polynomial, (0.0, 1.0), dict(duration=2.0, order=5, v0=0.1)),
     "traj.multipoint_trapezoidal": (traj.multipoint_trapezoidal, ([0.0, 1.0, 0.5],), dict(amax=1.0, vmax=0.5)),
     "traj.cubic_spline": (traj.cubic_spline, ([0.0, 1.0, 2.0], [0.0, 1.0, 0.0]), dict(v0=0.1)),

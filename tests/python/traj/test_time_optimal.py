@@ -85,11 +85,10 @@ def test_straight_line_is_the_trapezoid_of_the_limiting_joint():
     d = np.abs(q1 - q0)
     v, a = np.min(vmax / d), np.min(amax / d)  # limits on s
     T = 1.0 / v + v / a if v * v < a else 2.0 / np.sqrt(a)
-    errors = []
-    for grid in (250, 1000, 4000):
+    for grid, tol in ((250, 1e-4), (1000, 1e-5), (4000, 1e-6)):
         tr = traj.time_optimal(line, vmax=vmax, amax=amax, grid=grid)
-        errors.append(abs(tr.duration - T) / T)
-    assert errors[-1] < 1e-4 and errors[2] < errors[1] < errors[0]
+        # Never faster than the optimum; slower only by the interval holding the switch.
+        assert -1e-12 < (tr.duration - T) / T < tol, grid
 
 
 def test_grid_refinement_converges():
