@@ -114,23 +114,22 @@ def section() -> Section:
         "acceleration limits. The acceleration of a double-S is continuous; its jerk steps at the segment "
         "joins by design (the jerk is piecewise constant), as the trapezoid's acceleration does.",
     )
-    for case in TRAPEZOIDS:
-        if "amax" not in case.kwargs or "vmax" not in case.kwargs:
-            continue
+    minimum_time = [c for c in TRAPEZOIDS if "amax" in c.kwargs and "vmax" in c.kwargs]
+    for number, case in enumerate(minimum_time, 1):
         params, trap, ds = _double_s_of(case)
 
         def draw(case=case, trap=trap, ds=ds):
             fig = trap.plot(label="trapezoid")
             ds.plot(fig=fig, label="double S")
-            fig.suptitle(f"Figure {case.figure}: trapezoid and double S")
+            fig.suptitle(f"Figure {case.figure}'s case: trapezoid and double S")
             return fig
 
         params.update({f"double S {k}": v for k, v in _peaks(ds).items()})
         params["trapezoid duration [s]"] = round(trap.duration, 4)
         sec.figures.append(
             Figure(
-                f"J{case.figure}",
-                f"{case.caption}, beside the minimum-time double S under the trapezoid's peak velocity and "
+                f"J.{number}",
+                f"Figure {case.figure}'s case ({case.caption}) beside the minimum-time double S under the trapezoid's peak velocity and "
                 f"acceleration with jmax = {JERK_PER_ACCELERATION:g} amax per second",
                 params,
                 draw,
@@ -153,7 +152,7 @@ def section() -> Section:
 
     sec.figures.append(
         Figure(
-            "J.sync",
+            f"J.{len(minimum_time) + 1}",
             "Synchronised double S: the slowest axis sets the duration, the others are re-solved for it (the "
             "same jerk and acceleration limits, a lower cruise velocity); dotted: each axis's own minimum time",
             {**SYNC, "duration [s]": round(sync.duration, 4), "alone [s]": [round(t.duration, 4) for t in alone]},
@@ -184,7 +183,7 @@ def section() -> Section:
 
     sec.figures.append(
         Figure(
-            "J.topp",
+            f"J.{len(minimum_time) + 2}",
             "A smooth 6-joint path timed by rvc.traj.time_optimal against one trapezoid in its parameter as fast "
             "as the same limits allow: the time-optimal timing keeps some joint at a velocity or acceleration "
             "limit at almost every instant",
@@ -215,16 +214,13 @@ def section() -> Section:
 
     sec.figures.append(
         Figure(
-            "J.cell",
+            f"J.{len(minimum_time) + 3}",
             "The pick-and-place cell under each timing law (rvc pick-and-place --timing): cycle time and the "
             "largest joint jerk, read from the commanded trajectories at 1 kHz (an acceleration step counts as "
             "the jerk it is)",
             {
                 "seed": CELL_SEED,
-                **{
-                    f"{n}: cycle [s], placed": (round(r.cycle_time_s, 2), r.cubes_placed)
-                    for n, r in cells.items()
-                },
+                **{f"{n}: cycle [s], placed": (round(r.cycle_time_s, 2), r.cubes_placed) for n, r in cells.items()},
                 "joint acceleration, jerk limits": (
                     float(cells["double_s"].joint_limits["qdd"][0]),
                     float(cells["double_s"].joint_limits["qddd"][0]),

@@ -73,8 +73,8 @@ class TaskConfig:
     jerk: float = 8.0  # m/s^3 along the path, for "double_s" (and the scan of "time_optimal")
     # Joint limits of "double_s" and "time_optimal" beside the arm's velocity limits (UR does
     # not publish per-joint acceleration or jerk limits: these are the cell's choice).
-    joint_acceleration: float = 3.0  # rad/s^2
-    joint_jerk: float = 30.0  # rad/s^3
+    joint_acceleration: float = 6.0  # rad/s^2
+    joint_jerk: float = 60.0  # rad/s^3
 
     def scaled(self, s: float) -> TaskConfig:
         """This configuration for a cell `s` times the UR5's."""

@@ -42,7 +42,10 @@ def toppra_duration(path, vmax, amax, grid):
     vel = constraint.JointVelocityConstraint(np.column_stack([-vmax, vmax]))
     acc = constraint.JointAccelerationConstraint(np.column_stack([-amax, amax]))
     inst = algorithm.TOPPRA(
-        [vel, acc], SamePath(path), gridpoints=np.linspace(path.t0, path.t1, grid + 1), parametrizer="ParametrizeConstAccel"
+        [vel, acc],
+        SamePath(path),
+        gridpoints=np.linspace(path.t0, path.t1, grid + 1),
+        parametrizer="ParametrizeConstAccel",
     )
     out = inst.compute_trajectory()
     assert out is not None
