@@ -129,8 +129,8 @@ def section() -> Section:
         sec.figures.append(
             Figure(
                 f"J.{number}",
-                f"Figure {case.figure}'s case ({case.caption}) beside the minimum-time double S under the trapezoid's peak velocity and "
-                f"acceleration with jmax = {JERK_PER_ACCELERATION:g} amax per second",
+                f"Figure {case.figure}'s case ({case.caption}) beside the minimum-time double S under the "
+                f"trapezoid's peak velocity and acceleration with jmax = {JERK_PER_ACCELERATION:g} amax per second",
                 params,
                 draw,
             )
