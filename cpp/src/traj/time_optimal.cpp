@@ -58,15 +58,6 @@ bool sample(const PiecewisePolynomial& path, const PathReader& reader, int n, Gr
     speed[i] = w, top = std::max(top, w);
     if (i < n) reader.diff(g.s[i], g.ds[i], &g.dq[r], hint_d);
   }
-  if (!(top > 0.0)) {
-    for (double d : g.dq)
-      if (d != 0.0) throw InvalidInput(str("the path's derivative vanishes at every grid point but the path moves"));
-    return false;
-  }
-  for (int i = 1; i < n; ++i)
-    if (speed[i] < 1e-9 * top)
-      throw InvalidInput(str("the path's derivative vanishes at s=", g.s[i], " (|q'|=", speed[i], ", up to ", top,
-                             " elsewhere), a cusp or a stop; split the path there"));
   // Breaks inside (t0, t1): the two pieces must meet in position and direction.
   const int w = path.degree() + 1;
   for (int k = 1; k < path.pieces(); ++k) {
@@ -85,6 +76,15 @@ bool sample(const PiecewisePolynomial& path, const PathReader& reader, int n, Gr
                                "), a corner that needs a stop; split the path there"));
     }
   }
+  if (!(top > 0.0)) {
+    for (double d : g.dq)
+      if (d != 0.0) throw InvalidInput(str("the path's derivative vanishes at every grid point but the path moves"));
+    return false;
+  }
+  for (int i = 1; i < n; ++i)
+    if (speed[i] < 1e-9 * top)
+      throw InvalidInput(str("the path's derivative vanishes at s=", g.s[i], " (|q'|=", speed[i], ", up to ", top,
+                             " elsewhere), a cusp or a stop; split the path there"));
   return true;
 }
 
@@ -190,6 +190,7 @@ PiecewisePolynomial time_optimal(const PiecewisePolynomial& path, const Eigen::V
     for (int j = 0; j < dof; ++j) r = std::max(r, p.j[j] / jmax[j]);
     return r;
   };
+  double plo = 0.0, phi = 0.0;  // the last round's bracket of tau
   for (int round = 0;; ++round) {
     detail::topp_ra(g, v_eff.data(), a_eff.data(), tm);
     // Try tau: true when the jerk is within jmax; the passing result is kept.
@@ -202,23 +203,31 @@ PiecewisePolynomial time_optimal(const PiecewisePolynomial& path, const Eigen::V
       std::swap(qs, try_qs), std::swap(pk, try_pk), std::swap(fp, fp_try);
       return true;
     };
-    double tau0 = 0.0;
-    for (int j = 0; j < dof; ++j) tau0 = std::max(tau0, a_eff[j] / jmax[j]);
     double lo = 0.0, hi = 0.0;  // tau failing (0: none found) and passing (0: none yet)
-    if (attempt(tau0)) {
-      hi = tau0;
-      for (int k = 0; k < 3 && lo == 0.0; ++k) (attempt(0.5 * hi) ? hi : lo) = 0.5 * hi;
+    int bisections = 4;
+    if (phi > 0.0 && plo > 0.0 && attempt(phi) && !attempt(plo)) {
+      hi = phi, lo = plo, bisections = 0;  // the limits moved little: the last bracket holds
     } else {
-      lo = tau0;
-      double prev = ratio;
-      for (int k = 0; k < 20; ++k) {
-        if (attempt(2.0 * lo)) {
-          hi = 2.0 * lo;
-          break;
+      // From max_j amax_j / jmax_j (the width that turns an acceleration step of amax_j into a
+      // ramp at jmax_j): halving while it passes, or doubling until it does.
+      double tau = phi;
+      if (tau == 0.0)
+        for (int j = 0; j < dof; ++j) tau = std::max(tau, a_eff[j] / jmax[j]);
+      if (attempt(tau)) {
+        hi = tau;
+        for (int k = 0; k < 3 && lo == 0.0; ++k) (attempt(0.5 * hi) ? hi : lo) = 0.5 * hi;
+      } else {
+        lo = tau;
+        double prev = ratio;
+        for (int k = 0; k < 20; ++k) {
+          if (attempt(2.0 * lo)) {
+            hi = 2.0 * lo;
+            break;
+          }
+          lo *= 2.0;
+          if (ratio > 0.95 * prev && k >= 2) break;  // the filter no longer lowers the jerk
+          prev = ratio;
         }
-        lo *= 2.0;
-        if (ratio > 0.95 * prev && k >= 2) break;  // the filter no longer lowers the jerk
-        prev = ratio;
       }
     }
     if (hi == 0.0) {
@@ -227,12 +236,14 @@ PiecewisePolynomial time_optimal(const PiecewisePolynomial& path, const Eigen::V
       if (round == kCorrections)
         throw Infeasible(str("the jerk stays ", ratio, " times jmax for every filter width tried; lower vmax or amax"));
       for (int j = 0; j < dof; ++j) v_eff[j] /= std::cbrt(ratio) * 1.01, a_eff[j] /= std::cbrt(ratio * ratio) * 1.01;
+      plo = phi = 0.0;
       continue;
     }
-    for (int k = 0; k < 4 && lo > 0.0; ++k) {
+    for (int k = 0; k < bisections && lo > 0.0; ++k) {
       const double mid = 0.5 * (lo + hi);
       (attempt(mid) ? hi : lo) = mid;
     }
+    plo = lo, phi = hi;
     excess(pk, vmax, amax, &jmax, ex);
     if (ex.worst <= kTolerance) break;
     if (round == kCorrections) give_up(ex, limit_of(ex, vmax, amax, jmax));

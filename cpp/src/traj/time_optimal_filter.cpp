@@ -104,36 +104,39 @@ void filtered_quintics(const PathReader& path, const Grid& g, const GridTiming& 
   out.dof = dof;
   out.breaks.resize(pieces + 1);
   out.coeffs.resize(static_cast<std::size_t>(pieces) * dof * 6);
+  // (tc: Taylor coefficients at the piece's start, tn: at its end, which the next piece
+  // starts from; d_0 = q, d_1 = q', 2 d_2 = q''.)
   const int deg = path.degree();
-  std::vector<double> e0(3 * dof), e1(3 * dof), dq(dof), tc((deg + 1) * dof);
-  int hint = 0, hint_d = 0, hint_t = 0;
-  path.eval(s[0], 2, e0.data(), hint);
+  std::vector<double> tc((deg + 1) * dof), tn((deg + 1) * dof), dq(dof);
+  auto d = [dof, deg](const std::vector<double>& t, int k, int j) { return k <= deg ? t[k * dof + j] : 0.0; };
+  int hint = 0, hint_n = 0, hint_d = 0;
+  bool smooth = path.taylor(s[0], ds[0], tc.data(), hint);
   for (int m = 0; m < pieces; ++m) {
     const Event& a = ev[keep[m]];
     const Event& b = ev[keep[m + 1]];
     out.breaks[m] = a.t;
-    path.eval(s[m + 1], 2, e1.data(), hint);
-    const double h = b.t - a.t, R = rem[m], Rd = remd[m], d = ds[m];
+    const double h = b.t - a.t, R = rem[m], Rd = remd[m], dsm = ds[m];
+    const bool next = path.taylor(s[m + 1], m + 1 < pieces ? ds[m + 1] : 0.0, tn.data(), hint_n);
     const double E1 = 0.5 * a.sdd * h * h + R, E2 = a.sdd * h + Rd, sdb = a.sd + E2;
-    const bool smooth = path.taylor(s[m], d, tc.data(), hint_t);
-    if (!smooth) path.diff(s[m], d, dq.data(), hint_d);  // a break of the path inside
+    if (!smooth) path.diff(s[m], dsm, dq.data(), hint_d);  // a break of the path inside
     for (int j = 0; j < dof; ++j) {
-      const double v0 = e0[dof + j] * a.sd, a0 = e0[2 * dof + j] * a.sd * a.sd + e0[dof + j] * a.sdd;
-      const double v1 = e1[dof + j] * b.sd, a1 = e1[2 * dof + j] * b.sd * b.sd + e1[dof + j] * b.sdd;
+      const double d1 = d(tc, 1, j), d2 = d(tc, 2, j);
+      const double v0 = d1 * a.sd, a0 = 2.0 * d2 * a.sd * a.sd + d1 * a.sdd;
+      const double v1 = d(tn, 1, j) * b.sd, a1 = 2.0 * d(tn, 2, j) * b.sd * b.sd + d(tn, 1, j) * b.sdd;
       double* c = &out.coeffs[(static_cast<std::size_t>(m) * dof + j) * 6];
       if (!smooth) {
-        hermite5(h, e0[j], v0, a0, dq[j], v1, a1, c);
+        hermite5(h, tc[j], v0, a0, dq[j], v1, a1, c);
         continue;
       }
-      double w0 = 0.0, w1 = 0.0;  // sum_{k>=3} d_k d^k and sum_{k>=3} k d_k d^(k-1)
-      for (int k = deg; k >= 3; --k) w0 = (w0 + tc[k * dof + j]) * d, w1 = w1 * d + k * tc[k * dof + j];
-      w0 *= d * d, w1 *= d * d;
-      const double d1 = deg >= 1 ? tc[dof + j] : 0.0, d2 = deg >= 2 ? tc[2 * dof + j] : 0.0;
-      const double r0 = d1 * R + d2 * E1 * (d + a.sd * h) + w0;
+      double w0 = 0.0, w1 = 0.0;  // sum_{k>=3} d_k ds^k and sum_{k>=3} k d_k ds^(k-1)
+      for (int k = deg; k >= 3; --k) w0 = (w0 + tc[k * dof + j]) * dsm, w1 = w1 * dsm + k * tc[k * dof + j];
+      w0 *= dsm * dsm, w1 *= dsm * dsm;
+      const double r0 = d1 * R + d2 * E1 * (dsm + a.sd * h) + w0;
       const double r1 = d1 * Rd + 2.0 * d2 * (a.sd * (h * E2 + E1) + E1 * E2) + w1 * sdb;
-      hermite5_residuals(h, e0[j], v0, a0, r0, r1, a1 - a0, c);
+      hermite5_residuals(h, tc[j], v0, a0, r0, r1, a1 - a0, c);
     }
-    std::swap(e0, e1);
+    std::swap(tc, tn);
+    smooth = next;
   }
   out.breaks[pieces] = ev[keep[pieces]].t;
   if (profile) {

@@ -79,7 +79,6 @@ void PathReader::diff(double s, double ds, double* out, int& hint) const {
 
 bool PathReader::taylor(double s, double ds, double* out, int& hint) const {
   const int p = piece(s, hint);
-  if (p != pieces_ - 1 && s + ds > b_[p + 1]) return false;
   const double o = s - b_[p];
   const int deg = width_ - 1;
   double c[PiecewisePolynomial::kMaxDegree + 1];
@@ -89,23 +88,7 @@ bool PathReader::taylor(double s, double ds, double* out, int& hint) const {
       for (int i = deg - 1; i >= k; --i) c[i] += o * c[i + 1];
     for (int m = 0; m <= deg; ++m) out[m * dof_ + j] = c[m];
   }
-  return true;
-}
-
-void hermite5_residuals(double h, double p0, double v0, double a0, double r0, double r1, double r2, double* c) {
-  // The top coefficients X = c3 h^3, Y = c4 h^4, Z = c5 h^5 solve X + Y + Z = r0,
-  // 3X + 4Y + 5Z = r1 h, 6X + 12Y + 20Z = r2 h^2.
-  r1 *= h, r2 *= h * h;
-  const double X = 10.0 * r0 - 4.0 * r1 + 0.5 * r2;
-  const double Y = -15.0 * r0 + 7.0 * r1 - r2;
-  const double Z = 6.0 * r0 - 3.0 * r1 + 0.5 * r2;
-  const double ih = 1.0 / h, ih3 = ih * ih * ih;
-  c[0] = p0, c[1] = v0, c[2] = 0.5 * a0;
-  c[3] = X * ih3, c[4] = Y * ih3 * ih, c[5] = Z * ih3 * ih * ih;
-}
-
-void hermite5(double h, double p0, double v0, double a0, double dp, double v1, double a1, double* c) {
-  hermite5_residuals(h, p0, v0, a0, dp - h * (v0 + 0.5 * a0 * h), v1 - v0 - a0 * h, a1 - a0, c);
+  return p == pieces_ - 1 || s + ds <= b_[p + 1];
 }
 
 void grid_quintics(const Grid& g, const GridTiming& tm, Quintics& out) {
@@ -197,25 +180,36 @@ void peaks(const Quintics& qs, bool jerk, Peaks& out) {
       const double vc[5] = {c[1], 2 * c[2], 3 * c[3], 4 * c[4], 5 * c[5]};
       const double ac[4] = {2 * c[2], 6 * c[3], 12 * c[4], 20 * c[5]};
       const double jc[3] = {6 * c[3], 24 * c[4], 60 * c[5]};
-      // Acceleration: at the ends and where the jerk vanishes; these points also split
-      // [0, h] into stretches where the acceleration is monotone, each holding at most one
-      // velocity extremum (where the acceleration changes sign).
-      double pts[4] = {0.0, 0.0, 0.0, h};
-      const int nr = roots2(jc[2], jc[1], jc[0], h, pts + 1);
-      pts[nr + 1] = h;
-      double amax = 0.0, vmax = std::max(std::abs(c[1]), std::abs(poly(vc, 5, h)));
-      double aprev = poly(ac, 4, 0.0);
-      for (int m = 0; m <= nr; ++m) {
-        const double a1 = poly(ac, 4, pts[m + 1]);
-        amax = std::max({amax, std::abs(aprev), std::abs(a1)});
-        if ((aprev < 0.0) != (a1 < 0.0) && aprev != 0.0 && a1 != 0.0)
-          vmax = std::max(vmax, std::abs(poly(vc, 5, cubic_root(ac, pts[m], pts[m + 1], aprev))));
-        else if (a1 == 0.0)
-          vmax = std::max(vmax, std::abs(poly(vc, 5, pts[m + 1])));
-        aprev = a1;
+      const double a0 = ac[0], a1 = poly(ac, 4, h);
+      // The acceleration's Bernstein coefficients on [0, h] bound it (convex hull): where
+      // they all have one sign the velocity is monotone (its extrema are the ends), where
+      // they are within the largest |a| found so far the piece cannot raise it.
+      const double b1 = a0 + jc[0] * h / 3.0, b2 = a1 - poly(jc, 3, h) * h / 3.0;
+      const bool one_sign = (a0 > 0 && a1 > 0 && b1 > 0 && b2 > 0) || (a0 < 0 && a1 < 0 && b1 < 0 && b2 < 0);
+      double& vmax = out.v[j];
+      double& amax = out.a[j];
+      vmax = std::max({vmax, std::abs(vc[0]), std::abs(poly(vc, 5, h))});
+      amax = std::max({amax, std::abs(a0), std::abs(a1)});
+      if (!one_sign || std::max(std::abs(b1), std::abs(b2)) > amax) {
+        // Exactly: the acceleration at the roots of the jerk, which split [0, h] into
+        // stretches where the acceleration is monotone, each holding at most one velocity
+        // extremum (where the acceleration changes sign).
+        double pts[4] = {0.0, 0.0, 0.0, h};
+        const int nr = roots2(jc[2], jc[1], jc[0], h, pts + 1);
+        pts[nr + 1] = h;
+        double aprev = a0;
+        for (int m = 0; m <= nr; ++m) {
+          const double an = m == nr ? a1 : poly(ac, 4, pts[m + 1]);
+          amax = std::max(amax, std::abs(an));
+          if (!one_sign) {
+            if ((aprev < 0.0) != (an < 0.0) && aprev != 0.0 && an != 0.0)
+              vmax = std::max(vmax, std::abs(poly(vc, 5, cubic_root(ac, pts[m], pts[m + 1], aprev))));
+            else if (an == 0.0)
+              vmax = std::max(vmax, std::abs(poly(vc, 5, pts[m + 1])));
+          }
+          aprev = an;
+        }
       }
-      out.v[j] = std::max(out.v[j], vmax);
-      out.a[j] = std::max(out.a[j], amax);
       if (jerk) {
         double jm = std::max(std::abs(jc[0]), std::abs(poly(jc, 3, h)));
         if (jc[2] != 0.0) {

@@ -41,27 +41,41 @@ class Interval {
     }
     // Rows whose u coefficient is negligible against the largest one bound x alone: as
     // lines in u they are nearly vertical, and evaluating them would divide rounding errors
-    // by almost nothing.
+    // by almost nothing. (Rare: a joint at rest in s.)
     const double thr = 1e-13 * big;
-    int kept = 0;
-    for (int k = 0; k < m_; ++k) {
-      if (al_[k] <= thr) {
-        if (ga_[k] != 0.0) xonly_ = std::min(xonly_, 1.0 / std::abs(ga_[k]));
-      } else {
-        al_[kept] = al_[k], ga_[kept] = ga_[k], ia_[kept] = 1.0 / al_[k];
-        ++kept;
+    bool tiny = false;
+    for (int k = 0; k < m_; ++k) tiny |= al_[k] <= thr;
+    if (tiny) {
+      int kept = 0;
+      for (int k = 0; k < m_; ++k) {
+        if (al_[k] <= thr) {
+          if (ga_[k] != 0.0) xonly_ = std::min(xonly_, 1.0 / std::abs(ga_[k]));
+        } else {
+          al_[kept] = al_[k], ga_[kept] = ga_[k];
+          ++kept;
+        }
       }
+      m_ = kept;
     }
-    m_ = kept;
+    for (int k = 0; k < m_; ++k) ia_[k] = 1.0 / al_[k];
   }
 
-  // The bounds on u at x; klo, khi name the rows that set them (-1: the K_{i+1} rows).
-  void bounds(double x, double& lo, int& klo, double& hi, int& khi) const {
+  // The bounds on u at x: lo <= u <= hi.
+  void bounds(double x, double& lo, double& hi) const {
     hi = (k1_ - x) / h2_, lo = -x / h2_;
-    khi = klo = -1;
     for (int k = 0; k < m_; ++k) {
       const double g = ga_[k] * x;
-      const double up = (1.0 - g) * ia_[k], dn = (-1.0 - g) * ia_[k];
+      hi = std::min(hi, (1.0 - g) * ia_[k]);
+      lo = std::max(lo, (-1.0 - g) * ia_[k]);
+    }
+  }
+  // The rows that set the bounds at x (-1: the K_{i+1} rows), for the infeasible x of a
+  // Newton step.
+  void active(double x, int& klo, int& khi) const {
+    double hi = (k1_ - x) / h2_, lo = -x / h2_;
+    klo = khi = -1;
+    for (int k = 0; k < m_; ++k) {
+      const double g = ga_[k] * x, up = (1.0 - g) * ia_[k], dn = (-1.0 - g) * ia_[k];
       if (up < hi) hi = up, khi = k;
       if (dn > lo) lo = dn, klo = k;
     }
@@ -79,9 +93,10 @@ class Interval {
     if (!(xs < kInf)) return xs;
     for (int it = 0; it < 4 * m_ + 8; ++it) {
       double lo, hi;
-      int klo, khi;
-      bounds(xs, lo, klo, hi, khi);
+      bounds(xs, lo, hi);
       if (lo <= hi) return xs;
+      int klo, khi;
+      active(xs, klo, khi);
       double ap, gp, bp, aq, gq, bq;
       upper(khi, ap, gp, bp);
       lower(klo, aq, gq, bq);
@@ -96,10 +111,10 @@ class Interval {
 
  private:
   void add(double al, double ga, double& big) {
-    if (al < 0.0) al = -al, ga = -ga;
-    al_[m_] = al, ga_[m_] = ga;
+    const double sg = std::copysign(1.0, al);  // (branch-free: the signs are random)
+    al_[m_] = al * sg, ga_[m_] = ga * sg;
+    big = std::max(big, al_[m_]);
     ++m_;
-    big = std::max(big, al);
   }
   // Row k as a half-plane a u + g x <= b bounding u from above (a > 0) or below (a < 0).
   void upper(int k, double& a, double& g, double& b) const {
@@ -132,7 +147,7 @@ class Interval {
     return best;
   }
 
-  std::vector<double> al_, ga_, ia_;
+  std::vector<double> al_, ga_, ia_;  // ia = 1 / al
   int m_ = 0;
   double h2_ = 0.0, k1_ = 0.0, xonly_ = kInf;
 };
@@ -168,9 +183,8 @@ void topp_ra(const Grid& g, const double* vmax, const double* amax, GridTiming& 
   for (int i = 0; i < n; ++i) {
     iv.build(g, i, inv_a.data(), xv[i], k[i + 1]);
     double lo, hi;
-    int klo, khi;
     const double x = out.x[i];
-    iv.bounds(x, lo, klo, hi, khi);
+    iv.bounds(x, lo, hi);
     const double u = hi < lo ? lo : hi;  // an empty range only by rounding
     const double xn = std::clamp(x + iv.h2() * u, 0.0, k[i + 1]);
     out.x[i + 1] = xn;

@@ -24,7 +24,7 @@ class PathReader {
   void diff(double s, double ds, double* out, int& hint) const;
   int degree() const { return width_ - 1; }
   /// The Taylor coefficients q^(m)(s) / m!, m = 0..degree(), into out[m * dof + j], of the
-  /// piece holding s; false (and nothing written) when s + ds lies beyond that piece.
+  /// piece holding s; false when s + ds lies beyond that piece (they hold up to s + ds).
   bool taylor(double s, double ds, double* out, int& hint) const;
 
  private:
@@ -55,12 +55,27 @@ struct Quintics {
   std::vector<double> breaks, coeffs;
 };
 
-/// Coefficients of the quintic on [0, h] with values p0, v0, a0 at 0 and, at h, v1, a1 and
-/// position p0 + dp (dp passed rather than p1, so that its accuracy is kept).
-void hermite5(double h, double p0, double v0, double a0, double dp, double v1, double a1, double* c);
-/// The same from the residuals of the quadratic Taylor part at h: r0 = p1 - p0 - v0 h - a0 h^2 / 2,
-/// r1 = v1 - v0 - a0 h, r2 = a1 - a0 (computed without cancellation by the caller).
-void hermite5_residuals(double h, double p0, double v0, double a0, double r0, double r1, double r2, double* c);
+/// Coefficients of the quintic on [0, h] with p0, v0, a0 at 0 and, at h, the residuals of
+/// the quadratic Taylor part: r0 = p1 - p0 - v0 h - a0 h^2 / 2, r1 = v1 - v0 - a0 h,
+/// r2 = a1 - a0 (for callers that compute them without cancellation).
+inline void hermite5_residuals(double h, double p0, double v0, double a0, double r0, double r1, double r2,
+                               double* c) {
+  // X = c3 h^3, Y = c4 h^4, Z = c5 h^5 solve X + Y + Z = r0, 3X + 4Y + 5Z = r1 h,
+  // 6X + 12Y + 20Z = r2 h^2.
+  r1 *= h, r2 *= h * h;
+  const double X = 10.0 * r0 - 4.0 * r1 + 0.5 * r2;
+  const double Y = -15.0 * r0 + 7.0 * r1 - r2;
+  const double Z = 6.0 * r0 - 3.0 * r1 + 0.5 * r2;
+  const double ih = 1.0 / h, ih3 = ih * ih * ih;
+  c[0] = p0, c[1] = v0, c[2] = 0.5 * a0;
+  c[3] = X * ih3, c[4] = Y * ih3 * ih, c[5] = Z * ih3 * ih * ih;
+}
+
+/// The same from values p0, v0, a0 at 0 and, at h, position p0 + dp (dp passed rather than
+/// p1, so that its accuracy is kept), v1, a1.
+inline void hermite5(double h, double p0, double v0, double a0, double dp, double v1, double a1, double* c) {
+  hermite5_residuals(h, p0, v0, a0, dp - h * (v0 + 0.5 * a0 * h), v1 - v0 - a0 * h, a1 - a0, c);
+}
 
 /// One quintic per grid interval from the grid timing (its own u at both ends).
 void grid_quintics(const Grid& g, const GridTiming& tm, Quintics& out);
