@@ -208,6 +208,9 @@ if(RVC_BUILD_TESTS)
   add_executable(rvc_robot_bench bench/robot_bench.cpp)
   target_link_libraries(rvc_robot_bench PRIVATE rvc::robot ${orocos_kdl_LIBRARIES})
   target_include_directories(rvc_robot_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+
+  add_executable(rvc_time_optimal_bench bench/time_optimal_bench.cpp)
+  target_link_libraries(rvc_time_optimal_bench PRIVATE rvc::traj)
 endif()
 
 # --- install: headers, libraries and the CMake package (component rvc_dev; the Python wheel
