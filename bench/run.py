@@ -261,6 +261,9 @@ def main() -> int:
         },
     )
     splines(rtb)
+    from jerk import jerk_bench
+
+    jerk_bench(best, row)
     cartesian_bench()
     from bandwidth import bandwidth_bench
 
