@@ -49,6 +49,7 @@ BAD = {
     "pick-and-place --seed -1": (["pick-and-place", "--seed", "-1", "--out", "{out}"], r"--seed: -1 must lie in"),
     "pick-and-place --seed x": (["pick-and-place", "--seed", "x", "--out", "{out}"], "--seed: 'x' is not an integer"),
     "pick-and-place --seed 2**31": (["pick-and-place", "--seed", str(2**31), "--out", "{out}"], "--seed"),
+    "pick-and-place --timing x": (["pick-and-place", "--timing", "x", "--out", "{out}"], "--timing: invalid choice"),
     "pick-and-place --out under a file": (["pick-and-place", "--out", "{file}/out"], "Not a directory"),
     "reconstruct --K 1,2,3": (["reconstruct", "{photos}", "--out", "{out}", "--K", "1,2,3"], "four numbers .* got 3"),
     "reconstruct --K words": (["reconstruct", "{photos}", "--out", "{out}", "--K", "a,b,c,d"], "--K: 'a,b,c,d'"),
