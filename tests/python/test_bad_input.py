@@ -249,6 +249,7 @@ def test_every_public_function_is_in_the_campaign_or_excused():
         "concatenate",
         "plot_trajectory",
         "joint_trajectory",
+        "joint_path",
         "ur_models",
         "as_intrinsics",
         "IntrinsicsLike",

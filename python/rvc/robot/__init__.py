@@ -19,7 +19,7 @@ from rvc._robot import (
     franka_panda,
     ur_models,
 )
-from rvc.robot.joint_trajectory import JointTrajectoryResult, joint_trajectory
+from rvc.robot.joint_trajectory import JointTrajectoryResult, joint_path, joint_trajectory
 from rvc.robot.universal_robot import UR3, UR5, UR10, UR3e, UR5e, UR10e, UR16e, preset
 
 __all__ = [
@@ -41,5 +41,6 @@ __all__ = [
     "Joint",
     "JointAxes",
     "JointTrajectoryResult",
+    "joint_path",
     "joint_trajectory",
 ]

@@ -140,3 +140,31 @@ def joint_trajectory(
             )
     tr = traj.cubic_spline(t, Q, velocities=qd)
     return JointTrajectoryResult(tr, t, Q, qd, np.prod(sv, axis=1), sv[:, -1], tuple(branch))
+
+
+def joint_path(
+    robot: rvc.robot.UniversalRobot,
+    path: traj.Path,
+    q_start: Sequence[float],
+    *,
+    orientation=None,
+    spacing: float = 0.008,
+) -> tuple[traj.Trajectory, JointTrajectoryResult]:
+    """The joint path q(s) of a Cartesian path, s its arc length in m: IK at arc-length
+    samples at most `spacing` apart on one branch (as :func:`joint_trajectory`), and the C2
+    cubic spline through them, clamped to the end tangents dq/ds = J^-1 [dp/ds; dw/ds].
+
+    `orientation` is the path's orientation argument of :func:`rvc.traj.cartesian` (a
+    rotation, a pair to slerp, ...). The spline is a path for :func:`rvc.traj.time_optimal`
+    or for composing with any timing law s(t). Returns (q(s), the samples' result).
+    """
+    L = float(path.length)
+    if not (np.isfinite(spacing) and spacing > 0):
+        raise rvc.InvalidInputError(f"spacing={spacing} must be a positive length in m")
+    if not L > 0:
+        raise rvc.InvalidInputError(f"the path has length {L}: a joint path needs a positive length")
+    unit = traj.cubic_spline([0.0, L], [0.0, L], v0=1.0, vn=1.0)  # s = t: dq/dt is dq/ds
+    n = max(4, int(np.ceil(L / spacing)) + 1)
+    kw = {} if orientation is None else {"orientation": orientation}
+    res = joint_trajectory(robot, traj.cartesian(path, unit, **kw), np.linspace(0.0, L, n), q_start)
+    return traj.cubic_spline(res.t, res.q, v0=res.qd[0], vn=res.qd[-1]), res

@@ -166,12 +166,9 @@ def _along_limited(ur5, path, orientation, q_start, config: TaskConfig, v: float
     double-S along the arc length (slowed down until the joints keep joint_limits) or, for
     "time_optimal" moves other than the scan, by rvc.traj.time_optimal."""
     L = path.length
-    unit = traj.cubic_spline([0.0, L], [0.0, L], v0=1.0, vn=1.0)  # s = t: dq/dt is dq/ds
-    n = max(4, int(np.ceil(L / (config.sample_period * config.speed))) + 1)
-    jt = _robot.joint_trajectory(
-        ur5, traj.cartesian(path, unit, orientation=orientation), np.linspace(0, L, n), q_start
+    q_path, jt = _robot.joint_path(
+        ur5, path, q_start, orientation=orientation, spacing=config.sample_period * config.speed
     )
-    q_path = traj.cubic_spline(jt.t, jt.q, v0=jt.qd[0], vn=jt.qd[-1])
     limits = joint_limits(ur5, config)
     if config.timing == "time_optimal" and not scan:
         tr = traj.time_optimal(q_path, vmax=limits["qd"], amax=limits["qdd"], jmax=limits["qddd"])

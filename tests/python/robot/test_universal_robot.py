@@ -235,6 +235,29 @@ def test_joint_trajectory_keeps_one_branch_on_a_line_and_an_arc():
         robot.joint_trajectory(r, ct, t, q_start, qd_max=0.01)
 
 
+def test_joint_path_follows_the_cartesian_path_in_arc_length_and_can_be_timed():
+    r = robot.UR5()
+    path = traj.line([0.45, -0.15, 0.3], [0.40, 0.15, 0.25])
+    q_start = r.ik_nearest(
+        np.block([[DOWN, np.array([[0.45], [-0.15], [0.3]])], [np.zeros((1, 3)), 1]]),
+        np.array([0.0, -1.5, 1.5, -1.5, -1.5, 0.0]),
+    )
+    q_path, res = robot.joint_path(r, path, q_start, orientation=DOWN, spacing=0.01)
+    assert q_path.t0 == 0.0 and q_path.t1 == pytest.approx(path.length)
+    s = np.linspace(0.0, path.length, 997)  # between the samples too
+    F = r.fk(q_path(s))
+    np.testing.assert_allclose(F[:, :3, 3], path.evaluate(s, up_to=0)[0], atol=2e-6)
+    np.testing.assert_allclose(q_path(res.t), res.q, atol=1e-12)  # through the IK samples
+    # dq/ds of the clamped ends is the Jacobian's: J dq/ds = [dp/ds; 0] (constant orientation)
+    for k in (0, -1):
+        twist = r.jacobian(res.q[k]) @ q_path(res.t[k], 1)
+        np.testing.assert_allclose(twist, [*path.evaluate(res.t[k], up_to=1)[1], 0, 0, 0], atol=1e-9)
+    tr = traj.time_optimal(q_path, vmax=np.full(6, 1.0), amax=np.full(6, 2.0))
+    np.testing.assert_allclose(r.fk(tr(tr.t1))[:3, 3], [0.40, 0.15, 0.25], atol=1e-9)
+    with pytest.raises(rvc.InvalidInputError, match="spacing"):
+        robot.joint_path(r, path, q_start, orientation=DOWN, spacing=0.0)
+
+
 # --- targets that are not poses, and extreme free angles ---
 
 SINGULAR_Q = np.array([0.3, -1.0, 1.2, -0.4, 0.0, 0.7])  # q5 = 0: the wrist is singular
