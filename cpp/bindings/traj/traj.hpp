@@ -24,6 +24,9 @@ Eigen::VectorXd as_positions(const ArrayLike& x, const char* name);
 DoubleArray sample_times(const std::optional<ArrayLike>& t, const Integer& n, double t0, double t1,
                          double bytes_per_sample);
 
+/// Waypoints of shape (n,) or (n, dof) as an n x dof matrix.
+Eigen::MatrixXd as_waypoints(const ArrayLike& q, const char* name);
+
 /// `shape` followed by `tail`.
 std::vector<py::ssize_t> with_tail(const DoubleArray& t, std::initializer_list<py::ssize_t> tail);
 

@@ -7,6 +7,14 @@
 
 namespace rvc::bindings {
 
+Eigen::MatrixXd as_waypoints(const ArrayLike& q_obj, const char* name) {
+  const DoubleArray q = as_array(q_obj, name);
+  if (q.ndim() != 1 && q.ndim() != 2)
+    throw InvalidInput(str(name, " must have shape (n,) or (n, dof), got ", q.ndim(), "-D"));
+  const Eigen::Index n = q.shape(0), dof = q.ndim() == 2 ? q.shape(1) : 1;
+  return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(q.data(), n, dof);
+}
+
 void bind_trapezoidal(py::module_& m) {
   m.def(
       "trapezoidal",
@@ -50,12 +58,8 @@ largest acceleration that can be represented.
       [](const ArrayLike& q_obj, const ArrayLike& amax, const ArrayLike& vmax, const ArrayLike& v0, const ArrayLike& vn,
          bool heuristic, const Number& t0_obj) {
         const double t0 = as_double(t0_obj, "t0");
-        const DoubleArray q = as_array(q_obj, "q");
-        if (q.ndim() != 1 && q.ndim() != 2)
-          throw InvalidInput(str("q must have shape (n,) or (n, dof), got ", q.ndim(), "-D"));
-        const Eigen::Index n = q.shape(0), dof = q.ndim() == 2 ? q.shape(1) : 1;
-        Eigen::MatrixXd Q =
-            Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(q.data(), n, dof);
+        const Eigen::MatrixXd Q = as_waypoints(q_obj, "q");
+        const Eigen::Index dof = Q.cols();
         const Eigen::VectorXd a = as_vector(amax, dof, "amax"), v = as_vector(vmax, dof, "vmax"),
                               w0 = as_vector(v0, dof, "v0"), wn = as_vector(vn, dof, "vn");
         py::gil_scoped_release release;

@@ -22,8 +22,8 @@ State advance(const State& s, double j, double dt) {
 
 // The seven phases of a profile that starts at time `ts`, in the real frame: the first change
 // and the cruise from the start state (q0, v0, 0), the second change from the end state
-// (q1, v1, 0).
-void append_phases(const DoubleSProfile& pr, double ts, std::vector<detail::Phase>& out) {
+// (q1, v1, 0). Returns the profile's largest speed.
+double append_phases(const DoubleSProfile& pr, double ts, std::vector<detail::Phase>& out) {
   const double s = pr.sigma;
   const double j1 = pr.alim1 >= 0.0 ? s * pr.jmax : -s * pr.jmax, j2 = pr.alim2 >= 0.0 ? s * pr.jmax : -s * pr.jmax;
   const double first[4][2] = {{pr.Tj1, j1}, {pr.Ta - 2.0 * pr.Tj1, 0.0}, {pr.Tj1, -j1}, {pr.Tv, 0.0}};
@@ -55,21 +55,13 @@ void append_phases(const DoubleSProfile& pr, double ts, std::vector<detail::Phas
     out.push_back({start, ends[k], end_states[k].p, end_states[k].v, end_states[k].a, second[k][1], true});
     start = ends[k];
   }
+  return std::max({std::abs(pr.v0), std::abs(pr.vp), std::abs(pr.v1)});
 }
 
 }  // namespace
 
 PiecewisePolynomial to_trajectory(const std::vector<DoubleSProfile>& segments, double t0) {
-  if (segments.empty()) throw InvalidInput("to_trajectory needs at least one profile");
-  std::vector<detail::Phase> phases;
-  phases.reserve(7 * segments.size());
-  double ts = 0.0, vscale = 0.0;
-  for (const auto& seg : segments) {
-    append_phases(seg, ts, phases);
-    ts += seg.T;
-    vscale = std::max({vscale, std::abs(seg.v0), std::abs(seg.vp), std::abs(seg.v1)});
-  }
-  return detail::phases_to_trajectory(phases, t0, ts, vscale, 3, segments.back().q1);
+  return detail::profiles_to_trajectory(segments, t0, 3, append_phases);
 }
 
 namespace {
@@ -141,7 +133,7 @@ PiecewisePolynomial multipoint_double_s(const Eigen::MatrixXd& q, const Eigen::V
                                         const Eigen::VectorXd& v0, const Eigen::VectorXd& vn, bool heuristic,
                                         double t0) {
   detail::check_waypoints(q, t0);
-  const Eigen::Index n = q.rows(), dof = q.cols();
+  const Eigen::Index dof = q.cols();
   detail::check_axes(vmax, dof, "vmax", true);
   detail::check_axes(amax, dof, "amax", true);
   detail::check_axes(jmax, dof, "jmax", true);
@@ -155,14 +147,7 @@ PiecewisePolynomial multipoint_double_s(const Eigen::MatrixXd& q, const Eigen::V
   };
   const auto segs =
       detail::plan_segments<DoubleSProfile>(q, vmax, detail::waypoint_velocities(q, vmax, v0, vn, heuristic), plan);
-  std::vector<PiecewisePolynomial> axes;
-  axes.reserve(dof);
-  std::vector<DoubleSProfile> axis_segs(n - 1);
-  for (Eigen::Index i = 0; i < dof; ++i) {
-    for (Eigen::Index k = 0; k + 1 < n; ++k) axis_segs[k] = segs[k][i];
-    axes.push_back(to_trajectory(axis_segs, t0));
-  }
-  return dof == 1 ? std::move(axes[0]) : PiecewisePolynomial::stack(axes);
+  return detail::stack_segments(segs, t0);
 }
 
 }  // namespace rvc::traj

@@ -16,25 +16,18 @@
 #include <cmath>
 #include <limits>
 
+#include "phases.hpp"
 #include "rvc/error.hpp"
 #include "rvc/traj/double_s.hpp"
 
 namespace rvc::traj {
 namespace {
 
-constexpr double kMaxMagnitude = 1e15;
+using detail::require_bounded;
+using detail::require_positive;
+
 constexpr double kRel = 1e-12;
 double tol(double a, double b) { return kRel * std::max({1.0, std::abs(a), std::abs(b)}); }
-
-void require_bounded(double x, const char* name) {
-  if (!std::isfinite(x)) throw InvalidInput(str(name, "=", x, " is not finite"));
-  if (std::abs(x) > kMaxMagnitude)
-    throw InvalidInput(str(name, "=", x, " is beyond the largest magnitude ", kMaxMagnitude, " a double-S accepts"));
-}
-void require_positive(double x, const char* name) {
-  require_bounded(x, name);
-  if (!(x > 0.0)) throw InvalidInput(str(name, "=", x, " must be positive"));
-}
 
 struct Limits {
   double a, j;

@@ -49,7 +49,7 @@ PiecewisePolynomial multipoint_trapezoidal(const Eigen::MatrixXd& q, const Eigen
                                            const Eigen::VectorXd& vmax, const Eigen::VectorXd& v0,
                                            const Eigen::VectorXd& vn, bool heuristic, double t0) {
   detail::check_waypoints(q, t0);
-  const Eigen::Index n = q.rows(), dof = q.cols();
+  const Eigen::Index dof = q.cols();
   detail::check_axes(amax, dof, "amax", true);
   detail::check_axes(vmax, dof, "vmax", true);
   detail::check_axes(v0, dof, "v0", false);
@@ -78,14 +78,7 @@ PiecewisePolynomial multipoint_trapezoidal(const Eigen::MatrixXd& q, const Eigen
   const auto segs =
       detail::plan_segments<TrapezoidProfile>(q, vmax, detail::waypoint_velocities(q, vmax, v0, vn, heuristic), plan);
 
-  std::vector<PiecewisePolynomial> axes;
-  axes.reserve(dof);
-  std::vector<TrapezoidProfile> axis_segs(n - 1);
-  for (Eigen::Index i = 0; i < dof; ++i) {
-    for (Eigen::Index k = 0; k + 1 < n; ++k) axis_segs[k] = segs[k][i];
-    axes.push_back(to_trajectory(axis_segs, t0));
-  }
-  return PiecewisePolynomial::stack(axes);
+  return detail::stack_segments(segs, t0);
 }
 
 }  // namespace rvc::traj

@@ -11,29 +11,22 @@ namespace rvc::traj {
 namespace {
 
 // The three phases of a profile that starts at time `ts`, in the real frame: acceleration
-// and cruise from their start state, deceleration from the end state (q1, v1).
-void append_phases(const TrapezoidProfile& pr, double ts, std::vector<detail::Phase>& out) {
+// and cruise from their start state, deceleration from the end state (q1, v1). Returns the
+// profile's largest speed.
+double append_phases(const TrapezoidProfile& pr, double ts, std::vector<detail::Phase>& out) {
   const double s = pr.sigma;
   const double p1 = pr.v0 * pr.ta + 0.5 * pr.a_acc * pr.ta * pr.ta;  // planning frame
   const double b1 = ts + pr.ta, b2 = ts + pr.T - pr.td, b3 = ts + pr.T;
   out.push_back({ts, b1, pr.q0, s * pr.v0, s * pr.a_acc, 0.0, false});
   out.push_back({b1, b2, pr.q0 + s * p1, s * pr.vc, 0.0, 0.0, false});
   out.push_back({b2, b3, pr.q1, s * pr.v1, s * pr.a_dec, 0.0, true});
+  return std::max({std::abs(pr.v0), std::abs(pr.vc), std::abs(pr.v1)});
 }
 
 }  // namespace
 
 PiecewisePolynomial to_trajectory(const std::vector<TrapezoidProfile>& segments, double t0) {
-  if (segments.empty()) throw InvalidInput("to_trajectory needs at least one profile");
-  std::vector<detail::Phase> phases;
-  phases.reserve(3 * segments.size());
-  double ts = 0.0, vscale = 0.0;
-  for (const auto& seg : segments) {
-    append_phases(seg, ts, phases);
-    ts += seg.T;
-    vscale = std::max({vscale, std::abs(seg.v0), std::abs(seg.vc), std::abs(seg.v1)});
-  }
-  return detail::phases_to_trajectory(phases, t0, ts, vscale, 2, segments.back().q1);
+  return detail::profiles_to_trajectory(segments, t0, 2, append_phases);
 }
 
 PiecewisePolynomial trapezoidal(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, const TrapezoidalRequest& r,

@@ -9,11 +9,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "phases.hpp"
 #include "rvc/error.hpp"
 #include "rvc/traj/trapezoidal.hpp"
 
 namespace rvc::traj {
 namespace {
+
+using detail::require_bounded;
+using detail::require_positive;
 
 double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
@@ -21,17 +25,6 @@ double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 // (for example vmax exactly equal to 2h/T) up to rounding.
 constexpr double kRel = 1e-12;
 double tol(double a, double b) { return kRel * std::max({1.0, std::abs(a), std::abs(b)}); }
-
-// Finite and within kMaxMagnitude.
-void require_bounded(double x, const char* name) {
-  if (!std::isfinite(x)) throw InvalidInput(str(name, "=", x, " is not finite"));
-  if (std::abs(x) > kMaxMagnitude)
-    throw InvalidInput(str(name, "=", x, " is beyond the largest magnitude ", kMaxMagnitude, " a trapezoid accepts"));
-}
-void require_positive(double x, const char* name) {
-  require_bounded(x, name);
-  if (!(x > 0.0)) throw InvalidInput(str(name, "=", x, " must be positive"));
-}
 
 double displacement(double vc, double T, double a, double v0, double v1) {  // eq. (1)
   return vc * T - ((vc - v0) * std::abs(vc - v0) + (vc - v1) * std::abs(vc - v1)) / (2.0 * a);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "rvc/error.hpp"
+#include "rvc/traj/piecewise_polynomial.hpp"
 
 namespace rvc::traj::detail {
 
@@ -58,6 +59,21 @@ std::vector<std::vector<Profile>> plan_segments(const Eigen::MatrixXd& q, const 
       throw Infeasible(str("segment ", failed, " (waypoint ", failed, " to ", failed + 1, ")",
                            dof > 1 ? str(", axis ", axis) : std::string(), ": ", what));
   }
+}
+
+/// The trajectory of planned segments (segs[k][axis], as plan_segments returns them): each
+/// axis's profiles joined by to_trajectory, the axes stacked.
+template <class Profile>
+PiecewisePolynomial stack_segments(const std::vector<std::vector<Profile>>& segs, double t0) {
+  const std::size_t dof = segs.front().size();
+  std::vector<PiecewisePolynomial> axes;
+  axes.reserve(dof);
+  std::vector<Profile> axis_segs(segs.size());
+  for (std::size_t i = 0; i < dof; ++i) {
+    for (std::size_t k = 0; k < segs.size(); ++k) axis_segs[k] = segs[k][i];
+    axes.push_back(to_trajectory(axis_segs, t0));
+  }
+  return dof == 1 ? std::move(axes.front()) : PiecewisePolynomial::stack(axes);
 }
 
 }  // namespace rvc::traj::detail
