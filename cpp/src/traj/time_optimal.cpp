@@ -210,12 +210,16 @@ PiecewisePolynomial time_optimal(const PiecewisePolynomial& path, const Eigen::V
     } else {
       // From max_j amax_j / jmax_j (the width that turns an acceleration step of amax_j into a
       // ramp at jmax_j): halving while it passes, or doubling until it does.
+      // tau stays above 5% of the mean grid interval: the window then spans more than
+      // rounding, so s(t) - s(t - tau) keeps its digits.
+      const double tau_min = 0.05 * tm.t[n] / n;
       double tau = phi;
       if (tau == 0.0)
         for (int j = 0; j < dof; ++j) tau = std::max(tau, a_eff[j] / jmax[j]);
+      tau = std::max(tau, tau_min);
       if (attempt(tau)) {
         hi = tau;
-        for (int k = 0; k < 3 && lo == 0.0; ++k) (attempt(0.5 * hi) ? hi : lo) = 0.5 * hi;
+        for (int k = 0; k < 3 && lo == 0.0 && 0.5 * hi >= tau_min; ++k) (attempt(0.5 * hi) ? hi : lo) = 0.5 * hi;
       } else {
         lo = tau;
         double prev = ratio;

@@ -1,5 +1,5 @@
 // The output of time_optimal(): the path read from its coefficients, quintic Hermite pieces
-// of q(s(t)), their exact extrema, and the moving-average filter of the jerk approximation.
+// of q(s(t)) on the grid, and the exact extrema of quintic pieces.
 //
 // Accuracy: a quintic's third-order coefficients come from p1 - p0 - v0 h - a0 h^2 / 2 over
 // h^3, so p1 - p0 is taken from PathReader::diff (relative accuracy) rather than from two
