@@ -86,6 +86,7 @@ rvc_add_module(traj
     cpp/src/traj/time_optimal_solve.cpp
     cpp/src/traj/time_optimal_output.cpp
     cpp/src/traj/time_optimal_filter.cpp
+    cpp/src/traj/time_optimal_jerk.cpp
   PUBLIC Eigen3::Eigen)
 
 rvc_add_module(robot

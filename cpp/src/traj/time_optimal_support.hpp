@@ -2,11 +2,17 @@
 // passes, the quintic Hermite output, its exact extrema and the moving-average filter.
 #pragma once
 
+#include <Eigen/Core>
 #include <vector>
 
 #include "rvc/traj/piecewise_polynomial.hpp"
 
 namespace rvc::traj::detail {
+
+/// Relative excess over a limit accepted in the result, and how many times the limits are
+/// lowered (by a little more than the excess found) before giving up.
+constexpr double kTolerance = 1e-9;
+constexpr int kCorrections = 5;
 
 /// Positions, derivatives and accurate differences of a path q(s), read from its coefficients.
 class PathReader {
@@ -94,5 +100,25 @@ struct FilteredProfile {
 };
 void filtered_quintics(const PathReader& path, const Grid& g, const GridTiming& tm, double tau, Quintics& out,
                        FilteredProfile* profile);
+
+/// The relative excess of peaks over limits per joint (v, a and, with jmax, j), the largest
+/// one and where it is.
+struct Excess {
+  std::vector<double> v, a, j;
+  double worst = 0.0;
+  const char* name = "vmax";
+  int joint = 0;
+  void measure(const Peaks& pk, const Eigen::VectorXd& vmax, const Eigen::VectorXd& amax,
+               const Eigen::VectorXd* jmax);
+  /// Lowers each limit exceeded (lim_j, by e_j) by a little more than its excess.
+  static void lower(const std::vector<double>& e, std::vector<double>& lim);
+  /// rvc::Infeasible naming the worst excess and its limit.
+  [[noreturn]] void give_up(const Eigen::VectorXd& vmax, const Eigen::VectorXd& amax,
+                            const Eigen::VectorXd* jmax) const;
+};
+
+/// The jerk-limited timing (see time_optimal()) as quintics and its profile.
+void jerk_limited(const PathReader& path, const Grid& g, const Eigen::VectorXd& vmax, const Eigen::VectorXd& amax,
+                  const Eigen::VectorXd& jmax, Quintics& out, FilteredProfile& profile);
 
 }  // namespace rvc::traj::detail

@@ -235,6 +235,29 @@ TEST(TimeOptimal, StraightLineWithJerkLimitIsTheDoubleS) {
   EXPECT_GE(worst_ratio(p, 3, jmax), 1.0 - 1e-6);  // the jerk limit is reached
 }
 
+TEST(TimeOptimal, StraightLineWhereOnlyTheJerkLimitBindsIsNearTheJerkOptimum) {
+  // With |qddd| <= J alone, the fastest rest-to-rest move over h has jerk +J, -J, +J for
+  // T/4, T/2, T/4: h = J T^3 / 32, peak velocity J T^2 / 16, peak acceleration J T / 4. Where
+  // those stay within vmax and amax this is the optimum under all three limits, so the
+  // approximation cannot beat it; it comes within 1.5% (the timing that is averaged slowed to
+  // the optimum's own peaks).
+  const PiecewisePolynomial line({0.0, 1.0}, 1, 1, {0.0, 1.0});
+  const VectorXd vmax = vec({1.0}), amax = vec({2.0});
+  for (double J : {0.1, 3.0}) {
+    const double T = std::cbrt(32.0 / J);
+    ASSERT_LE(J * T * T / 16.0, vmax[0]);
+    ASSERT_LE(J * T / 4.0, amax[0]);
+    TimeOptimalOptions o;
+    o.jmax = vec({J});
+    const PiecewisePolynomial p = time_optimal(line, vmax, amax, o);
+    EXPECT_GE(p.duration(), T * (1.0 - 1e-9)) << J;
+    EXPECT_LE(p.duration(), 1.015 * T) << J;
+    EXPECT_LE(worst_ratio(p, 3, o.jmax.value()), 1.0 + 1e-9);
+    EXPECT_LE(worst_ratio(p, 1, vmax), 1.0 + 1e-9);
+    EXPECT_LE(worst_ratio(p, 2, amax), 1.0 + 1e-9);
+  }
+}
+
 TEST(TimeOptimal, JerkLimitBoundsTheJerkOfRandomPaths) {
   for (unsigned seed = 21; seed <= 24; ++seed) {
     const PiecewisePolynomial path = random_path(6, seed, {0.0, 0.3, 0.65, 1.0});

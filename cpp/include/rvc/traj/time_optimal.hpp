@@ -50,11 +50,16 @@ struct TimeOptimalProfile {
 /// as a trapezoid passed through a moving-average filter of width Tj = amax / jmax): the
 /// time-optimal s(t) under (vmax, amax) is averaged over a window of width tau, which makes
 /// s'' continuous and piecewise linear in t and the duration T + tau. tau is the smallest
-/// (searched from max_j amax_j / jmax_j by doubling, then a few bisection steps) for which
-/// every point of the result has |qddd_j| <= jmax_j; where the averaged timing leaves vmax or
-/// amax, those limits are lowered and the search is repeated. The result is not the
-/// jerk-limited time optimum, only a jerk-bounded timing near it; its pieces (quintic
-/// Hermite again, now with continuous acceleration) lie on the breaks of the averaged s(t).
+/// (searched from max_j amax_j / jmax_j by doubling, then a few bisection steps; at least 5%
+/// of the mean grid interval) for which every point of the result has |qddd_j| <= jmax_j;
+/// where the averaged timing leaves vmax or amax, those limits are lowered and the search is
+/// repeated. Where tau comes out longer than a fifth of the duration (jmax small against
+/// amax), the timing that is averaged is also recomputed with amax and vmax scaled down by
+/// factors searched for the shortest total (a few dozen timings). The result is not the
+/// jerk-limited time optimum, only a jerk-bounded timing near it: on a straight line it is
+/// B&M's double-S where vmax and amax are reached, and up to about 2% slower than the
+/// optimum where only jmax binds. Its pieces (quintic Hermite again, now with continuous acceleration, zero at
+/// both ends) lie on the breaks of the averaged s(t).
 ///
 /// A path whose derivative vanishes (|q'(s)| below 1e-9 of its largest value on the grid) at
 /// an interior grid point, has a corner (q' jumps at a break) or a gap is refused: split it
