@@ -44,7 +44,8 @@ struct TimeOptimalProfile {
 /// found exactly) is within vmax and amax to 1e-9 relative. The grid constrains only its
 /// points; where the result overshoots between them, the limits are lowered per joint by a
 /// little more than the overshoot and the timing is recomputed (a few times at most). The
-/// duration converges to the optimum as the grid is refined (as 1/N^2 on a straight line).
+/// duration converges to the optimum as the grid is refined: as 1/N^2 on a straight line,
+/// as 1/N on a curved path (a constant u_i meets the limits at both ends of its interval).
 ///
 /// With jmax (an approximation, after Biagiotti & Melchiorri's view of the double-S profile
 /// as a trapezoid passed through a moving-average filter of width Tj = amax / jmax): the
@@ -58,8 +59,8 @@ struct TimeOptimalProfile {
 /// factors searched for the shortest total (a few dozen timings). The result is not the
 /// jerk-limited time optimum, only a jerk-bounded timing near it: on a straight line it is
 /// B&M's double-S where vmax and amax are reached, and up to about 2% slower than the
-/// optimum where only jmax binds. Its pieces (quintic Hermite again, now with continuous acceleration, zero at
-/// both ends) lie on the breaks of the averaged s(t).
+/// optimum where only jmax binds. Its pieces (quintic Hermite again, now with continuous
+/// acceleration, zero at both ends) lie on the breaks of the averaged s(t).
 ///
 /// A path whose derivative vanishes (|q'(s)| below 1e-9 of its largest value on the grid) at
 /// an interior grid point, has a corner (q' jumps at a break) or a gap is refused: split it
