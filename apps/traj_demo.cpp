@@ -6,6 +6,7 @@
 #include "rvc/traj/double_s.hpp"
 #include "rvc/traj/path.hpp"
 #include "rvc/traj/polynomial.hpp"
+#include "rvc/traj/time_optimal.hpp"
 #include "rvc/traj/trapezoidal.hpp"
 
 using namespace rvc::traj;
@@ -35,6 +36,18 @@ int main() {
   ds.v0 = Eigen::VectorXd::Constant(1, 1.0);
   print("double S 0 -> 10 (vmax=5, amax=10, jmax=30, v0=1)",
         double_s(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 10.0), ds));
+
+  // A two-joint path q(s) (a natural cubic spline through three waypoints), timed for minimum
+  // time under joint velocity and acceleration limits.
+  Eigen::VectorXd sk(3);
+  sk << 0, 0.5, 1;
+  Eigen::MatrixXd wp(3, 2);
+  wp << 0, 0, 1, 0.5, 0.5, 2;
+  const PiecewisePolynomial joint_path =
+      cubic_spline_end_accelerations(sk, wp, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+  const PiecewisePolynomial fastest = time_optimal(joint_path, Eigen::Vector2d(1, 2), Eigen::Vector2d(2, 3));
+  std::printf("time-optimal: %d pieces, duration %.4f s, ends at (%.4f, %.4f)\n", fastest.pieces(), fastest.duration(),
+              fastest(fastest.t1())[0], fastest(fastest.t1())[1]);
 
   PolynomialEnd start{Eigen::VectorXd::Constant(1, 2.0), Eigen::VectorXd::Constant(1, 1.0),
                       Eigen::VectorXd::Constant(1, 2.0), Eigen::VectorXd::Constant(1, 2.0)};

@@ -119,8 +119,7 @@ def test_minimum_time_equals_ruckig_over_a_campaign(kind):
             continue
         assert h >= d_min - 1e-12 * max(1.0, abs(d_min))
         worst = max(worst, abs(tr.duration - T_ref) / T_ref)
-        if compared % 50 == 0:
-            check_profile(tr, q0, q1, v0, v1, vmax, amax, jmax)
+        check_profile(tr, q0, q1, v0, v1, vmax, amax, jmax, n=16)
         compared += 1
     print(f"{kind}: {compared} compared with ruckig, {infeasible} outside B&M's class, worst {worst:.2e}")
     assert worst <= 1e-9, worst

@@ -4,6 +4,8 @@ within the limits, the path followed, the straight line's closed form, jerk, bad
 import numpy as np
 import pytest
 import rvc
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from rvc import traj
 
 toppra = pytest.importorskip("toppra")
@@ -135,3 +137,22 @@ def test_a_cusp_is_refused_naming_s():
     cusp = traj.Trajectory([0.0, 1.0], [[[0.25, -1.0, 1.0]]])
     with pytest.raises(rvc.InvalidInputError, match=r"s=0\.5"):
         traj.time_optimal(cusp, vmax=1.0, amax=1.0)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    vmax=st.lists(st.floats(1e-3, 1e3), min_size=3, max_size=3),
+    amax=st.lists(st.floats(1e-3, 1e3), min_size=3, max_size=3),
+    grid=st.integers(2, 400),
+    seed=st.integers(0, 50),
+)
+def test_fuzz_limits_kept_or_rvc_error(vmax, amax, grid, seed):
+    path = random_path(seed, dof=3, knots=4)
+    try:
+        tr = traj.time_optimal(path, vmax=vmax, amax=amax, grid=grid)
+    except rvc.Error:
+        return
+    s = tr.sample(n=20 * len(tr.breaks))
+    assert np.isfinite(s.q).all() and np.isfinite(s.qdd).all()
+    assert (np.abs(s.qd) <= np.array(vmax) * (1 + 1e-9)).all()
+    assert (np.abs(s.qdd) <= np.array(amax) * (1 + 1e-9)).all()
