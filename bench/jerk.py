@@ -46,6 +46,29 @@ def double_s_bench(best, row) -> None:
     )
 
 
+def double_s_evaluation_bench(best, row) -> None:
+    """q, qd, qdd of one double-S at 100,000 times, beside a trapezoid of the same call and
+    ruckig's per-time at_time (its Python API evaluates one time per call)."""
+    ds = traj.double_s(0.0, 1.0, vmax=0.75, amax=2.0, jmax=20.0)
+    trap = traj.trapezoidal(0.0, 1.0, vmax=0.75, amax=2.0)
+    t = np.linspace(0.0, ds.t1, 100_000)
+    peers = {"rvc trapezoid": best(lambda: trap.evaluate(t, up_to=2), repeat=50)}
+    try:
+        import ruckig
+
+        inp = ruckig.InputParameter(1)
+        inp.current_position, inp.target_position = [0.0], [1.0]
+        inp.max_velocity, inp.max_acceleration, inp.max_jerk = [0.75], [2.0], [20.0]
+        out = ruckig.Trajectory(1)
+        ruckig.Ruckig(1).calculate(inp, out)
+        assert abs(out.duration - ds.duration) < 1e-12
+        np.testing.assert_allclose(out.at_time(0.3 * ds.duration)[0], ds(0.3 * ds.duration), atol=1e-12)
+        peers["ruckig at_time loop"] = best(lambda: [out.at_time(x) for x in t[:10_000]], repeat=3) * 10
+    except ImportError:
+        pass
+    row("double-S q,qd,qdd at 1e5 times", best(lambda: ds.evaluate(t, up_to=2), repeat=50), peers)
+
+
 def _paths(n: int, seed: int = 0):
     rng = np.random.default_rng(seed)
     for _ in range(n):
@@ -105,4 +128,5 @@ def time_optimal_bench(best, row) -> None:
 
 def jerk_bench(best, row) -> None:
     double_s_bench(best, row)
+    double_s_evaluation_bench(best, row)
     time_optimal_bench(best, row)
