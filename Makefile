@@ -113,6 +113,7 @@ demo: build
 bench: build
 	$(PY) -m pip install -q $$($(PY) tools/requirements.py bench)
 	$(BUILD_PY)/rvc_traj_bench
+	$(BUILD_PY)/rvc_time_optimal_bench
 	$(BUILD_PY)/rvc_robot_bench
 	$(BUILD_PY)/rvc_vision_bench
 	$(PY) bench/run.py

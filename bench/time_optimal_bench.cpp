@@ -44,8 +44,8 @@ int main(int argc, char** argv) {
   vmax << 1.0, 1.2, 0.8, 1.5, 2.0, 1.1;
   amax << 2.0, 3.0, 2.5, 4.0, 5.0, 3.0;
   FILE* dump = argc == 3 && std::strcmp(argv[1], "--dump") == 0 ? std::fopen(argv[2], "w") : nullptr;
-  std::printf("%-6s %10s %10s %12s %10s %12s %10s\n", "seed", "T (1000)", "us/call", "T (4000)", "us/call",
-              "T (jmax)", "us/call");
+  std::printf("%-6s %10s %10s %12s %10s %12s %10s\n", "seed", "T (1000)", "us/call", "T (4000)", "us/call", "T (jmax)",
+              "us/call");
   volatile double sink = 0.0;
   for (unsigned seed = 1; seed <= 5; ++seed) {
     const std::vector<double> c = random_coefficients(seed);

@@ -10,7 +10,7 @@
 namespace rvc::traj::detail {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // The constraints of grid interval i in (x, u) = (x_i, u_i), with h2 = 2 ds_i:
 //   |al_k u + ga_k x| <= 1   the acceleration limits at s_i, and at s_{i+1} with
@@ -89,8 +89,8 @@ class Interval {
   // iterates decrease to the root, which is a vertex, so the steps are finite and few.
   double controllable_max() const {
     double xs = xonly_;
-    if (!(xs < kInf)) xs = enumerate();
-    if (!(xs < kInf)) return xs;
+    if (!(xs < kInfinity)) xs = enumerate();
+    if (!(xs < kInfinity)) return xs;
     for (int it = 0; it < 4 * m_ + 8; ++it) {
       double lo, hi;
       bounds(xs, lo, hi);
@@ -149,7 +149,7 @@ class Interval {
 
   std::vector<double> al_, ga_, ia_;  // ia = 1 / al
   int m_ = 0;
-  double h2_ = 0.0, k1_ = 0.0, xonly_ = kInf;
+  double h2_ = 0.0, k1_ = 0.0, xonly_ = kInfinity;
 };
 
 }  // namespace
@@ -163,7 +163,7 @@ void topp_ra(const Grid& g, const double* vmax, const double* amax, GridTiming& 
     double w = 0.0;
     const double* d1 = &g.d1[static_cast<std::size_t>(i) * dof];
     for (int j = 0; j < dof; ++j) w = std::max(w, std::abs(d1[j]) / vmax[j]);
-    xv[i] = w > 0.0 ? 1.0 / (w * w) : kInf;
+    xv[i] = w > 0.0 ? 1.0 / (w * w) : kInfinity;
   }
   Interval iv(dof);
   // Backward: K_N = [0, 0] (rest at the end); K_i = [0, k_i]. x = 0 with u = 0 is always

@@ -64,8 +64,7 @@ struct Quintics {
 /// Coefficients of the quintic on [0, h] with p0, v0, a0 at 0 and, at h, the residuals of
 /// the quadratic Taylor part: r0 = p1 - p0 - v0 h - a0 h^2 / 2, r1 = v1 - v0 - a0 h,
 /// r2 = a1 - a0 (for callers that compute them without cancellation).
-inline void hermite5_residuals(double h, double p0, double v0, double a0, double r0, double r1, double r2,
-                               double* c) {
+inline void hermite5_residuals(double h, double p0, double v0, double a0, double r0, double r1, double r2, double* c) {
   // X = c3 h^3, Y = c4 h^4, Z = c5 h^5 solve X + Y + Z = r0, 3X + 4Y + 5Z = r1 h,
   // 6X + 12Y + 20Z = r2 h^2.
   r1 *= h, r2 *= h * h;
@@ -108,8 +107,7 @@ struct Excess {
   double worst = 0.0;
   const char* name = "vmax";
   int joint = 0;
-  void measure(const Peaks& pk, const Eigen::VectorXd& vmax, const Eigen::VectorXd& amax,
-               const Eigen::VectorXd* jmax);
+  void measure(const Peaks& pk, const Eigen::VectorXd& vmax, const Eigen::VectorXd& amax, const Eigen::VectorXd* jmax);
   /// Lowers each limit exceeded (lim_j, by e_j) by a little more than its excess.
   static void lower(const std::vector<double>& e, std::vector<double>& lim);
   /// rvc::Infeasible naming the worst excess and its limit.

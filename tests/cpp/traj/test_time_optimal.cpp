@@ -78,9 +78,7 @@ double max_abs(const PiecewisePolynomial& path) {
 }
 
 // Minimum time of a rest-to-rest trapezoid over h >= 0 with limits v, a (B&M section 3.2).
-double trapezoid_time(double h, double v, double a) {
-  return h * a >= v * v ? h / v + v / a : 2.0 * std::sqrt(h / a);
-}
+double trapezoid_time(double h, double v, double a) { return h * a >= v * v ? h / v + v / a : 2.0 * std::sqrt(h / a); }
 
 template <typename E>
 void expect_error(const std::function<void()>& f, const std::string& needle) {
