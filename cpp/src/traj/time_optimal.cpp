@@ -135,8 +135,8 @@ PiecewisePolynomial time_optimal(const PiecewisePolynomial& path, const Eigen::V
     ex.measure(pk, vmax, amax, nullptr);
     if (ex.worst <= kTolerance) break;
     if (round == kCorrections) ex.give_up(vmax, amax, nullptr);
-    Excess::lower(ex.v, v_eff);
-    Excess::lower(ex.a, a_eff);
+    Excess::lower(ex.v, v_eff, round);
+    Excess::lower(ex.a, a_eff, round);
   }
   if (profile) {
     profile->s = g.s;
@@ -165,9 +165,12 @@ void Excess::measure(const Peaks& pk, const Eigen::VectorXd& vmax, const Eigen::
   }
 }
 
-void Excess::lower(const std::vector<double>& e, std::vector<double>& lim) {
+void Excess::lower(const std::vector<double>& e, std::vector<double>& lim, int round) {
+  // A little more than the excess, doubling with every round: the recomputed timing can
+  // overshoot again by nearly as much (its switches move with the limits).
+  const double gain = 1.5 * std::ldexp(1.0, round);
   for (std::size_t k = 0; k < lim.size(); ++k)
-    if (e[k] > 0.5 * kTolerance) lim[k] /= 1.0 + 1.5 * e[k];
+    if (e[k] > 0.5 * kTolerance) lim[k] /= 1.0 + gain * e[k];
 }
 
 void Excess::give_up(const Eigen::VectorXd& vmax, const Eigen::VectorXd& amax, const Eigen::VectorXd* jmax) const {

@@ -83,8 +83,8 @@ class Search {
       ex_.measure(pk_, vmax_, amax_, &jmax_);
       if (ex_.worst <= kTolerance) break;
       if (round == kCorrections) ex_.give_up(vmax_, amax_, &jmax_);
-      Excess::lower(ex_.v, v_eff);
-      Excess::lower(ex_.a, a_eff);
+      Excess::lower(ex_.v, v_eff, round);
+      Excess::lower(ex_.a, a_eff, round);
     }
     out.tau = phi;
     out.duration = out.qs.breaks.back();

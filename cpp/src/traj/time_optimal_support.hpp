@@ -12,7 +12,7 @@ namespace rvc::traj::detail {
 /// Relative excess over a limit accepted in the result, and how many times the limits are
 /// lowered (by a little more than the excess found) before giving up.
 constexpr double kTolerance = 1e-9;
-constexpr int kCorrections = 5;
+constexpr int kCorrections = 8;
 
 /// Positions, derivatives and accurate differences of a path q(s), read from its coefficients.
 class PathReader {
@@ -109,7 +109,7 @@ struct Excess {
   int joint = 0;
   void measure(const Peaks& pk, const Eigen::VectorXd& vmax, const Eigen::VectorXd& amax, const Eigen::VectorXd* jmax);
   /// Lowers each limit exceeded (lim_j, by e_j) by a little more than its excess.
-  static void lower(const std::vector<double>& e, std::vector<double>& lim);
+  static void lower(const std::vector<double>& e, std::vector<double>& lim, int round);
   /// rvc::Infeasible naming the worst excess and its limit.
   [[noreturn]] void give_up(const Eigen::VectorXd& vmax, const Eigen::VectorXd& amax,
                             const Eigen::VectorXd* jmax) const;

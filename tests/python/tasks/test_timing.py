@@ -60,9 +60,10 @@ def test_double_s_cell_places_every_cube_within_the_joint_limits(seed):
 
 
 @pytest.mark.slow
-def test_time_optimal_cell_is_faster_than_the_trapezoid_and_keeps_its_limits():
-    fast = pp.run(pp.TaskConfig(seed=0, timing="time_optimal", animation_period=0))
-    base = pp.run(pp.TaskConfig(seed=0, timing="trapezoid", animation_period=0))
+@pytest.mark.parametrize("seed", [0, 3])  # 3: a move whose limits needed more than five corrections
+def test_time_optimal_cell_is_faster_than_the_trapezoid_and_keeps_its_limits(seed):
+    fast = pp.run(pp.TaskConfig(seed=seed, timing="time_optimal", animation_period=0))
+    base = pp.run(pp.TaskConfig(seed=seed, timing="trapezoid", animation_period=0))
     assert fast.cubes_placed == 4, [c.reason for c in fast.cubes]
     assert fast.cycle_time_s < base.cycle_time_s
     for key in ("qd", "qdd", "qddd"):

@@ -43,9 +43,10 @@ struct TimeOptimalProfile {
 /// Contract: every point of the result (not only samples: the extrema of each piece are
 /// found exactly) is within vmax and amax to 1e-9 relative. The grid constrains only its
 /// points; where the result overshoots between them, the limits are lowered per joint by a
-/// little more than the overshoot and the timing is recomputed (a few times at most). The
-/// duration converges to the optimum as the grid is refined: as 1/N^2 on a straight line,
-/// as 1/N on a curved path (a constant u_i meets the limits at both ends of its interval).
+/// little more than the overshoot (the margin doubling on every further round, 8 rounds at
+/// most) and the timing is recomputed. The duration converges to the optimum as the grid
+/// is refined: as 1/N^2 on a straight line, as 1/N on a curved path (a constant u_i meets
+/// the limits at both ends of its interval).
 ///
 /// With jmax (an approximation, after Biagiotti & Melchiorri's view of the double-S profile
 /// as a trapezoid passed through a moving-average filter of width Tj = amax / jmax): the
