@@ -20,13 +20,13 @@ State advance(const State& s, double j, double dt) {
   return {s.p + dt * (s.v + dt * (0.5 * s.a + dt * j / 6.0)), s.v + dt * (s.a + 0.5 * dt * j), s.a + dt * j};
 }
 
-// The seven phases of a profile that starts at time `ts`, in the real frame: the first change
-// and the cruise from the start state (q0, v0, 0), the second change from the end state
+// The phases of a profile that starts at time `ts`, in the real frame: the hold at v0, the
+// first change and the cruise from the start state (q0, v0, 0), the second change from the end state
 // (q1, v1, 0). Returns the profile's largest speed.
 double append_phases(const DoubleSProfile& pr, double ts, std::vector<detail::Phase>& out) {
   const double s = pr.sigma;
   const double j1 = pr.alim1 >= 0.0 ? s * pr.jmax : -s * pr.jmax, j2 = pr.alim2 >= 0.0 ? s * pr.jmax : -s * pr.jmax;
-  const double first[4][2] = {{pr.Tj1, j1}, {pr.Ta - 2.0 * pr.Tj1, 0.0}, {pr.Tj1, -j1}, {pr.Tv, 0.0}};
+  const double first[5][2] = {{pr.Tv0, 0.0}, {pr.Tj1, j1}, {pr.Ta - 2.0 * pr.Tj1, 0.0}, {pr.Tj1, -j1}, {pr.Tv, 0.0}};
   const double second[3][2] = {{pr.Tj2, j2}, {pr.Td - 2.0 * pr.Tj2, 0.0}, {pr.Tj2, -j2}};
   State st{pr.q0, s * pr.v0, 0.0};
   double t = ts;
@@ -61,7 +61,8 @@ double append_phases(const DoubleSProfile& pr, double ts, std::vector<detail::Ph
 }  // namespace
 
 PiecewisePolynomial to_trajectory(const std::vector<DoubleSProfile>& segments, double t0) {
-  return detail::profiles_to_trajectory(segments, t0, 3, append_phases);
+  return detail::profiles_to_trajectory(segments, t0, 3, append_phases,
+                                        "lower jmax, amax or vmax, or lengthen the duration");
 }
 
 namespace {

@@ -10,8 +10,10 @@
 // that fills the rest. D increases with vp there, and is C1 (the two forms of T(m) meet with
 // equal slopes at m = a^2/j), so the root is unique.
 // Given duration T: the cruise velocity vc with G(vc) = D(vc) at Tv = T - T(|vc - v0|) -
-// T(|vc - v1|) equal to h. dG/dvc = Tv + sum over both changes of (a/(2j) or sqrt(m/j)/2),
-// positive, so that root is unique too.
+// T(|vc - v1|) equal to h, among the vc whose two changes fit in T (Tv >= 0). There
+// dG/dvc = Tv + sum over both changes of (a/(2j) or sqrt(m/j)/2) > 0. Between v0 != v1 two
+// changes can take longer than T (a band of vc); displacements between G at the band's two
+// edges are met by holding v0, changing once to v1 and holding v1.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -149,7 +151,42 @@ DoubleSProfile stretched(double h, double v0, double v1, double vmax, double T, 
     throw Infeasible(str("duration=", T, " is too long for h=", h, " with v0=", v0, ", v1=", v1,
                          ": the least displacement in that time under amax=", L.a, ", jmax=", L.j, " is ", Gmin,
                          " (shorten the duration or lower the end velocities)"));
-  const double vc = h <= Gmin ? vc_min : increasing_root(G, vc_min, fast.vp, 1e-3 * vmax);
+  // Between the end velocities two changes take longer than one (span is concave there and
+  // symmetric about the midpoint): where it exceeds T no cruise velocity fits, and that band
+  // (a, b) splits the admissible ones in two, on each of which G increases.
+  const double vhigh_end = std::max(v0, v1), mid = 0.5 * (vlow_end + vhigh_end);
+  const bool band = vhigh_end > vlow_end && span(mid) > T;
+  double a = fast.vp, b = fast.vp;
+  if (band) {
+    auto f = [&](double vc) {
+      const double m0 = vc - vlow_end, m1 = vhigh_end - vc;
+      const double d0 = m0 > 0.0 ? m_dT(m0, L) / m0 : std::numeric_limits<double>::infinity();
+      return std::pair{span(vc) - T, d0 - m_dT(m1, L) / m1};
+    };
+    a = increasing_root(f, vlow_end, mid, 1e-3 * vmax);
+    b = vlow_end + vhigh_end - a;
+  }
+  const double Ga = G(a).first + h, Gb = G(b).first + h;
+  double vc;
+  if (h <= Gmin) {
+    vc = vc_min;
+  } else if (!band) {
+    vc = increasing_root(G, vc_min, fast.vp, 1e-3 * vmax);
+  } else if (h <= Ga) {
+    vc = increasing_root(G, vc_min, a, 1e-3 * vmax);
+  } else if (h >= Gb) {
+    vc = increasing_root(G, b, fast.vp, 1e-3 * vmax);
+  } else {
+    // Inside the band's displacements: hold v0, change once to v1, hold v1. The two holds
+    // share R = T - T(|v1 - v0|) and cover h - (v0 + v1) T(|v1 - v0|) / 2; between
+    // G(v0) <= Ga and G(v1) >= Gb every displacement is met.
+    const double Tc = change(vhigh_end - vlow_end, L).T, R = std::max(0.0, T - Tc);
+    const double Tv = std::clamp((h - 0.5 * (v0 + v1) * Tc - v0 * R) / (v1 - v0), 0.0, R);
+    DoubleSProfile p = assemble(h, v0, v1, v1, Tv, L);
+    p.Tv0 = R - Tv;
+    p.T = T;
+    return p;
+  }
   const Change c0 = change(std::abs(vc - v0), L), c1 = change(std::abs(vc - v1), L);
   DoubleSProfile p = assemble(h, v0, vc, v1, T - c0.T - c1.T, L);
   p.T = T;

@@ -10,7 +10,7 @@
 namespace rvc::traj::detail {
 
 PiecewisePolynomial phases_to_trajectory(const std::vector<Phase>& phases, double t0, double total, double vscale,
-                                         int degree, double hold) {
+                                         int degree, double hold, const char* hint) {
   if (!(std::abs(t0) <= PiecewisePolynomial::kMaxTime))
     throw InvalidInput(str("t0=", t0, " is not a finite time within +-", PiecewisePolynomial::kMaxTime, " s"));
   // Only phases a few ulps long are absorbed (they would give equal breaks); anything
@@ -20,6 +20,9 @@ PiecewisePolynomial phases_to_trajectory(const std::vector<Phase>& phases, doubl
   kept.reserve(phases.size());
   for (const Phase& ph : phases) {
     const double len = ph.end - ph.start;
+    if (len < -min_len)
+      throw InvalidInput(str("a phase at t=", t0 + ph.start, " has the negative length ", len,
+                             " s: the profile's phases do not fit in its duration"));
     if (len > min_len) {
       kept.push_back(&ph);
       continue;
@@ -31,8 +34,7 @@ PiecewisePolynomial phases_to_trajectory(const std::vector<Phase>& phases, doubl
       // from displacements so small that the profile is a hold to any precision.)
       throw InvalidInput(str("a phase of ", len, " s at t=", t0 + ph.start, " changes the velocity by ", dv,
                              ", but times there resolve only to ", min_len, " s: accelerations up to about ",
-                             dv / min_len,
-                             " can be represented (lower the acceleration or jerk limits, or lengthen the phases)"));
+                             dv / min_len, " can be represented (", hint, ")"));
     }
   }
   if (kept.empty()) {  // no motion at all

@@ -40,16 +40,17 @@ struct Phase {
 /// The trajectory of `phases` (contiguous, the last ending at `total`), of degree 2 (all
 /// jerks zero) or 3. Phases only a few ulps long are absorbed by the phase after them; one
 /// that would change the velocity by more than rounding (relative to vscale) throws
-/// rvc::InvalidInput naming the phase and the time resolution. With every phase absorbed
-/// the result holds `hold` for `total`.
+/// rvc::InvalidInput naming the phase, the time resolution and `hint` (what to change). With
+/// every phase absorbed the result holds `hold` for `total`.
 PiecewisePolynomial phases_to_trajectory(const std::vector<Phase>& phases, double t0, double total, double vscale,
-                                         int degree, double hold);
+                                         int degree, double hold, const char* hint);
 
 /// Consecutive profiles of one axis (each with q1 and its duration T) as one trajectory from
 /// t0: append(profile, start, phases) adds a profile's phases starting at `start` and
-/// returns its largest speed.
+/// returns its largest speed; `hint` as phases_to_trajectory's.
 template <class Profile, class Append>
-PiecewisePolynomial profiles_to_trajectory(const std::vector<Profile>& segments, double t0, int degree, Append append) {
+PiecewisePolynomial profiles_to_trajectory(const std::vector<Profile>& segments, double t0, int degree, Append append,
+                                           const char* hint) {
   if (segments.empty()) throw InvalidInput("to_trajectory needs at least one profile");
   std::vector<Phase> phases;
   phases.reserve(7 * segments.size());
@@ -58,7 +59,7 @@ PiecewisePolynomial profiles_to_trajectory(const std::vector<Profile>& segments,
     vscale = std::max(vscale, append(seg, ts, phases));
     ts += seg.T;
   }
-  return phases_to_trajectory(phases, t0, ts, vscale, degree, segments.back().q1);
+  return phases_to_trajectory(phases, t0, ts, vscale, degree, segments.back().q1, hint);
 }
 
 }  // namespace rvc::traj::detail

@@ -26,7 +26,8 @@ double append_phases(const TrapezoidProfile& pr, double ts, std::vector<detail::
 }  // namespace
 
 PiecewisePolynomial to_trajectory(const std::vector<TrapezoidProfile>& segments, double t0) {
-  return detail::profiles_to_trajectory(segments, t0, 2, append_phases);
+  return detail::profiles_to_trajectory(segments, t0, 2, append_phases,
+                                        "lower amax or vmax, or lengthen tc or the duration");
 }
 
 PiecewisePolynomial trapezoidal(const Eigen::VectorXd& q0, const Eigen::VectorXd& q1, const TrapezoidalRequest& r,

@@ -71,8 +71,9 @@ def _path():
 
 
 def _trapezoid_along(path, vmax, amax):
-    """The path timed by one trapezoid in s, as fast as the joint limits allow: the limits on
-    s are the smallest vmax_j / |q'_j| and amax_j / (|q''_j| + |q'_j|) over the path."""
+    """The path timed by one trapezoid in s within the joint limits: from the bound on ds/dt
+    of the velocity limits and a bound on d2s/dt2, slowed down by time scaling until the
+    sampled joint velocities and accelerations hold (not the fastest trapezoid)."""
     s = path.sample(n=4001)
     v_s = float(np.min(vmax / np.maximum(np.abs(s.qd), 1e-12)))
     a_s = float(np.min(amax / (np.abs(s.qdd) * v_s**2 + np.abs(s.qd)).max(axis=0)))
@@ -184,9 +185,9 @@ def section() -> Section:
     sec.figures.append(
         Figure(
             f"J.{len(minimum_time) + 2}",
-            "A smooth 6-joint path timed by rvc.traj.time_optimal against one trapezoid in its parameter as fast "
-            "as the same limits allow: the time-optimal timing keeps some joint at a velocity or acceleration "
-            "limit at almost every instant",
+            "A smooth 6-joint path timed by rvc.traj.time_optimal against one trapezoid in its parameter within "
+            "the same limits (slowed by time scaling until they hold): the time-optimal timing keeps some joint "
+            "at a velocity or acceleration limit at almost every instant",
             {
                 **PATH_LIMITS,
                 "grid": 1000,

@@ -164,7 +164,8 @@ def _along_limited(ur5, path, orientation, q_start, config: TaskConfig, v: float
     """The joint path q(s) of `path` (IK at arc-length samples about sample_period * speed
     apart, a C2 spline through them clamped to the Jacobian's end tangents), timed by a
     double-S along the arc length (slowed down until the joints keep joint_limits) or, for
-    "time_optimal" moves other than the scan, by rvc.traj.time_optimal."""
+    "time_optimal" moves other than the scan, by rvc.traj.time_optimal. The result's samples
+    stay those of the joint path (its t in arc length, its qd = dq/ds); its trajectory is timed."""
     L = path.length
     q_path, jt = _robot.joint_path(
         ur5, path, q_start, orientation=orientation, spacing=config.sample_period * config.speed
@@ -173,7 +174,7 @@ def _along_limited(ur5, path, orientation, q_start, config: TaskConfig, v: float
     if config.timing == "time_optimal" and not scan:
         tr = traj.time_optimal(q_path, vmax=limits["qd"], amax=limits["qdd"], jmax=limits["qddd"])
         return replace(jt, trajectory=tr), None
-    j = config.jerk
+    j, total = config.jerk, 1.0
     for _ in range(8):
         timing = traj.double_s(0.0, L, vmax=v, amax=a, jmax=j)
         tr = _timing.compose(q_path, timing, config.sample_period / 4)
@@ -181,8 +182,10 @@ def _along_limited(ur5, path, orientation, q_start, config: TaskConfig, v: float
         if k <= 1.0:
             return replace(jt, trajectory=tr), traj.cartesian(path, timing, orientation=orientation)
         k *= 1.02  # time scaled by k: speeds / k, accelerations / k^2, jerks / k^3
-        v, a, j = v / k, a / k**2, j / k**3
-    raise rvc.InfeasibleTrajectoryError(f"the move needs {k:.2f} times longer than its timing even slowed down")
+        v, a, j, total = v / k, a / k**2, j / k**3, total * k
+    raise rvc.InfeasibleTrajectoryError(
+        f"the move still exceeds the joint limits by {k:.2f} in time after slowing down {total:.2f} times"
+    )
 
 
 def _line(ur5, T0, T1, q_start, config: TaskConfig, speed: float | None = None):

@@ -133,3 +133,25 @@ TEST(DoubleS, BadInputNamesTheValue) {
   s.duration = 0.5;
   EXPECT_NE(message([&] { plan_double_s(0, 1, s); }).find("below the minimum time"), std::string::npos);
 }
+
+TEST(DoubleS, DurationWhereNoCruiseBetweenTheEndVelocitiesFits) {
+  // h = 4, v0 = 0, v1 = 2, jmax = 1 (amax not reached): the minimum time is 3.38 s, and for
+  // durations up to 4 s two velocity changes through a cruise between 0 and 2 take longer than
+  // the duration. The profile then holds v0, changes once to v1 (2 sqrt(2) s) and holds v1.
+  DoubleSSpec s = spec(10, 100, 1, 0, 2);
+  s.duration = 3.5;
+  const DoubleSProfile p = plan_double_s(0, 4, s);
+  const double Tc = 2 * std::sqrt(2.0), R = 3.5 - Tc;
+  // Holds Tv0 at 0 and Tv at 2 with Tv0 + Tv = R and 2 Tv + (0 + 2) Tc / 2 = 4.
+  EXPECT_NEAR(p.Tv, (4 - Tc) / 2, 1e-12);
+  EXPECT_NEAR(p.Tv0, R - (4 - Tc) / 2, 1e-12);
+  EXPECT_NEAR(p.Ta, Tc, 1e-12);
+  const PiecewisePolynomial tr = one(0, 4, s);
+  EXPECT_NEAR(tr.duration(), 3.5, 1e-13);
+  check(tr, 0, 4, s);
+  // Every duration of that range is continuous and exact.
+  for (double T = 3.39; T < 4.1; T += 0.01) {
+    s.duration = T;
+    check(one(0, 4, s), 0, 4, s);
+  }
+}

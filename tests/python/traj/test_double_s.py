@@ -38,6 +38,19 @@ def check_profile(tr, q0, q1, v0, v1, vmax, amax, jmax, n=64):
     b = np.asarray(tr.breaks)
     inner = np.concatenate([b[:-1] + 1e-9 * (b[1:] - b[:-1]), b[1:] - 1e-9 * (b[1:] - b[:-1])])
     assert (np.abs(tr.sample(inner).qddd) <= lim[2] * (1 + 1e-9)).all()
+    # q, qd, qdd continuous at every break: each piece's end against the next one's start.
+    inner_breaks = b[1:-1]
+    if len(inner_breaks):
+        span = max(1.0, float(b[-1] - b[0]))
+        k = len(inner_breaks)
+        both = tr.sample(np.concatenate([inner_breaks - 1e-12 * span, inner_breaks]))
+        for x, scale in (
+            (both.q, max(1.0, float(np.max(np.abs(q1 - q0))))),
+            (both.qd, np.max(vmax)),
+            (both.qdd, np.max(amax)),
+        ):
+            x = np.reshape(x, (2 * k, -1))
+            np.testing.assert_allclose(x[:k], x[k:], rtol=0, atol=1e-9 * scale + 1e-11 * np.max(jmax) * span)
     scale = np.maximum(1.0, np.abs(q1 - q0))
     np.testing.assert_allclose(s.q[0], q0, rtol=0, atol=1e-12 * scale.max())
     np.testing.assert_allclose(s.q[-1], q1, rtol=0, atol=1e-12 * scale.max())
@@ -182,6 +195,48 @@ def test_given_duration(v0, v1):
         check_profile(tr, 0.0, 2.0, v0, v1, vmax, amax, jmax, n=1001)
     with pytest.raises(rvc.InfeasibleTrajectoryError, match="below the minimum time"):
         traj.double_s(0.0, 2.0, v0=v0, v1=v1, vmax=vmax, amax=amax, jmax=jmax, duration=0.99 * fast.duration)
+
+
+@pytest.mark.parametrize("kind", ["moving", "reversing"])
+def test_given_durations_over_a_campaign(kind):
+    # Durations from the minimum to 1.5 times it, end velocities differing: where two velocity
+    # changes between v0 and v1 no longer fit, the profile holds v0, changes once and holds v1.
+    rng = np.random.default_rng({"moving": 21, "reversing": 22}[kind])
+    planned = too_long = 0
+    while planned < 1500:
+        q0, q1, v0, v1, vmax, amax, jmax = draw_case(rng, kind)
+        try:
+            fast = traj.double_s(q0, q1, v0=v0, v1=v1, vmax=vmax, amax=amax, jmax=jmax)
+        except rvc.InfeasibleTrajectoryError:
+            continue
+        T = fast.duration * rng.uniform(1.0, 1.5)
+        try:
+            tr = traj.double_s(q0, q1, v0=v0, v1=v1, vmax=vmax, amax=amax, jmax=jmax, duration=T)
+        except rvc.InfeasibleTrajectoryError as e:
+            assert "too long" in str(e)
+            too_long += 1
+            continue
+        assert tr.duration == pytest.approx(T, rel=1e-12)
+        check_profile(tr, q0, q1, v0, v1, vmax, amax, jmax, n=16)
+        planned += 1
+    assert too_long < planned
+
+
+def test_synchronised_and_multipoint_with_end_velocities_are_continuous():
+    # Synchronising re-solves the faster axes for a longer duration: with v0 != v1 that is where
+    # two velocity changes may not fit.
+    rng = np.random.default_rng(5)
+    for _ in range(300):
+        q0, q1 = rng.uniform(-1, 1, 2), rng.uniform(-1, 1, 2)
+        v1 = rng.uniform(-1, 1, 2) * 0.9
+        try:
+            tr = traj.double_s(q0, q1, vmax=1.0, amax=1.0, jmax=10.0, v1=v1)
+        except rvc.InfeasibleTrajectoryError:
+            continue
+        check_profile(tr, q0, q1, [0, 0], v1, [1.0, 1.0], [1.0, 1.0], [10.0, 10.0], n=16)
+    for q in ([[0, 0], [0.6, 0.29], [1.2, 0]], [[0, 0], [0.6, 0.28], [1.3, 0.5], [0.2, 0.9]]):
+        tr = traj.multipoint_double_s(q, vmax=1.0, amax=1.0, jmax=10.0)
+        check_profile(tr, q[0], q[-1], [0, 0], [0, 0], [1.0, 1.0], [1.0, 1.0], [10.0, 10.0], n=16)
 
 
 def test_rest_to_rest_stretched_lowers_the_cruise():

@@ -18,11 +18,13 @@ namespace rvc::traj {
 /// a constant acceleration alim for Ta - 2 Tj (absent when amax is not reached), jerk -+jmax
 /// for Tj. alim1 and alim2 carry the sign of their phase (alim2 < 0 when decelerating).
 /// Minimum-time profiles have vp >= max(v0, v1); profiles stretched to a longer duration
-/// may cruise below an end velocity.
+/// may cruise below an end velocity, and where no cruise velocity between v0 != v1 fits
+/// (two velocity changes would not fit in the duration) they hold v0 for Tv0 first, then
+/// change once to vp = v1 and hold it.
 struct DoubleSProfile {
   double q0 = 0.0, q1 = 0.0, h = 0.0, sigma = 1.0;
   double v0 = 0.0, vp = 0.0, v1 = 0.0;
-  double Tj1 = 0.0, Ta = 0.0, Tv = 0.0, Tj2 = 0.0, Td = 0.0, T = 0.0;
+  double Tv0 = 0.0, Tj1 = 0.0, Ta = 0.0, Tv = 0.0, Tj2 = 0.0, Td = 0.0, T = 0.0;
   double alim1 = 0.0, alim2 = 0.0, jmax = 0.0;
 };
 
