@@ -79,6 +79,7 @@ rvc_add_module(traj
     cpp/src/traj/linear_solvers.cpp
     cpp/src/traj/spline_support.cpp
     cpp/src/traj/cubic_spline.cpp
+    cpp/src/traj/bspline.cpp
     cpp/src/traj/smoothing_spline.cpp
     cpp/src/traj/path.cpp
     cpp/src/traj/cartesian.cpp

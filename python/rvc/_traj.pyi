@@ -7,7 +7,7 @@ import matplotlib.figure
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CartesianSample', 'CartesianTrajectory', 'Path', 'Sample', 'Trajectory', 'arc', 'arc_through', 'cartesian', 'compose', 'concatenate', 'cubic_spline', 'double_s', 'line', 'multipoint_double_s', 'multipoint_trapezoidal', 'polynomial', 'smoothing_spline', 'sphere_path', 'time_optimal', 'trapezoidal']
+__all__: list[str] = ['CartesianSample', 'CartesianTrajectory', 'Path', 'Sample', 'Trajectory', 'arc', 'arc_through', 'bspline', 'bspline_fit', 'cartesian', 'compose', 'concatenate', 'cubic_spline', 'double_s', 'line', 'multipoint_double_s', 'multipoint_trapezoidal', 'polynomial', 'smoothing_spline', 'sphere_path', 'time_optimal', 'trapezoidal']
 class CartesianSample:
     """
     Samples of a Cartesian trajectory.
@@ -255,6 +255,34 @@ def arc(*, center: numpy.typing.ArrayLike, start: numpy.typing.ArrayLike, normal
 def arc_through(p0: numpy.typing.ArrayLike, p_mid: numpy.typing.ArrayLike, p1: numpy.typing.ArrayLike) -> Path:
     """
     The circular arc from p0 through p_mid to p1.
+    """
+def bspline(t: numpy.typing.ArrayLike, q: numpy.typing.ArrayLike, degree: int = 3, *, bc: typing.Any = None, knots: numpy.typing.ArrayLike | None = None) -> Trajectory:
+    """
+    Interpolating B-spline of any degree (1..7) through (t, q), q of shape (n,) or (n, dof) (B&M 8.4).
+    
+    bc: None (no end conditions: scipy's "not-a-knot" knots), "clamped" (the derivatives 1 ..
+    (degree - 1)/2 zero at both ends; degree 3: zero end velocities), "natural" (the
+    derivatives (degree + 1)/2 .. degree - 1 zero; degree 3: zero end accelerations), or a pair
+    ([(order, value), ...], [(order, value), ...]) of derivative conditions at t[0] and t[-1]
+    (values per axis). Without knots, degree copies of the ends around t when there are end
+    conditions. The control points solve the banded collocation system; the result is the
+    polynomial of every knot span (a Trajectory of that degree), the same curve as scipy's
+    make_interp_spline on the same knots.
+    
+    Raises rvc.InvalidInputError for fewer points than the degree needs, times not strictly
+    increasing, knots of the wrong count, decreasing or repeated more than degree + 1 times,
+    or knots that do not fit the points (a singular system), naming the value.
+    """
+def bspline_fit(t: numpy.typing.ArrayLike, q: numpy.typing.ArrayLike, degree: int = 3, *, n_ctrl: int | None = None, knots: numpy.typing.ArrayLike | None = None, weights: numpy.typing.ArrayLike | None = None, smoothing: float | None = None) -> Trajectory:
+    """
+    Least-squares B-spline of any degree (1..7) approximating (t, q) (B&M 8.6).
+    
+    Give n_ctrl (that many control points on clamped knots with evenly spaced interior knots
+    over [min t, max t]) or knots. Minimises sum_i w_i |q_i - s(t_i)|^2 + smoothing *
+    integral |s^(m)|^2 with m = (degree + 1) // 2 (degree 3: the second derivative) over the
+    knots' span; weights default to 1, smoothing to 0 (scipy's make_lsq_spline). t need only
+    be non-decreasing. Without smoothing every knot span needs data, or rvc.InvalidInputError
+    names the empty span.
     """
 def cartesian(path: Path, timing: Trajectory, *, orientation: numpy.typing.ArrayLike = 'frenet') -> CartesianTrajectory:
     """

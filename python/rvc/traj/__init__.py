@@ -18,6 +18,8 @@ from rvc._traj import (
     Trajectory,
     arc,
     arc_through,
+    bspline,
+    bspline_fit,
     cartesian,
     compose,
     concatenate,
@@ -42,6 +44,8 @@ double_s = checked(double_s)
 multipoint_double_s = checked(multipoint_double_s)
 time_optimal = checked(time_optimal)
 cubic_spline = checked(cubic_spline)
+bspline = checked(bspline)
+bspline_fit = checked(bspline_fit)
 smoothing_spline = checked(smoothing_spline)
 arc = checked(arc)
 compose = checked(compose)
@@ -56,6 +60,8 @@ __all__ = [
     "Trajectory",
     "arc",
     "arc_through",
+    "bspline",
+    "bspline_fit",
     "cartesian",
     "compose",
     "concatenate",

@@ -1,0 +1,53 @@
+// B-splines of any degree (B&M chapter 8): interpolation and least-squares approximation,
+// returned as the piecewise polynomials of their knot spans.
+#pragma once
+
+#include <Eigen/Core>
+#include <utility>
+#include <vector>
+
+#include "rvc/traj/piecewise_polynomial.hpp"
+
+namespace rvc::traj {
+
+/// Derivative conditions at one end of an interpolating B-spline: (order >= 1, value per
+/// axis) pairs.
+using BSplineEnd = std::vector<std::pair<int, Eigen::VectorXd>>;
+
+/// The knot vector scipy's make_interp_spline uses without end conditions ("not-a-knot"):
+/// degree + 1 copies of each end, and inside the data sites without those next to the ends
+/// (odd degree) or the midpoints between sites without the first and last degree/2 (even).
+Eigen::VectorXd not_a_knot_knots(const Eigen::VectorXd& t, int degree);
+
+/// degree copies of each end around the data sites: the knots of an interpolating spline
+/// with degree - 1 end conditions.
+Eigen::VectorXd end_condition_knots(const Eigen::VectorXd& t, int degree);
+
+/// Clamped (degree + 1 copies of each end) knots on [t0, t1] with n_ctrl - degree - 1
+/// interior knots evenly spaced: the knots of a spline with n_ctrl control points.
+Eigen::VectorXd uniform_knots(double t0, double t1, int n_ctrl, int degree);
+
+/// The interpolating B-spline of `degree` (1..7) through (t_i, q_i), q of shape (n, dof),
+/// on `knots` (n + number of end conditions + degree + 1 of them, non-decreasing, no knot
+/// more than degree + 1 times), with the end conditions `left` at t_0 and `right` at t_n.
+/// The control points solve the banded collocation system (B&M 8.4) by Gaussian elimination
+/// with partial pivoting; the result is the polynomial of every non-empty knot span on
+/// [knots[degree], knots[n_ctrl]], so it evaluates as fast as any Trajectory.
+///
+/// Throws rvc::InvalidInput for non-finite or non-increasing t, a degree outside 1..7,
+/// fewer points than the degree needs, knots of the wrong count, decreasing, too often
+/// repeated or not covering t, a condition order outside 1..degree, or a singular system
+/// (the knots violate the Schoenberg-Whitney conditions), naming the value.
+PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, int degree,
+                            const Eigen::VectorXd& knots, const BSplineEnd& left = {}, const BSplineEnd& right = {});
+
+/// The least-squares B-spline of `degree` on `knots` through the data (t_i, q_i) with
+/// weights w_i (empty: all 1), minimising
+///   sum_i w_i |q_i - s(t_i)|^2 + smoothing * integral |s^(m)(t)|^2 dt,  m = (degree + 1) / 2
+/// over the knots' span (B&M 8.6), by the banded normal equations. t need only be
+/// non-decreasing. Without smoothing every knot span needs data (Schoenberg-Whitney), else
+/// rvc::InvalidInput names the span.
+PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, int degree,
+                                const Eigen::VectorXd& knots, const Eigen::VectorXd& weights, double smoothing);
+
+}  // namespace rvc::traj

@@ -1,0 +1,353 @@
+// B-spline interpolation and least squares (B&M chapter 8), converted to piecewise
+// polynomials. Basis functions and their derivatives by the Cox-de Boor recursion (Piegl and
+// Tiller, The NURBS Book, algorithms A2.1-A2.3).
+#include "rvc/traj/bspline.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "rvc/error.hpp"
+
+namespace rvc::traj {
+namespace {
+
+constexpr int kMaxBSplineDegree = PiecewisePolynomial::kMaxDegree;
+using Ders = std::array<std::array<double, kMaxBSplineDegree + 1>, kMaxBSplineDegree + 1>;
+
+// The span s (k <= s < n_ctrl) with U[s] <= x < U[s + 1], the last non-empty one at the end.
+int find_span(const Eigen::VectorXd& U, int n_ctrl, int k, double x) {
+  if (x >= U[n_ctrl]) {
+    int s = n_ctrl - 1;
+    while (s > k && !(U[s] < U[s + 1])) --s;
+    return s;
+  }
+  const double* first = U.data() + k + 1;
+  const double* last = U.data() + n_ctrl;
+  return static_cast<int>(std::upper_bound(first, last, x) - U.data()) - 1;
+}
+
+// ders[d][r]: derivative d of the basis function s - k + r at x, d = 0..nd (A2.3).
+void basis_ders(const Eigen::VectorXd& U, int s, double x, int k, int nd, Ders& ders) {
+  double ndu[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1], left[kMaxBSplineDegree + 1], right[kMaxBSplineDegree + 1],
+      a[2][kMaxBSplineDegree + 1];
+  ndu[0][0] = 1.0;
+  for (int j = 1; j <= k; ++j) {
+    left[j] = x - U[s + 1 - j];
+    right[j] = U[s + j] - x;
+    double saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      ndu[j][r] = right[r + 1] + left[j - r];
+      const double temp = ndu[r][j - 1] / ndu[j][r];
+      ndu[r][j] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    ndu[j][j] = saved;
+  }
+  for (int j = 0; j <= k; ++j) ders[0][j] = ndu[j][k];
+  for (int r = 0; r <= k; ++r) {
+    int s1 = 0, s2 = 1;
+    a[0][0] = 1.0;
+    for (int d = 1; d <= nd; ++d) {
+      double v = 0.0;
+      const int rk = r - d, pk = k - d;
+      if (r >= d) {
+        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
+        v = a[s2][0] * ndu[rk][pk];
+      }
+      const int j1 = rk >= -1 ? 1 : -rk, j2 = r - 1 <= pk ? d - 1 : k - r;
+      for (int j = j1; j <= j2; ++j) {
+        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
+        v += a[s2][j] * ndu[rk + j][pk];
+      }
+      if (r <= pk) {
+        a[s2][d] = -a[s1][d - 1] / ndu[pk + 1][r];
+        v += a[s2][d] * ndu[r][pk];
+      }
+      ders[d][r] = v;
+      std::swap(s1, s2);
+    }
+  }
+  double f = k;
+  for (int d = 1; d <= nd; ++d) {
+    for (int j = 0; j <= k; ++j) ders[d][j] *= f;
+    f *= k - d;
+  }
+}
+
+// A banded matrix with room for the fill-in of partial pivoting (LAPACK's dgbtrf layout in
+// rows): row r holds columns r - kl .. r + kl + ku.
+class Band {
+ public:
+  Band(int n, int kl, int ku) : n_(n), kl_(kl), ku_(ku), w_(2 * kl + ku + 1), a_(std::size_t(n) * w_, 0.0) {}
+  double& at(int r, int c) { return a_[std::size_t(r) * w_ + (c - r + kl_)]; }
+
+  // Solves A X = B in place (B: n x m, row-major); false for a (numerically) singular A.
+  bool solve(Eigen::MatrixXd& B) {
+    const int m = static_cast<int>(B.cols());
+    double scale = 0.0;
+    for (double x : a_) scale = std::max(scale, std::abs(x));
+    const double tiny = 64 * std::numeric_limits<double>::epsilon() * scale;
+    for (int j = 0; j < n_; ++j) {
+      const int last = std::min(n_ - 1, j + kl_), right = std::min(n_ - 1, j + kl_ + ku_);
+      int p = j;
+      for (int r = j + 1; r <= last; ++r)
+        if (std::abs(at(r, j)) > std::abs(at(p, j))) p = r;
+      if (!(std::abs(at(p, j)) > tiny)) return false;
+      if (p != j) {
+        for (int c = j; c <= right; ++c) std::swap(at(j, c), at(p, c));
+        B.row(j).swap(B.row(p));
+      }
+      const double inv = 1.0 / at(j, j);
+      for (int r = j + 1; r <= last; ++r) {
+        const double f = at(r, j) * inv;
+        if (f == 0.0) continue;
+        for (int c = j; c <= right; ++c) at(r, c) -= f * at(j, c);
+        for (int i = 0; i < m; ++i) B(r, i) -= f * B(j, i);
+      }
+    }
+    for (int j = n_ - 1; j >= 0; --j) {
+      const int right = std::min(n_ - 1, j + kl_ + ku_);
+      for (int c = j + 1; c <= right; ++c) B.row(j) -= at(j, c) * B.row(c);
+      B.row(j) /= at(j, j);
+    }
+    return true;
+  }
+
+ private:
+  int n_, kl_, ku_, w_;
+  std::vector<double> a_;
+};
+
+void check_degree(int k) {
+  if (k < 1 || k > kMaxBSplineDegree) throw InvalidInput(str("degree=", k, " is outside 1..", kMaxBSplineDegree));
+}
+
+void check_data(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, bool strict) {
+  if (q.rows() != t.size()) throw InvalidInput(str("q has ", q.rows(), " rows but t has ", t.size(), " entries"));
+  if (q.cols() < 1) throw InvalidInput("q has no axes");
+  for (Eigen::Index i = 0; i < t.size(); ++i) {
+    if (!std::isfinite(t[i])) throw InvalidInput(str("t[", i, "]=", t[i], " is not finite"));
+    if (i > 0 && (strict ? !(t[i] > t[i - 1]) : t[i] < t[i - 1]))
+      throw InvalidInput(str("t[", i, "]=", t[i], strict ? " is not after" : " is before", " t[", i - 1, "]=", t[i - 1],
+                             strict ? ": times must increase strictly" : ": times must not decrease"));
+    for (Eigen::Index a = 0; a < q.cols(); ++a)
+      if (!std::isfinite(q(i, a))) throw InvalidInput(str("q[", i, ", ", a, "]=", q(i, a), " is not finite"));
+  }
+}
+
+// Knots: finite, non-decreasing, no knot more than k + 1 times, n_ctrl + k + 1 of them.
+void check_knots(const Eigen::VectorXd& U, int k, int n_ctrl) {
+  if (U.size() != n_ctrl + k + 1)
+    throw InvalidInput(
+        str("knots has ", U.size(), " entries; ", n_ctrl, " control points of degree ", k, " need ", n_ctrl + k + 1));
+  int run = 1;
+  for (Eigen::Index i = 0; i < U.size(); ++i) {
+    if (!std::isfinite(U[i])) throw InvalidInput(str("knots[", i, "]=", U[i], " is not finite"));
+    if (i == 0) continue;
+    if (U[i] < U[i - 1])
+      throw InvalidInput(
+          str("knots[", i, "]=", U[i], " is below knots[", i - 1, "]=", U[i - 1], ": knots must not decrease"));
+    run = U[i] == U[i - 1] ? run + 1 : 1;
+    if (run > k + 1)
+      throw InvalidInput(str("knot ", U[i], " appears ", run, " times: at most degree + 1 = ", k + 1, " are allowed"));
+  }
+  if (!(U[k] < U[n_ctrl])) throw InvalidInput(str("the knots span no interval: knots[", k, "] == knots[", n_ctrl, "]"));
+}
+
+// The pieces of the spline with control points P (n_ctrl x dof) on every non-empty span.
+PiecewisePolynomial to_pieces(const Eigen::VectorXd& U, int k, const Eigen::MatrixXd& P) {
+  const int n_ctrl = static_cast<int>(P.rows()), dof = static_cast<int>(P.cols());
+  std::vector<double> breaks, coeffs;
+  breaks.reserve(n_ctrl - k + 1);
+  coeffs.reserve(std::size_t(n_ctrl - k) * dof * (k + 1));
+  Ders D;
+  double fact[kMaxBSplineDegree + 1] = {1.0};
+  for (int j = 1; j <= k; ++j) fact[j] = fact[j - 1] * j;
+  for (int s = k; s < n_ctrl; ++s) {
+    if (!(U[s] < U[s + 1])) continue;
+    breaks.push_back(U[s]);
+    basis_ders(U, s, U[s], k, k, D);
+    for (int a = 0; a < dof; ++a)
+      for (int j = 0; j <= k; ++j) {
+        double c = 0.0;
+        for (int r = 0; r <= k; ++r) c += D[j][r] * P(s - k + r, a);
+        coeffs.push_back(c / fact[j]);
+      }
+  }
+  breaks.push_back(U[n_ctrl]);
+  return PiecewisePolynomial(std::move(breaks), dof, k, std::move(coeffs));
+}
+
+}  // namespace
+
+Eigen::VectorXd not_a_knot_knots(const Eigen::VectorXd& t, int k) {
+  check_degree(k);
+  const Eigen::Index n = t.size();
+  if (n < k + 1) throw InvalidInput(str("degree ", k, " needs at least ", k + 1, " points, got ", n));
+  std::vector<double> inner;
+  if (k % 2 == 1) {
+    const int k2 = (k + 1) / 2;
+    for (Eigen::Index i = k2; i < n - k2; ++i) inner.push_back(t[i]);
+  } else {
+    const int k2 = k / 2;
+    for (Eigen::Index i = k2; i < n - 1 - k2; ++i) inner.push_back(0.5 * (t[i] + t[i + 1]));
+  }
+  Eigen::VectorXd U(2 * (k + 1) + inner.size());
+  U.head(k + 1).setConstant(t[0]);
+  for (std::size_t i = 0; i < inner.size(); ++i) U[k + 1 + i] = inner[i];
+  U.tail(k + 1).setConstant(t[n - 1]);
+  return U;
+}
+
+Eigen::VectorXd end_condition_knots(const Eigen::VectorXd& t, int k) {
+  check_degree(k);
+  if (t.size() < 2) throw InvalidInput(str("at least 2 points are needed, got ", t.size()));
+  Eigen::VectorXd U(t.size() + 2 * k);
+  U.head(k).setConstant(t[0]);
+  U.segment(k, t.size()) = t;
+  U.tail(k).setConstant(t[t.size() - 1]);
+  return U;
+}
+
+Eigen::VectorXd uniform_knots(double t0, double t1, int n_ctrl, int k) {
+  check_degree(k);
+  if (n_ctrl < k + 1) throw InvalidInput(str("n_ctrl=", n_ctrl, " is below degree + 1 = ", k + 1));
+  if (!(std::isfinite(t0) && std::isfinite(t1) && t1 > t0))
+    throw InvalidInput(str("the interval [", t0, ", ", t1, "] is not a finite, non-empty interval"));
+  Eigen::VectorXd U(n_ctrl + k + 1);
+  const int inner = n_ctrl - k - 1;
+  for (int i = 0; i <= k; ++i) U[i] = t0, U[n_ctrl + i] = t1;
+  for (int i = 1; i <= inner; ++i) U[k + i] = t0 + (t1 - t0) * i / (inner + 1);
+  return U;
+}
+
+PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, int k, const Eigen::VectorXd& U,
+                            const BSplineEnd& left, const BSplineEnd& right) {
+  check_degree(k);
+  check_data(t, q, true);
+  const int n = static_cast<int>(t.size()), dof = static_cast<int>(q.cols());
+  const int nl = static_cast<int>(left.size()), nr = static_cast<int>(right.size());
+  if (n + nl + nr < k + 1)
+    throw InvalidInput(str("degree ", k, " needs at least ", k + 1, " points and end conditions, got ", n + nl + nr));
+  const int N = n + nl + nr;
+  check_knots(U, k, N);
+  if (t[0] < U[k] || t[n - 1] > U[N])
+    throw InvalidInput(str("the points span [", t[0], ", ", t[n - 1], "] beyond the knots' [", U[k], ", ", U[N], "]"));
+  for (const auto* end : {&left, &right})
+    for (const auto& [order, value] : *end) {
+      if (order < 1 || order > k) throw InvalidInput(str("an end condition of order ", order, " is outside 1..", k));
+      if (value.size() != dof)
+        throw InvalidInput(str("an end condition has ", value.size(), " values but q has ", dof, " axes"));
+      for (Eigen::Index a = 0; a < dof; ++a)
+        if (!std::isfinite(value[a])) throw InvalidInput(str("an end condition value ", value[a], " is not finite"));
+    }
+  // Rows: the left conditions, the points, the right conditions; row r has its k + 1
+  // entries from column c0(r).
+  std::vector<int> spans(N);
+  Eigen::MatrixXd B(N, dof);
+  int kl = 0, ku = 0;
+  auto span_of = [&](int r) {
+    const double x = r < nl ? t[0] : r >= nl + n ? t[n - 1] : t[r - nl];
+    return find_span(U, N, k, x);
+  };
+  for (int r = 0; r < N; ++r) {
+    spans[r] = span_of(r);
+    const int c0 = spans[r] - k;
+    kl = std::max(kl, r - c0);
+    ku = std::max(ku, c0 + k - r);
+  }
+  Band A(N, kl, ku);
+  Ders D;
+  for (int r = 0; r < N; ++r) {
+    int order = 0;
+    double x;
+    if (r < nl) {
+      order = left[r].first, x = t[0], B.row(r) = left[r].second.transpose();
+    } else if (r >= nl + n) {
+      order = right[r - nl - n].first, x = t[n - 1], B.row(r) = right[r - nl - n].second.transpose();
+    } else {
+      x = t[r - nl], B.row(r) = q.row(r - nl);
+    }
+    basis_ders(U, spans[r], x, k, order, D);
+    for (int j = 0; j <= k; ++j) A.at(r, spans[r] - k + j) = D[order][j];
+  }
+  if (!A.solve(B))
+    throw InvalidInput(
+        str("the interpolation system is singular: the knots do not fit the points (each control "
+            "point's support must hold a point or an end condition: Schoenberg-Whitney)"));
+  return to_pieces(U, k, B);
+}
+
+PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, int k, const Eigen::VectorXd& U,
+                                const Eigen::VectorXd& w, double smoothing) {
+  check_degree(k);
+  check_data(t, q, false);
+  const int n = static_cast<int>(t.size()), dof = static_cast<int>(q.cols());
+  if (!(std::isfinite(smoothing) && smoothing >= 0.0))
+    throw InvalidInput(str("smoothing=", smoothing, " must be finite and >= 0"));
+  if (w.size() != 0 && w.size() != n) throw InvalidInput(str("weights has ", w.size(), " entries but t has ", n));
+  for (Eigen::Index i = 0; i < w.size(); ++i)
+    if (!(std::isfinite(w[i]) && w[i] >= 0.0)) throw InvalidInput(str("weights[", i, "]=", w[i], " must be >= 0"));
+  const int N = static_cast<int>(U.size()) - k - 1;
+  if (N < k + 1) throw InvalidInput(str("knots has ", U.size(), " entries: degree ", k, " needs at least ", 2 * k + 2));
+  check_knots(U, k, N);
+  if (n < 1 || t[0] < U[k] || t[n - 1] > U[N])
+    throw InvalidInput(str("the points span [", n ? t[0] : 0.0, ", ", n ? t[n - 1] : 0.0, "] beyond the knots' [", U[k],
+                           ", ", U[N], "]"));
+  Band A(N, k, k);
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(N, dof);
+  Ders D;
+  for (int i = 0; i < n; ++i) {
+    const int s = find_span(U, N, k, t[i]);
+    basis_ders(U, s, t[i], k, 0, D);
+    const double wi = w.size() ? w[i] : 1.0;
+    for (int a = 0; a <= k; ++a) {
+      for (int b = 0; b <= k; ++b) A.at(s - k + a, s - k + b) += wi * D[0][a] * D[0][b];
+      B.row(s - k + a) += wi * D[0][a] * q.row(i);
+    }
+  }
+  if (smoothing > 0.0) {
+    // integral of B_a^(m) B_b^(m): Gauss-Legendre with k - m + 1 points per span is exact
+    // for the degree 2 (k - m) products.
+    const int m = (k + 1) / 2, g = k - m + 1;
+    static const double nodes[5][5] = {
+        {0.0},
+        {-0.5773502691896257, 0.5773502691896257},
+        {-0.7745966692414834, 0.0, 0.7745966692414834},
+        {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526},
+        {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640}};
+    static const double weights[5][5] = {
+        {2.0},
+        {1.0, 1.0},
+        {0.5555555555555556, 0.8888888888888888, 0.5555555555555556},
+        {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538},
+        {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665, 0.2369268850561891}};
+    for (int s = k; s < N; ++s) {
+      const double h = U[s + 1] - U[s];
+      if (!(h > 0.0)) continue;
+      for (int p = 0; p < g; ++p) {
+        const double x = U[s] + 0.5 * h * (1.0 + nodes[g - 1][p]), wq = 0.5 * h * weights[g - 1][p];
+        basis_ders(U, s, x, k, m, D);
+        for (int a = 0; a <= k; ++a)
+          for (int b = 0; b <= k; ++b) A.at(s - k + a, s - k + b) += smoothing * wq * D[m][a] * D[m][b];
+      }
+    }
+  }
+  if (!A.solve(B)) {
+    int empty = k;
+    for (int s = k; s < N; ++s) {
+      const bool has = std::any_of(t.data(), t.data() + n, [&](double x) { return x >= U[s] && x <= U[s + 1]; });
+      if (U[s] < U[s + 1] && !has) {
+        empty = s;
+        break;
+      }
+    }
+    throw InvalidInput(str("the least-squares system is singular: the knot span [", U[empty], ", ", U[empty + 1],
+                           "] holds no data (add points, remove knots or smooth)"));
+  }
+  return to_pieces(U, k, B);
+}
+
+}  // namespace rvc::traj
