@@ -28,8 +28,8 @@ int find_span(const Eigen::VectorXd& U, int n_ctrl, int k, double x) {
   return static_cast<int>(std::upper_bound(first, last, x) - U.data()) - 1;
 }
 
-// ders[d][r]: derivative d of the basis function s - k + r at x, d = 0..nd (A2.3).
-void basis_ders(const Eigen::VectorXd& U, int s, double x, int k, int nd, Ders& ders) {
+// ders[d][r]: derivative d of the basis function s - k + r at x, d = 0..n_ders (A2.3).
+void basis_ders(const Eigen::VectorXd& U, int s, double x, int k, int n_ders, Ders& ders) {
   double ndu[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1], left[kMaxBSplineDegree + 1], right[kMaxBSplineDegree + 1],
       a[2][kMaxBSplineDegree + 1];
   ndu[0][0] = 1.0;
@@ -49,7 +49,7 @@ void basis_ders(const Eigen::VectorXd& U, int s, double x, int k, int nd, Ders& 
   for (int r = 0; r <= k; ++r) {
     int s1 = 0, s2 = 1;
     a[0][0] = 1.0;
-    for (int d = 1; d <= nd; ++d) {
+    for (int d = 1; d <= n_ders; ++d) {
       double v = 0.0;
       const int rk = r - d, pk = k - d;
       if (r >= d) {
@@ -70,7 +70,7 @@ void basis_ders(const Eigen::VectorXd& U, int s, double x, int k, int nd, Ders& 
     }
   }
   double f = k;
-  for (int d = 1; d <= nd; ++d) {
+  for (int d = 1; d <= n_ders; ++d) {
     for (int j = 0; j <= k; ++j) ders[d][j] *= f;
     f *= k - d;
   }
