@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "rvc/error.hpp"
+#include "rvc/traj/bspline.hpp"
 #include "rvc/traj/double_s.hpp"
 
 using namespace rvc::traj;
@@ -52,6 +53,17 @@ int main() {
         per_call([&](int i) { sink += to_trajectory({plan_double_s(0.0, c[i].h, c[i].spec)}, 0.0).t1(); }, N);
     std::printf("double-S %-22s plan %7.3f us, plan + Trajectory %7.3f us\n",
                 set == &rest ? "rest to rest," : "with end velocities,", plan * 1e6, both * 1e6);
+  }
+  // Interpolating B-splines through 100,000 points, one axis.
+  const int n = 100000;
+  Eigen::VectorXd t(n);
+  Eigen::MatrixXd q(n, 1);
+  double x = 0.0, y = 0.0;
+  for (int i = 0; i < n; ++i) t[i] = x += 0.5 + u(rng), q(i, 0) = y += u(rng) - 0.5;
+  for (int k : {3, 5}) {
+    const Eigen::VectorXd U = not_a_knot_knots(t, k);
+    const double build = per_call([&](int) { sink += bspline(t, q, k, U).t1(); }, 3);
+    std::printf("B-spline of degree %d through 1e5 points: %7.3f ms\n", k, build * 1e3);
   }
   return sink > 0.0 ? 0 : 1;
 }

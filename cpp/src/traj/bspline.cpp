@@ -28,10 +28,19 @@ int find_span(const Eigen::VectorXd& U, int n_ctrl, int k, double x) {
   return static_cast<int>(std::upper_bound(first, last, x) - U.data()) - 1;
 }
 
+// find_span for non-decreasing x, from the span `s` of the previous x.
+int next_span(const Eigen::VectorXd& U, int n_ctrl, int k, double x, int s) {
+  if (x >= U[n_ctrl]) return find_span(U, n_ctrl, k, x);
+  while (s + 1 < n_ctrl && U[s + 1] <= x) ++s;
+  return s;
+}
+
 // ders[d][r]: derivative d of the basis function s - k + r at x, d = 0..n_ders (A2.3).
 void basis_ders(const Eigen::VectorXd& U, int s, double x, int k, int n_ders, Ders& ders) {
-  double ndu[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1], left[kMaxBSplineDegree + 1], right[kMaxBSplineDegree + 1],
-      a[2][kMaxBSplineDegree + 1];
+  // ndu: basis functions (upper triangle) and knot differences (lower), whose reciprocals
+  // (inv) serve every derivative.
+  double ndu[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1], inv[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1],
+      left[kMaxBSplineDegree + 1], right[kMaxBSplineDegree + 1], a[2][kMaxBSplineDegree + 1];
   ndu[0][0] = 1.0;
   for (int j = 1; j <= k; ++j) {
     left[j] = x - U[s + 1 - j];
@@ -39,30 +48,31 @@ void basis_ders(const Eigen::VectorXd& U, int s, double x, int k, int n_ders, De
     double saved = 0.0;
     for (int r = 0; r < j; ++r) {
       ndu[j][r] = right[r + 1] + left[j - r];
-      const double temp = ndu[r][j - 1] / ndu[j][r];
+      inv[j][r] = 1.0 / ndu[j][r];
+      const double temp = ndu[r][j - 1] * inv[j][r];
       ndu[r][j] = saved + right[r + 1] * temp;
       saved = left[j - r] * temp;
     }
     ndu[j][j] = saved;
   }
   for (int j = 0; j <= k; ++j) ders[0][j] = ndu[j][k];
-  for (int r = 0; r <= k; ++r) {
+  for (int r = 0; r <= k && n_ders > 0; ++r) {
     int s1 = 0, s2 = 1;
     a[0][0] = 1.0;
     for (int d = 1; d <= n_ders; ++d) {
       double v = 0.0;
       const int rk = r - d, pk = k - d;
       if (r >= d) {
-        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
+        a[s2][0] = a[s1][0] * inv[pk + 1][rk];
         v = a[s2][0] * ndu[rk][pk];
       }
       const int j1 = rk >= -1 ? 1 : -rk, j2 = r - 1 <= pk ? d - 1 : k - r;
       for (int j = j1; j <= j2; ++j) {
-        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
+        a[s2][j] = (a[s1][j] - a[s1][j - 1]) * inv[pk + 1][rk + j];
         v += a[s2][j] * ndu[rk + j][pk];
       }
       if (r <= pk) {
-        a[s2][d] = -a[s1][d - 1] / ndu[pk + 1][r];
+        a[s2][d] = -a[s1][d - 1] * inv[pk + 1][r];
         v += a[s2][d] * ndu[r][pk];
       }
       ders[d][r] = v;
@@ -248,12 +258,10 @@ PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, 
   std::vector<int> spans(N);
   Eigen::MatrixXd B(N, dof);
   int kl = 0, ku = 0;
-  auto span_of = [&](int r) {
-    const double x = r < nl ? t[0] : r >= nl + n ? t[n - 1] : t[r - nl];
-    return find_span(U, N, k, x);
-  };
+  int span = k;
   for (int r = 0; r < N; ++r) {
-    spans[r] = span_of(r);
+    const double x = r < nl ? t[0] : r >= nl + n ? t[n - 1] : t[r - nl];
+    spans[r] = span = next_span(U, N, k, x, span);
     const int c0 = spans[r] - k;
     kl = std::max(kl, r - c0);
     ku = std::max(ku, c0 + k - r);
@@ -299,8 +307,9 @@ PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd&
   Band A(N, k, k);
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(N, dof);
   Ders D;
+  int s = k;
   for (int i = 0; i < n; ++i) {
-    const int s = find_span(U, N, k, t[i]);
+    s = next_span(U, N, k, t[i], s);
     basis_ders(U, s, t[i], k, 0, D);
     const double wi = w.size() ? w[i] : 1.0;
     for (int a = 0; a <= k; ++a) {

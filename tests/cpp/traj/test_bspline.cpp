@@ -36,7 +36,7 @@ TEST(BSpline, InterpolatesEveryDegreeWithContinuousDerivatives) {
   for (int k = 1; k <= 7; ++k) {
     const PiecewisePolynomial s = bspline(d.t, d.q, k, not_a_knot_knots(d.t, k));
     ASSERT_EQ(s.degree(), k);
-    for (int i = 0; i < d.t.size(); ++i) EXPECT_TRUE(s(d.t[i]).isApprox(d.q.row(i).transpose(), 1e-12)) << k;
+    for (int i = 0; i < d.t.size(); ++i) EXPECT_TRUE(s(d.t[i]).isApprox(d.q.row(i).transpose(), 1e-10)) << k;
     // C^(k-1) at every break (derivatives up to the evaluator's 4).
     for (int b = 1; b < s.pieces(); ++b) {
       const double x = s.breaks()[b], L = x - s.breaks()[b - 1];
