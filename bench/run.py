@@ -85,6 +85,27 @@ def splines(rtb) -> None:
         ours = best(lambda ts=ts, ys=ys: traj.smoothing_spline(ts, ys, mu=mu), repeat=reps)
         theirs = best(lambda ts=ts, ys=ys: make_smoothing_spline(ts, ys, lam=(1 - mu) / mu), repeat=reps)
         row(f"smoothing spline, {m:,} points", ours, {"scipy make_smoothing_spline": theirs})
+    bsplines(t, q, x)
+
+
+def bsplines(t, q, x) -> None:
+    """Interpolating B-splines of degrees 3 and 5 through the 1e5 waypoints (scipy's default
+    not-a-knot knots on both sides), and their values and 2 derivatives at 1e6 sorted times."""
+    from scipy.interpolate import make_interp_spline
+
+    for k in (3, 5):
+        ours, ref = traj.bspline(t, q, k), make_interp_spline(t, q, k=k)
+        np.testing.assert_allclose(ours(x[:1000]), ref(x[:1000]), atol=1e-8)
+        row(
+            f"B-spline degree {k}, build, 1e5 waypoints",
+            best(lambda k=k: traj.bspline(t, q, k), repeat=10),
+            {"scipy make_interp_spline": best(lambda k=k: make_interp_spline(t, q, k=k), repeat=10)},
+        )
+        row(
+            f"B-spline degree {k}, q,qd,qdd at 1e6 sorted times",
+            best(lambda ours=ours: ours.evaluate(x, up_to=2)),
+            {"scipy BSpline": best(lambda ref=ref: (ref(x), ref(x, 1), ref(x, 2)), repeat=5)},
+        )
 
 
 def numpy_cartesian(path, timing, t):
