@@ -64,7 +64,7 @@ int main() {
   Eigen::VectorXd w(5);
   w << INFINITY, 1, 1, 1, INFINITY;
   print("smoothing spline, mu=0.5", smoothing_spline(t, q, 0.5, w, v0, vn));
-  print("B-spline of degree 5 (not-a-knot knots)", bspline(t, q, 5, not_a_knot_knots(t, 5)));
+  print("B-spline of degree 4 (not-a-knot knots)", bspline(t, q, 4, not_a_knot_knots(t, 4)));
 
   // A square corner rounded by an arc, followed with a trapezoidal timing law.
   const Path path = Path({line({0, 0, 0}, {1, 0, 0}), line({1, 0, 0}, {1, 1, 0})}).blended(0.2);
