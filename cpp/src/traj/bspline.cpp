@@ -166,25 +166,46 @@ void check_knots(const Eigen::VectorXd& U, int k, int n_ctrl) {
   if (!(U[k] < U[n_ctrl])) throw InvalidInput(str("the knots span no interval: knots[", k, "] == knots[", n_ctrl, "]"));
 }
 
-// The pieces of the spline with control points P (n_ctrl x dof) on every non-empty span.
+// The pieces of the spline with control points P (n_ctrl x dof) on every non-empty span:
+// on span s the derivatives at its left knot are those of the derivative splines,
+//   f^(d)(x) = sum_i N_{i+d, k-d}(x) P^(d)_i,
+//   P^(d)_i = (k - d + 1) (P^(d-1)_{i+1} - P^(d-1)_i) / (U_{i+k+1} - U_{i+d})
+// (Piegl and Tiller, eq. 3.8), with the basis values of every degree from one triangle.
 PiecewisePolynomial to_pieces(const Eigen::VectorXd& U, int k, const Eigen::MatrixXd& P) {
   const int n_ctrl = static_cast<int>(P.rows()), dof = static_cast<int>(P.cols());
   std::vector<double> breaks, coeffs;
   breaks.reserve(n_ctrl - k + 1);
   coeffs.reserve(std::size_t(n_ctrl - k) * dof * (k + 1));
-  Ders D;
   double fact[kMaxBSplineDegree + 1] = {1.0};
   for (int j = 1; j <= k; ++j) fact[j] = fact[j - 1] * j;
+  double N[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1];  // N[p][r]: N_{s-p+r, p}(U[s])
+  double c[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1];
   for (int s = k; s < n_ctrl; ++s) {
     if (!(U[s] < U[s + 1])) continue;
     breaks.push_back(U[s]);
-    basis_ders(U, s, U[s], k, k, D);
-    for (int a = 0; a < dof; ++a)
-      for (int j = 0; j <= k; ++j) {
-        double c = 0.0;
-        for (int r = 0; r <= k; ++r) c += D[j][r] * P(s - k + r, a);
-        coeffs.push_back(c / fact[j]);
+    const double x = U[s];
+    N[0][0] = 1.0;
+    for (int p = 1; p <= k; ++p) {  // Cox-de Boor, one degree at a time
+      double saved = 0.0;
+      for (int r = 0; r < p; ++r) {
+        const double right = U[s + r + 1] - x, left = x - U[s + r + 1 - p];
+        const double temp = N[p - 1][r] / (right + left);
+        N[p][r] = saved + right * temp;
+        saved = left * temp;
       }
+      N[p][p] = saved;
+    }
+    for (int a = 0; a < dof; ++a) {
+      for (int i = 0; i <= k; ++i) c[0][i] = P(s - k + i, a);
+      for (int d = 1; d <= k; ++d)
+        for (int i = 0; i <= k - d; ++i)
+          c[d][i] = (k - d + 1) * (c[d - 1][i + 1] - c[d - 1][i]) / (U[s + i + 1] - U[s - k + i + d]);
+      for (int d = 0; d <= k; ++d) {
+        double v = 0.0;
+        for (int i = 0; i <= k - d; ++i) v += N[k - d][i] * c[d][i];
+        coeffs.push_back(v / fact[d]);
+      }
+    }
   }
   breaks.push_back(U[n_ctrl]);
   return PiecewisePolynomial(std::move(breaks), dof, k, std::move(coeffs));
