@@ -14,6 +14,7 @@ namespace rvc::traj {
 namespace {
 
 constexpr int kMaxBSplineDegree = PiecewisePolynomial::kMaxDegree;
+using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using Ders = std::array<std::array<double, kMaxBSplineDegree + 1>, kMaxBSplineDegree + 1>;
 
 // The span s (k <= s < n_ctrl) with U[s] <= x < U[s + 1], the last non-empty one at the end.
@@ -94,33 +95,42 @@ class Band {
   double& at(int r, int c) { return a_[std::size_t(r) * w_ + (c - r + kl_)]; }
 
   // Solves A X = B in place (B: n x m, row-major); false for a (numerically) singular A.
-  bool solve(Eigen::MatrixXd& B) {
+  bool solve(Rows& B) {
     const int m = static_cast<int>(B.cols());
+    double* b = B.data();
     double scale = 0.0;
     for (double x : a_) scale = std::max(scale, std::abs(x));
     const double tiny = 64 * std::numeric_limits<double>::epsilon() * scale;
+    auto row = [&](int r) { return a_.data() + std::size_t(r) * w_ + kl_ - r; };  // row(r)[c] = A(r, c)
     for (int j = 0; j < n_; ++j) {
       const int last = std::min(n_ - 1, j + kl_), right = std::min(n_ - 1, j + kl_ + ku_);
       int p = j;
       for (int r = j + 1; r <= last; ++r)
-        if (std::abs(at(r, j)) > std::abs(at(p, j))) p = r;
-      if (!(std::abs(at(p, j)) > tiny)) return false;
+        if (std::abs(row(r)[j]) > std::abs(row(p)[j])) p = r;
+      if (!(std::abs(row(p)[j]) > tiny)) return false;
+      double* rj = row(j);
       if (p != j) {
-        for (int c = j; c <= right; ++c) std::swap(at(j, c), at(p, c));
-        B.row(j).swap(B.row(p));
+        double* rp = row(p);
+        for (int c = j; c <= right; ++c) std::swap(rj[c], rp[c]);
+        for (int i = 0; i < m; ++i) std::swap(b[j * m + i], b[p * m + i]);
       }
-      const double inv = 1.0 / at(j, j);
+      const double inv = 1.0 / rj[j];
       for (int r = j + 1; r <= last; ++r) {
-        const double f = at(r, j) * inv;
+        double* rr = row(r);
+        const double f = rr[j] * inv;
         if (f == 0.0) continue;
-        for (int c = j; c <= right; ++c) at(r, c) -= f * at(j, c);
-        for (int i = 0; i < m; ++i) B(r, i) -= f * B(j, i);
+        for (int c = j; c <= right; ++c) rr[c] -= f * rj[c];
+        for (int i = 0; i < m; ++i) b[r * m + i] -= f * b[j * m + i];
       }
     }
     for (int j = n_ - 1; j >= 0; --j) {
       const int right = std::min(n_ - 1, j + kl_ + ku_);
-      for (int c = j + 1; c <= right; ++c) B.row(j) -= at(j, c) * B.row(c);
-      B.row(j) /= at(j, j);
+      const double* rj = row(j);
+      for (int i = 0; i < m; ++i) {
+        double v = b[j * m + i];
+        for (int c = j + 1; c <= right; ++c) v -= rj[c] * b[c * m + i];
+        b[j * m + i] = v / rj[j];
+      }
     }
     return true;
   }
@@ -171,7 +181,7 @@ void check_knots(const Eigen::VectorXd& U, int k, int n_ctrl) {
 //   f^(d)(x) = sum_i N_{i+d, k-d}(x) P^(d)_i,
 //   P^(d)_i = (k - d + 1) (P^(d-1)_{i+1} - P^(d-1)_i) / (U_{i+k+1} - U_{i+d})
 // (Piegl and Tiller, eq. 3.8), with the basis values of every degree from one triangle.
-PiecewisePolynomial to_pieces(const Eigen::VectorXd& U, int k, const Eigen::MatrixXd& P) {
+PiecewisePolynomial to_pieces(const Eigen::VectorXd& U, int k, const Rows& P) {
   const int n_ctrl = static_cast<int>(P.rows()), dof = static_cast<int>(P.cols());
   std::vector<double> breaks, coeffs;
   breaks.reserve(n_ctrl - k + 1);
@@ -277,7 +287,7 @@ PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, 
   // Rows: the left conditions, the points, the right conditions; row r has its k + 1
   // entries from column c0(r).
   std::vector<int> spans(N);
-  Eigen::MatrixXd B(N, dof);
+  Rows B(N, dof);
   int kl = 0, ku = 0;
   int span = k;
   for (int r = 0; r < N; ++r) {
@@ -326,7 +336,7 @@ PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd&
     throw InvalidInput(str("the points span [", n ? t[0] : 0.0, ", ", n ? t[n - 1] : 0.0, "] beyond the knots' [", U[k],
                            ", ", U[N], "]"));
   Band A(N, k, k);
-  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(N, dof);
+  Rows B = Rows::Zero(N, dof);
   Ders D;
   int s = k;
   for (int i = 0; i < n; ++i) {
