@@ -76,6 +76,7 @@ rvc_add_module(traj
     cpp/src/traj/multipoint_trapezoidal.cpp
     cpp/src/traj/double_s_profile.cpp
     cpp/src/traj/double_s.cpp
+    cpp/src/traj/multipoint_blend.cpp
     cpp/src/traj/linear_solvers.cpp
     cpp/src/traj/spline_support.cpp
     cpp/src/traj/cubic_spline.cpp

@@ -7,7 +7,7 @@ import matplotlib.figure
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CartesianSample', 'CartesianTrajectory', 'Path', 'Sample', 'Trajectory', 'arc', 'arc_through', 'bspline', 'bspline_fit', 'cartesian', 'compose', 'concatenate', 'cubic_spline', 'double_s', 'line', 'multipoint_double_s', 'multipoint_trapezoidal', 'polynomial', 'smoothing_spline', 'sphere_path', 'time_optimal', 'trapezoidal']
+__all__: list[str] = ['CartesianSample', 'CartesianTrajectory', 'Path', 'Sample', 'Trajectory', 'arc', 'arc_through', 'bspline', 'bspline_fit', 'cartesian', 'compose', 'concatenate', 'cubic_spline', 'double_s', 'line', 'multipoint_blend', 'multipoint_double_s', 'multipoint_trapezoidal', 'polynomial', 'smoothing_spline', 'sphere_path', 'time_optimal', 'trapezoidal']
 class CartesianSample:
     """
     Samples of a Cartesian trajectory.
@@ -280,7 +280,8 @@ def bspline_fit(t: numpy.typing.ArrayLike, q: numpy.typing.ArrayLike, degree: in
     Give n_ctrl (that many control points on clamped knots with evenly spaced interior knots
     over [min t, max t]) or knots. Minimises sum_i w_i |q_i - s(t_i)|^2 + smoothing *
     integral |s^(m)|^2 with m = (degree + 1) // 2 (degree 3: the second derivative) over the
-    knots' span; weights default to 1, smoothing to 0 (scipy's make_lsq_spline). t need only
+    knots' span; weights default to 1 (scipy's make_lsq_spline takes their square roots: it
+    squares weighted residuals), smoothing to 0. t need only
     be non-decreasing. Without smoothing every knot span needs data, or rvc.InvalidInputError
     names the empty span.
     """
@@ -339,6 +340,24 @@ def double_s(q0: numpy.typing.ArrayLike, q1: numpy.typing.ArrayLike, *, vmax: nu
 def line(p0: numpy.typing.ArrayLike, p1: numpy.typing.ArrayLike) -> Path:
     """
     The straight path from p0 to p1.
+    """
+def multipoint_blend(q: numpy.typing.ArrayLike, *, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, blend_time: float | None = None, blend_radius: float | None = None, t0: float = 0.0, details: bool = False) -> typing.Any:
+    """
+    Linear segments with parabolic blends through (near) the waypoints q, shape (n,) or (n, dof).
+    
+    As LSPB through via points (roboticstoolbox's mstraj): each segment cruises at the velocity
+    that takes its slowest axis at vmax (the axes synchronised); at every waypoint a parabolic
+    blend centred on the time the two segments' lines meet there changes the velocity at
+    constant acceleration, from and to rest at the ends. The motion passes an inner waypoint at
+    the distance |v_k - v_{k-1}| tb_k / 8 (tb_k the blend's duration): not through it.
+    
+    tb_k is the least duration that keeps |qdd| <= amax, or blend_time if longer. blend_radius
+    instead bounds that distance (Euclidean over the axes): the segments next to a waypoint are
+    slowed down until it holds. A segment too short for its two half blends is lengthened.
+    Every sample is within vmax and amax; the ends are exact and at rest.
+    
+    With details=True, returns (trajectory, {"deviation": (n - 2,), "times": (n,)}): the
+    distance at each inner waypoint and the times the segment lines meet the waypoints.
     """
 def multipoint_double_s(q: numpy.typing.ArrayLike, *, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike, v0: numpy.typing.ArrayLike = 0.0, vn: numpy.typing.ArrayLike = 0.0, heuristic: bool = True, t0: float = 0.0) -> Trajectory:
     """

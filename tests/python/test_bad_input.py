@@ -76,6 +76,11 @@ CASES = {
         ([0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0], [0.0, 0.4, 1.0, 0.7, 0.1, 0.5, 0.9]),
         dict(degree=3, n_ctrl=5, smoothing=0.1),
     ),
+    "traj.multipoint_blend": (
+        traj.multipoint_blend,
+        ([[0.0, 0.0], [1.0, 0.5], [0.5, 1.0]],),
+        dict(vmax=1.0, amax=2.0, blend_radius=0.05),
+    ),
     "traj.polynomial": (traj.polynomial, (0.0, 1.0), dict(duration=2.0, order=5, v0=0.1)),
     "traj.multipoint_trapezoidal": (traj.multipoint_trapezoidal, ([0.0, 1.0, 0.5],), dict(amax=1.0, vmax=0.5)),
     "traj.cubic_spline": (traj.cubic_spline, ([0.0, 1.0, 2.0], [0.0, 1.0, 0.0]), dict(v0=0.1)),

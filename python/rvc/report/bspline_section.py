@@ -1,5 +1,6 @@
-"""B-splines of any degree: the report's spline waypoints interpolated by degrees 3, 5 and 7,
-and noisy samples approximated by least squares with and without smoothing."""
+"""B-splines of any degree (the report's spline waypoints interpolated by degrees 3, 5 and 7,
+noisy samples approximated by least squares with and without smoothing) and linear segments
+with parabolic blends near via points."""
 
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ NOISY_SEED = 3
 
 def section() -> Section:
     sec = Section(
-        "B-splines",
+        "B-splines and blends through via points",
         "rvc.traj.bspline interpolates with a B-spline of any degree up to 7 (B&M chapter 8: the banded "
         "collocation system on the knots, then the polynomial of every knot span), with or without end "
         "conditions; rvc.traj.bspline_fit approximates by weighted least squares on given knots, with an "
@@ -83,6 +84,45 @@ def section() -> Section:
                 },
             },
             draw_fit,
+        )
+    )
+
+    corners = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.3]])
+    radii = (0.01, 0.025, 0.05)
+    blends = {r: traj.multipoint_blend(corners, vmax=0.5, amax=1.0, blend_radius=r, details=True) for r in radii}
+
+    def draw_blend():
+        import matplotlib.pyplot as plt
+
+        fig, axes = plt.subplots(1, 2, figsize=(9.0, 4.0), constrained_layout=True)
+        axes[0].plot(corners[:, 0], corners[:, 1], "k--", lw=0.8, label="via points")
+        for r, (tr, _) in blends.items():
+            s = tr.sample(n=3001)
+            axes[0].plot(s.q[:, 0], s.q[:, 1], label=f"radius {r:g}")
+            axes[1].plot(s.t, np.linalg.norm(s.qd, axis=1), label=f"radius {r:g}")
+        axes[0].set(xlabel="q0", ylabel="q1", aspect="equal", title="paths")
+        axes[1].set(xlabel="t [s]", ylabel="|qd|", title="speed")
+        axes[0].legend(fontsize="small")
+        return fig
+
+    sec.figures.append(
+        Figure(
+            "B.3",
+            "rvc.traj.multipoint_blend: linear segments (the slowest axis at vmax) with parabolic blends near the "
+            "corners of a square, for three blend radii (at 0.05 the blends are as short as amax allows); the wider the radius, the less the segments next to a "
+            "corner are slowed",
+            {
+                "vmax": 0.5,
+                "amax": 1.0,
+                **{
+                    f"radius {r:g}: duration [s], deviations": (
+                        round(tr.duration, 3),
+                        [round(x, 4) for x in d["deviation"]],
+                    )
+                    for r, (tr, d) in blends.items()
+                },
+            },
+            draw_blend,
         )
     )
     return sec

@@ -26,6 +26,7 @@ from rvc._traj import (
     cubic_spline,
     double_s,
     line,
+    multipoint_blend,
     multipoint_double_s,
     multipoint_trapezoidal,
     polynomial,
@@ -42,6 +43,7 @@ trapezoidal = checked(trapezoidal)
 multipoint_trapezoidal = checked(multipoint_trapezoidal)
 double_s = checked(double_s)
 multipoint_double_s = checked(multipoint_double_s)
+multipoint_blend = checked(multipoint_blend)
 time_optimal = checked(time_optimal)
 cubic_spline = checked(cubic_spline)
 bspline = checked(bspline)
@@ -68,6 +70,7 @@ __all__ = [
     "cubic_spline",
     "double_s",
     "line",
+    "multipoint_blend",
     "multipoint_double_s",
     "multipoint_trapezoidal",
     "plot_trajectory",
