@@ -109,8 +109,8 @@ def section() -> Section:
         Figure(
             "B.3",
             "rvc.traj.multipoint_blend: linear segments (the slowest axis at vmax) with parabolic blends near the "
-            "corners of a square, for three blend radii (at 0.05 the blends are as short as amax allows); the wider the radius, the less the segments next to a "
-            "corner are slowed",
+            "corners of a square, for three blend radii (at 0.05 the blends are as short as amax allows); "
+            "the wider the radius, the less the segments next to a corner are slowed",
             {
                 "vmax": 0.5,
                 "amax": 1.0,
