@@ -265,7 +265,7 @@ def bspline(t: numpy.typing.ArrayLike, q: numpy.typing.ArrayLike, degree: int = 
     derivatives (degree + 1)/2 .. degree - 1 zero; degree 3: zero end accelerations), or a pair
     ([(order, value), ...], [(order, value), ...]) of derivative conditions at t[0] and t[-1]
     (values per axis). Without knots, degree copies of the ends around t when there are end
-    conditions. The control points solve the banded collocation system; the result is the
+    conditions, which must then number degree - 1 in all. The control points solve the banded collocation system; the result is the
     polynomial of every knot span (a Trajectory of that degree), the same curve as scipy's
     make_interp_spline on the same knots.
     
@@ -281,9 +281,9 @@ def bspline_fit(t: numpy.typing.ArrayLike, q: numpy.typing.ArrayLike, degree: in
     over [min t, max t]) or knots. Minimises sum_i w_i |q_i - s(t_i)|^2 + smoothing *
     integral |s^(m)|^2 with m = (degree + 1) // 2 (degree 3: the second derivative) over the
     knots' span; weights default to 1 (scipy's make_lsq_spline takes their square roots: it
-    squares weighted residuals), smoothing to 0. t need only
-    be non-decreasing. Without smoothing every knot span needs data, or rvc.InvalidInputError
-    names the empty span.
+    squares weighted residuals), smoothing to 0. t need only be non-decreasing. Weighted points
+    that do not determine every control point (Schoenberg-Whitney) raise rvc.InvalidInputError,
+    naming an empty knot span if there is one.
     """
 def cartesian(path: Path, timing: Trajectory, *, orientation: numpy.typing.ArrayLike = 'frenet') -> CartesianTrajectory:
     """
@@ -348,8 +348,9 @@ def multipoint_blend(q: numpy.typing.ArrayLike, *, vmax: numpy.typing.ArrayLike,
     As LSPB through via points (roboticstoolbox's mstraj): each segment cruises at the velocity
     that takes its slowest axis at vmax (the axes synchronised); at every waypoint a parabolic
     blend centred on the time the two segments' lines meet there changes the velocity at
-    constant acceleration, from and to rest at the ends. The motion passes an inner waypoint at
-    the distance |v_k - v_{k-1}| tb_k / 8 (tb_k the blend's duration): not through it.
+    constant acceleration, from and to rest at the ends. The blend's middle passes an inner
+    waypoint at the distance |v_k - v_{k-1}| tb_k / 8 (tb_k the blend's duration; the closest
+    approach is at most that): near it, not through it.
     
     tb_k is the least duration that keeps |qdd| <= amax, or blend_time if longer. blend_radius
     instead bounds that distance (Euclidean over the axes): the segments next to a waypoint are
@@ -357,7 +358,8 @@ def multipoint_blend(q: numpy.typing.ArrayLike, *, vmax: numpy.typing.ArrayLike,
     Every sample is within vmax and amax; the ends are exact and at rest.
     
     With details=True, returns (trajectory, {"deviation": (n - 2,), "times": (n,)}): the
-    distance at each inner waypoint and the times the segment lines meet the waypoints.
+    distance of each blend's middle from its waypoint and the times the segment lines meet the
+    waypoints.
     """
 def multipoint_double_s(q: numpy.typing.ArrayLike, *, vmax: numpy.typing.ArrayLike, amax: numpy.typing.ArrayLike, jmax: numpy.typing.ArrayLike, v0: numpy.typing.ArrayLike = 0.0, vn: numpy.typing.ArrayLike = 0.0, heuristic: bool = True, t0: float = 0.0) -> Trajectory:
     """

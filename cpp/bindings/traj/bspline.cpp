@@ -94,7 +94,7 @@ bc: None (no end conditions: scipy's "not-a-knot" knots), "clamped" (the derivat
 derivatives (degree + 1)/2 .. degree - 1 zero; degree 3: zero end accelerations), or a pair
 ([(order, value), ...], [(order, value), ...]) of derivative conditions at t[0] and t[-1]
 (values per axis). Without knots, degree copies of the ends around t when there are end
-conditions. The control points solve the banded collocation system; the result is the
+conditions, which must then number degree - 1 in all. The control points solve the banded collocation system; the result is the
 polynomial of every knot span (a Trajectory of that degree), the same curve as scipy's
 make_interp_spline on the same knots.
 
@@ -135,9 +135,9 @@ Give n_ctrl (that many control points on clamped knots with evenly spaced interi
 over [min t, max t]) or knots. Minimises sum_i w_i |q_i - s(t_i)|^2 + smoothing *
 integral |s^(m)|^2 with m = (degree + 1) // 2 (degree 3: the second derivative) over the
 knots' span; weights default to 1 (scipy's make_lsq_spline takes their square roots: it
-squares weighted residuals), smoothing to 0. t need only
-be non-decreasing. Without smoothing every knot span needs data, or rvc.InvalidInputError
-names the empty span.
+squares weighted residuals), smoothing to 0. t need only be non-decreasing. Weighted points
+that do not determine every control point (Schoenberg-Whitney) raise rvc.InvalidInputError,
+naming an empty knot span if there is one.
 )doc");
 }
 

@@ -37,8 +37,9 @@ Linear segments with parabolic blends through (near) the waypoints q, shape (n,)
 As LSPB through via points (roboticstoolbox's mstraj): each segment cruises at the velocity
 that takes its slowest axis at vmax (the axes synchronised); at every waypoint a parabolic
 blend centred on the time the two segments' lines meet there changes the velocity at
-constant acceleration, from and to rest at the ends. The motion passes an inner waypoint at
-the distance |v_k - v_{k-1}| tb_k / 8 (tb_k the blend's duration): not through it.
+constant acceleration, from and to rest at the ends. The blend's middle passes an inner
+waypoint at the distance |v_k - v_{k-1}| tb_k / 8 (tb_k the blend's duration; the closest
+approach is at most that): near it, not through it.
 
 tb_k is the least duration that keeps |qdd| <= amax, or blend_time if longer. blend_radius
 instead bounds that distance (Euclidean over the axes): the segments next to a waypoint are
@@ -46,7 +47,8 @@ slowed down until it holds. A segment too short for its two half blends is lengt
 Every sample is within vmax and amax; the ends are exact and at rest.
 
 With details=True, returns (trajectory, {"deviation": (n - 2,), "times": (n,)}): the
-distance at each inner waypoint and the times the segment lines meet the waypoints.
+distance of each blend's middle from its waypoint and the times the segment lines meet the
+waypoints.
 )doc");
 }
 

@@ -95,13 +95,23 @@ class Band {
   double& at(int r, int c) { return a_[std::size_t(r) * w_ + (c - r + kl_)]; }
 
   // Solves A X = B in place (B: n x m, row-major); false for a (numerically) singular A.
-  bool solve(Rows& B) {
+  // Every row (with its right-hand side) is first scaled to a largest entry of 1, so the
+  // singularity test, a pivot below `relative` times 1, does not depend on the units of the
+  // rows (derivative conditions of order d scale as 1/h^d).
+  bool solve(Rows& B, double relative) {
     const int m = static_cast<int>(B.cols());
     double* b = B.data();
-    double scale = 0.0;
-    for (double x : a_) scale = std::max(scale, std::abs(x));
-    const double tiny = 64 * std::numeric_limits<double>::epsilon() * scale;
     auto row = [&](int r) { return a_.data() + std::size_t(r) * w_ + kl_ - r; };  // row(r)[c] = A(r, c)
+    for (int r = 0; r < n_; ++r) {
+      double* rr = row(r);
+      double big = 0.0;
+      for (int c = std::max(0, r - kl_); c <= std::min(n_ - 1, r + ku_); ++c) big = std::max(big, std::abs(rr[c]));
+      if (!(big > 0.0)) return false;
+      const double inv = 1.0 / big;
+      for (int c = std::max(0, r - kl_); c <= std::min(n_ - 1, r + ku_); ++c) rr[c] *= inv;
+      for (int i = 0; i < m; ++i) b[r * m + i] *= inv;
+    }
+    const double tiny = relative;
     for (int j = 0; j < n_; ++j) {
       const int last = std::min(n_ - 1, j + kl_), right = std::min(n_ - 1, j + kl_ + ku_);
       int p = j;
@@ -312,7 +322,7 @@ PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, 
     basis_ders(U, spans[r], x, k, order, D);
     for (int j = 0; j <= k; ++j) A.at(r, spans[r] - k + j) = D[order][j];
   }
-  if (!A.solve(B))
+  if (!A.solve(B, 64 * std::numeric_limits<double>::epsilon()))
     throw InvalidInput(
         str("the interpolation system is singular: the knots do not fit the points (each control "
             "point's support must hold a point or an end condition: Schoenberg-Whitney)"));
@@ -375,17 +385,25 @@ PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd&
       }
     }
   }
-  if (!A.solve(B)) {
-    int empty = k;
-    for (int s = k; s < N; ++s) {
-      const bool has = std::any_of(t.data(), t.data() + n, [&](double x) { return x >= U[s] && x <= U[s + 1]; });
-      if (U[s] < U[s + 1] && !has) {
-        empty = s;
+  // The normal equations square the condition number: only a pivot at rounding level of the
+  // scaled rows marks a singular system.
+  if (!A.solve(B, 4 * std::numeric_limits<double>::epsilon())) {
+    std::string hint;
+    for (int s2 = k; s2 < N && smoothing == 0.0; ++s2) {
+      const bool has = [&] {
+        for (int i = 0; i < n; ++i)
+          if (t[i] >= U[s2] && t[i] <= U[s2 + 1] && (w.size() == 0 || w[i] > 0.0)) return true;
+        return false;
+      }();
+      if (U[s2] < U[s2 + 1] && !has) {
+        hint = str(" (the knot span [", U[s2], ", ", U[s2 + 1], "] holds no weighted point)");
         break;
       }
     }
-    throw InvalidInput(str("the least-squares system is singular: the knot span [", U[empty], ", ", U[empty + 1],
-                           "] holds no data (add points, remove knots or smooth)"));
+    throw InvalidInput(
+        str("the least-squares system is singular: the weighted points do not determine every "
+            "control point (Schoenberg-Whitney)",
+            hint, smoothing == 0.0 ? "; add points, remove knots or smooth" : "; add points"));
   }
   return to_pieces(U, k, B);
 }

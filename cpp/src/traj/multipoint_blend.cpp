@@ -49,17 +49,22 @@ BlendResult multipoint_blend(const Eigen::MatrixXd& q, const BlendRequest& r, do
       const double need = 0.5 * (tb[k] + tb[k + 1]);
       if (T[k] < need * (1.0 - 1e-12)) T[k] = need, changed = true;
     }
-    // The radius: slowing both segments at a waypoint by s shrinks its deviation by s^2.
-    if (r.blend_radius)
+    // The radius: slowing both segments at a waypoint by s shrinks its deviation by s^2. A
+    // segment between two such waypoints takes the smaller factor, once per round.
+    if (r.blend_radius) {
+      Eigen::VectorXd f = Eigen::VectorXd::Ones(segs);
       for (Eigen::Index k = 1; k + 1 < n; ++k)
         if (dev[k - 1] > *r.blend_radius) {
           const double s = std::sqrt(*r.blend_radius / dev[k - 1]) * (1.0 - 1e-9);
-          T[k - 1] /= s, T[k] /= s, changed = true;
+          f[k - 1] = std::min(f[k - 1], s), f[k] = std::min(f[k], s);
         }
+      if ((f.array() < 1.0).any()) T = T.cwiseQuotient(f), changed = true;
+    }
     if (!changed) break;
     if (round == 500)
-      throw Infeasible(str("the blends do not settle within the radius ", r.blend_radius.value_or(0.0),
-                           " after 500 rounds of slowing down"));
+      throw Infeasible(r.blend_radius ? str("the blends do not settle within the radius ", *r.blend_radius,
+                                            " after 500 rounds of slowing down")
+                                      : std::string("the blends do not fit their segments after 500 rounds"));
     update();
   }
 

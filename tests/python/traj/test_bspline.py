@@ -46,6 +46,21 @@ def test_explicit_end_derivatives_and_one_axis():
     np.testing.assert_allclose(traj.bspline(T, q, 3, bc="clamped")(TT), traj.cubic_spline(T, q)(TT), atol=1e-11)
 
 
+@pytest.mark.parametrize(
+    ("k", "bc", "dt"), [(5, "natural", 1e-3), (7, "clamped", 1e-4), (7, "natural", 1e3), (3, "natural", 1e-7)]
+)
+def test_end_conditions_at_any_time_scale(k, bc, dt):
+    # Derivative rows scale as 1/dt^order: the solve must not call these systems singular.
+    t, q = np.arange(12) * dt, np.sin(np.arange(12.0))
+    h, first = (k - 1) // 2, 1 if bc == "clamped" else (k + 1) // 2
+    side = [(d, 0.0) for d in range(first, first + h)]
+    ours = traj.bspline(t, q, k, bc=bc)
+    np.testing.assert_allclose(ours(t), q, atol=1e-12)
+    x = np.linspace(t[0], t[-1], 501)
+    # (degree 7 with conditions of order 4-6 over 11000 s is ill-conditioned: both agree to 1e-6)
+    np.testing.assert_allclose(ours(x), make_interp_spline(t, q, k=k, bc_type=(side, side))(x), atol=1e-6)
+
+
 def test_given_knots():
     U = np.r_[[T[0]] * 4, T[2:-2:2], [T[-1]] * 4]
     # Too few knots for 14 points: refused by count.
@@ -102,7 +117,7 @@ def test_smoothing_solves_the_penalised_problem():
         (lambda: traj.bspline(T, Q, 3, bc=([(4, 0.0)], [(1, 0.0)])), "order"),
         (lambda: traj.bspline_fit(T, Q, 3), "exactly one of n_ctrl and knots"),
         (lambda: traj.bspline_fit(T, Q, 3, knots=np.r_[[10.0] * 4, [100.0] * 4]), "beyond the knots"),
-        (lambda: traj.bspline_fit(T, Q, 3, n_ctrl=40), "holds no data"),
+        (lambda: traj.bspline_fit(T, Q, 3, n_ctrl=40), "holds no weighted point"),
         (lambda: traj.bspline_fit(T, Q, 3, n_ctrl=6, smoothing=-1.0), "smoothing"),
         (lambda: traj.bspline_fit(T, Q, 3, n_ctrl=6, weights=np.ones(3)), "weights"),
         (lambda: traj.bspline(T, np.where(Q > 1, np.nan, Q), 3), "not finite"),

@@ -53,6 +53,14 @@ def test_deviation_at_each_via_point_within_the_radius(radius):
     assert tr.duration >= free.duration - 1e-12
 
 
+def test_a_radius_slows_each_segment_only_as_much_as_its_tighter_corner_needs():
+    # Round a square: every corner needs the same slow-down, so every deviation lands on the radius.
+    corners = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.3]])
+    for radius in (0.01, 0.025):
+        _, d = traj.multipoint_blend(corners, vmax=0.5, amax=1.0, blend_radius=radius, details=True)
+        np.testing.assert_allclose(d["deviation"], radius, rtol=1e-6)
+
+
 def test_blend_time_sets_the_least_blend_duration():
     tb = 0.6
     tr, d = traj.multipoint_blend(Q, vmax=VMAX, amax=AMAX, blend_time=tb, details=True)

@@ -45,8 +45,8 @@ PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, 
 /// weights w_i (empty: all 1), minimising
 ///   sum_i w_i |q_i - s(t_i)|^2 + smoothing * integral |s^(m)(t)|^2 dt,  m = (degree + 1) / 2
 /// over the knots' span (B&M 8.6), by the banded normal equations. t need only be
-/// non-decreasing. Without smoothing every knot span needs data (Schoenberg-Whitney), else
-/// rvc::InvalidInput names the span.
+/// non-decreasing. When the weighted points do not determine every control point
+/// (Schoenberg-Whitney) rvc::InvalidInput says so, naming an empty knot span if there is one.
 PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, int degree,
                                 const Eigen::VectorXd& knots, const Eigen::VectorXd& weights, double smoothing);
 

@@ -27,9 +27,10 @@ struct BlendResult {
 /// slowest axis at vmax from q_k to q_{k+1} (all axes synchronised), and at every waypoint a
 /// parabolic blend of duration tb_k centred on the time the two segments' lines meet there
 /// changes the velocity at constant acceleration (v_k - v_{k-1}) / tb_k, starting and ending
-/// at rest, so the motion passes q_k at the distance |v_k - v_{k-1}| tb_k / 8. tb_k is the
-/// least that keeps every |qdd| <= amax, or blend_time if longer; with blend_radius the
-/// segments next to a waypoint are slowed until that distance is within the radius; a
+/// at rest. The blend's middle passes q_k at the distance |v_k - v_{k-1}| tb_k / 8 (the
+/// closest approach is at most that). tb_k is the least that keeps every |qdd| <= amax, or
+/// blend_time if longer; with blend_radius the segments next to a waypoint are slowed until
+/// that distance is within the radius; a
 /// segment too short for its two half blends is lengthened. The ends are exact, at rest.
 /// The result is piecewise quadratic, every sample within vmax and amax.
 ///
