@@ -50,15 +50,20 @@ def test_explicit_end_derivatives_and_one_axis():
     ("k", "bc", "dt"), [(5, "natural", 1e-3), (7, "clamped", 1e-4), (7, "natural", 1e3), (3, "natural", 1e-7)]
 )
 def test_end_conditions_at_any_time_scale(k, bc, dt):
-    # Derivative rows scale as 1/dt^order: the solve must not call these systems singular.
+    # Derivative rows scale as 1/dt^order: the solve must not call these systems singular,
+    # and the curve must not depend on the time unit (the same spline at dt = 1, stretched).
     t, q = np.arange(12) * dt, np.sin(np.arange(12.0))
-    h, first = (k - 1) // 2, 1 if bc == "clamped" else (k + 1) // 2
-    side = [(d, 0.0) for d in range(first, first + h)]
-    ours = traj.bspline(t, q, k, bc=bc)
+    ours, unit = traj.bspline(t, q, k, bc=bc), traj.bspline(t / dt, q, k, bc=bc)
     np.testing.assert_allclose(ours(t), q, atol=1e-12)
-    x = np.linspace(t[0], t[-1], 501)
-    # (degree 7 with conditions of order 4-6 over 11000 s is ill-conditioned: both agree to 1e-6)
-    np.testing.assert_allclose(ours(x), make_interp_spline(t, q, k=k, bc_type=(side, side))(x), atol=1e-6)
+    x = np.linspace(0.0, 11.0, 501)
+    np.testing.assert_allclose(ours(x * dt), unit(x), atol=1e-10)
+    h, first = (k - 1) // 2, 1 if bc == "clamped" else (k + 1) // 2
+    for d in range(first, min(first + h, 5)):  # the conditions hold relative to the derivative's scale
+        assert np.abs(ours([t[0], t[-1]], d)).max() <= 1e-9 * np.abs(ours(x * dt, d)).max()
+    if dt <= 1e-3:  # (at dt = 1e3 scipy's own solve drifts 1e-6 from its dt = 1 curve)
+        side = [(d, 0.0) for d in range(first, first + h)]
+        ref = make_interp_spline(t, q, k=k, bc_type=(side, side))
+        np.testing.assert_allclose(ours(x * dt), ref(x * dt), atol=1e-9)
 
 
 def test_given_knots():
