@@ -59,10 +59,11 @@ test-install: build
 test-cpp: build
 	ctest --test-dir $(BUILD_PY) --output-on-failure -j$(JOBS)
 
-# The C++ tests once more under AddressSanitizer + UndefinedBehaviorSanitizer.
+# The C++ tests once more under AddressSanitizer + UndefinedBehaviorSanitizer, built at -O1
+# with line tables only (-g1): stack traces keep file and line, the build takes half the time.
 test-asan: venv
 	cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_MAKE_PROGRAM=$(abspath $(VENV)/bin/ninja) \
-	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRVC_SANITIZE=ON -DRVC_BUILD_TESTS=ON -DRVC_BUILD_PYTHON=OFF > /dev/null
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DRVC_SANITIZE=ON -DRVC_BUILD_TESTS=ON -DRVC_BUILD_PYTHON=OFF > /dev/null
 	cmake --build $(BUILD_ASAN) -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(abspath tools/lsan.supp) \
@@ -75,12 +76,15 @@ stubs: build
 check-stubs: build
 	$(PY) tools/stubs.py check
 
+# The tests run on $(JOBS) worker processes (pytest-xdist); those marked serial run alone after.
 test-python: build
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n $(JOBS) -m "not serial"
+	$(PY) -m pytest -q -m serial
 
 # Everything but the tests marked slow (the simulated cell end to end, reconstruction from photos).
 test-python-fast: build
-	$(PY) -m pytest -q -m "not slow"
+	$(PY) -m pytest -q -n $(JOBS) -m "not slow and not serial"
+	$(PY) -m pytest -q -m "serial and not slow"
 
 CXX_SOURCES = $(shell git ls-files '*.cpp' '*.hpp')
 

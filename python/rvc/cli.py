@@ -96,6 +96,13 @@ def _parser() -> tuple[_Parser, dict[str, _Parser]]:
     demo = sub.add_parser("demo", help="run the whole report on embedded data and write DIR/index.html")
     demo.add_argument("--out", default="out", metavar="DIR", help="output directory (default: out)")
     demo.add_argument("--only", nargs="*", metavar="WORD", help="only sections whose title contains one of these words")
+    demo.add_argument(
+        "--jobs",
+        type=int,
+        default=os.cpu_count() or 1,
+        metavar="N",
+        help="draw the sections in N processes (default: one per core)",
+    )
     pp = sub.add_parser("pick-and-place", help="scan the table and move four cubes in a headless MuJoCo cell")
     pp.add_argument("--seed", type=_seed, default=0, help="layout of the cubes and destinations, in [0, 2**31)")
     pp.add_argument(
@@ -160,6 +167,8 @@ def _check(sub: _Parser, args) -> None:
             select_sections(args.only)
         except InvalidInputError as e:
             sub.error(f"argument --only: {e}")
+        if args.jobs < 1:
+            sub.error(f"argument --jobs: must be at least 1, got {args.jobs}")
     elif args.command == "reconstruct":
         from rvc.camera.reconstruction import IMAGE_SUFFIXES
 
@@ -199,7 +208,7 @@ def main(argv: list[str] | None = None) -> int:
 def _demo(args) -> int:
     from rvc.report import build_report
 
-    path = build_report(args.out, only=args.only)
+    path = build_report(args.out, only=args.only, jobs=args.jobs)
     print(f"report written to {os.path.abspath(path)}")
     return 0
 

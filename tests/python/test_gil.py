@@ -4,7 +4,9 @@ A spinning thread notes the longest it waited between two of its iterations whil
 thread makes the call. A call that held the GIL for its C++ work stalls the thread for
 about that long; one that releases it leaves the thread waiting at most Python's switch
 interval (set to 1 ms here) or the operating system's scheduling. Inputs are sized so that
-each call takes about 5 ms or more on this machine."""
+each call takes about 10 ms or more on this machine, well above that noise; a call is measured
+up to three times and passes if one run shows the thread running (a call that holds the GIL
+stalls it every time). The module is marked serial: it runs alone, not beside other tests."""
 
 from __future__ import annotations
 
@@ -16,6 +18,8 @@ import numpy as np
 import pytest
 from rvc import camera, image, robot, traj, vision
 
+pytestmark = pytest.mark.serial
+ATTEMPTS = 3
 rng = np.random.default_rng(0)
 
 
@@ -62,18 +66,19 @@ def test_the_probe_sees_a_call_that_holds_the_gil():
 
 
 def _inputs():
-    n = 100_000
+    n = 1_000_000
     t = np.cumsum(rng.uniform(0.5, 1.5, n))
     q = np.cumsum(rng.normal(size=n))
     depth = (1.0 + rng.uniform(0, 0.01, (1500, 2000))).astype(np.float32)
     img = (rng.random((1500, 1500)) * 255).astype(np.uint8)
-    plane = np.column_stack([rng.uniform(-1, 1, (200_000, 2)), 0.001 * rng.normal(size=200_000)])
+    big = (rng.random((5000, 5000)) * 255).astype(np.uint8)
+    plane = np.column_stack([rng.uniform(-1, 1, (800_000, 2)), 0.001 * rng.normal(size=800_000)])
     ur5 = robot.UR5()
     Q = rng.uniform(-3, 3, (100_000, 6))
-    X3 = rng.uniform(-1, 1, (20_000, 3)) + [0, 0, 5]
+    X3 = rng.uniform(-1, 1, (500_000, 3)) + [0, 0, 5]
     K = camera.Intrinsics(800, 800, 320, 240)
     X2 = camera.project(X3, K, camera.Pose(np.eye(3), np.zeros(3)))
-    return dict(t=t, q=q, depth=depth, img=img, plane=plane, ur5=ur5, Q=Q, X3=X3, X2=X2, K=K)
+    return dict(t=t, q=q, depth=depth, img=img, big=big, plane=plane, ur5=ur5, Q=Q, X3=X3, X2=X2, K=K)
 
 
 def _stereo_pair():
@@ -92,9 +97,9 @@ D = _inputs()
 SK, SA, SB, ZMIN, ZMAX = _stereo_pair()
 SPHERE = rng.normal(size=(4000, 3))
 SPHERE /= np.linalg.norm(SPHERE, axis=1, keepdims=True)
-DEPTHS = (1 + rng.uniform(0, 0.01, (2000, 2000))).astype(np.float32)
+DEPTHS_BIG = (1 + rng.uniform(0, 0.01, (4000, 4000))).astype(np.float32)
 SPLINE = traj.cubic_spline(D["t"], D["q"], v0=0, vn=0)
-CLOUD = vision.cloud_from_depth(D["depth"][:600, :800], vision.Intrinsics(500, 500, 400, 300))
+CLOUD = vision.cloud_from_depth(D["depth"], vision.Intrinsics(1500, 1500, 1000, 750))
 LABELS = image.label(D["img"] > 128).labels
 PANDA = robot.franka_panda()
 CALLS = {
@@ -105,27 +110,27 @@ CALLS = {
     "Trajectory.evaluate": lambda: SPLINE.evaluate(np.linspace(D["t"][0], D["t"][-1], 1_000_000)),
     "CartesianTrajectory.sample": lambda: traj.cartesian(
         traj.line([0, 0, 0], [1, 0, 0]), traj.trapezoidal(0, 1, amax=1, vmax=1)
-    ).sample(n=500_000),
+    ).sample(n=1_500_000),
     "SerialRobot.fk": lambda: D["ur5"].fk(D["Q"]),
-    "SerialRobot.fk_all": lambda: D["ur5"].fk_all(D["Q"][:30_000]),
+    "SerialRobot.fk_all": lambda: D["ur5"].fk_all(D["Q"]),
     "SerialRobot.jacobian": lambda: D["ur5"].jacobian(D["Q"]),
     "SerialRobot.manipulability": lambda: D["ur5"].manipulability(D["Q"]),
     "UniversalRobot.ik_batch": lambda: D["ur5"].ik_batch(D["ur5"].fk(D["Q"][:20_000])),
     "SerialRobot.ik_numeric_batch": lambda: PANDA.ik_numeric_batch(PANDA.fk(np.zeros((40, 7)) + 0.3), np.zeros(7)),
-    "cloud_from_depth": lambda: vision.cloud_from_depth(D["depth"], vision.Intrinsics(1500, 1500, 1000, 750)),
+    "cloud_from_depth": lambda: vision.cloud_from_depth(DEPTHS_BIG, vision.Intrinsics(3000, 3000, 2000, 2000)),
     "mesh_from_organized": lambda: vision.mesh_from_organized(CLOUD),
     "canonical_frame": lambda: vision.canonical_frame(rng.normal(size=(1_000_000, 3))),
     "fit_plane": lambda: vision.fit_plane(D["plane"], threshold=0.005, seed=0),
     "fit_planes": lambda: vision.fit_planes(D["plane"], 2, threshold=0.005),
     "fit_line": lambda: vision.fit_line(D["plane"][:50_000], threshold=0.005, seed=0),
-    "erode": lambda: image.erode(D["img"], 7),
-    "tophat": lambda: image.tophat(D["img"], 7),
-    "label": lambda: image.label(D["img"] > 128),
+    "erode": lambda: image.erode(D["big"], 7),
+    "tophat": lambda: image.tophat(D["big"], 7),
+    "label": lambda: image.label(D["big"] > 128),
     "regionprops": lambda: image.regionprops(LABELS),
-    "fill_holes": lambda: image.fill_holes(D["img"] > 128),
+    "fill_holes": lambda: image.fill_holes(D["big"] > 128),
     "area_open": lambda: image.area_open(D["img"] > 128, 20),
     "pnp_fiore": lambda: camera.pnp_fiore(D["X3"], D["X2"], D["K"]),
-    "pnp_ransac": lambda: camera.pnp_ransac(D["X3"], D["X2"], D["K"]),
+    "pnp_ransac": lambda: camera.pnp_ransac(D["X3"][:60_000], D["X2"][:60_000], D["K"]),
     "detect_sift": lambda: camera.detect_sift(D["img"][:800, :800]),
     "match_descriptors": lambda: camera.match_descriptors(
         rng.random((3000, 128)).astype(np.float32), rng.random((3000, 128)).astype(np.float32)
@@ -133,7 +138,7 @@ CALLS = {
     "detect_markers": lambda: camera.detect_markers(D["img"][:1000, :1000]),
     "undistort_image": lambda: camera.undistort_image(D["img"], D["K"], [0.1, 0.01, 0, 0, 0]),
     "pair_depth": lambda: camera.pair_depth(SA.image, SK, SA.pose, SB.image, SK, SB.pose, zmin=ZMIN, zmax=ZMAX),
-    "consistent_depth": lambda: camera.consistent_depth(DEPTHS, DEPTHS[::-1]),
+    "consistent_depth": lambda: camera.consistent_depth(DEPTHS_BIG, DEPTHS_BIG[::-1]),
     "fuse_voxels": lambda: camera.fuse_voxels(D["plane"], np.tile([0.0, 0.0, 1.0], (len(D["plane"]), 1)), voxel=0.01),
     "poisson_mesh": lambda: camera.poisson_mesh(0.5 * SPHERE[:2000], SPHERE[:2000], depth=5),
 }
@@ -141,5 +146,10 @@ CALLS = {
 
 @pytest.mark.parametrize("name", list(CALLS))
 def test_a_python_thread_runs_during_the_call(name):
-    took, stall = longest_stall(CALLS[name])
-    assert stall < allowed_stall(took), f"{name}: a {took * 1e3:.1f} ms call stalled the thread {stall * 1e3:.1f} ms"
+    runs = []
+    for _ in range(ATTEMPTS):
+        took, stall = longest_stall(CALLS[name])
+        if stall < allowed_stall(took):
+            return
+        runs.append(f"a {took * 1e3:.1f} ms call stalled the thread {stall * 1e3:.1f} ms")
+    pytest.fail(f"{name}: " + "; ".join(runs))

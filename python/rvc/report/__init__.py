@@ -79,18 +79,27 @@ def select_sections(only: Sequence[str] | None = None) -> list[str]:
 
 def sections(only: Sequence[str] | None = None) -> list[Section]:
     """The sections of the report (those :func:`select_sections` picks), in its order."""
+    return [_build(t) for t in select_sections(only)]
+
+
+def _build(title: str) -> Section:
+    """The section titled `title` (one of SECTIONS), built by its module's builder."""
     import importlib
 
-    chosen = set(select_sections(only))
-    built = []
-    for title, module, builder in SECTIONS:
-        if title not in chosen:
-            continue
-        sec = getattr(importlib.import_module(f"rvc.report.{module}"), builder)()
-        if sec.title != title:
-            raise RuntimeError(f"rvc.report.SECTIONS lists {title!r}, but {module}.{builder} builds {sec.title!r}")
-        built.append(sec)
-    return built
+    module, builder = next((m, b) for t, m, b in SECTIONS if t == title)
+    sec = getattr(importlib.import_module(f"rvc.report.{module}"), builder)()
+    if sec.title != title:
+        raise RuntimeError(f"rvc.report.SECTIONS lists {title!r}, but {module}.{builder} builds {sec.title!r}")
+    return sec
+
+
+# The sections that take longest (seconds on this project's 2-core machine, roughly), handed
+# out first when the report is drawn in several processes; the others take a few seconds.
+_COST: dict[str, float] = {
+    "3D model creation from photos (report 2.1)": 110.0,
+    "Jerk-limited and time-optimal motion": 60.0,
+    "Scan, then pick and place four cubes (report 1.7)": 50.0,
+}
 
 
 def _fmt(v: object) -> str:
@@ -101,30 +110,63 @@ def _fmt(v: object) -> str:
     return str(v)
 
 
-def build_report(out_dir: str, *, only: Sequence[str] | None = None, stream=None) -> str:
-    """Render every figure into ``out_dir`` and write ``out_dir/index.html``; return its path.
-    With `only`, the sections whose title contains one of its words (InvalidInputError for
-    a word that matches none, before any work)."""
+def _render(title: str, out_dir: str) -> tuple[Section, float]:
+    """Build the section `title`, draw its figures into ``out_dir/figures`` and return it
+    with its figures' files set and their drawing functions dropped (so that it pickles),
+    and the seconds it took."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    stream = sys.stderr if stream is None else stream
-    secs = sections(only)
-    fig_dir = os.path.join(out_dir, "figures")
-    os.makedirs(fig_dir, exist_ok=True)
-    todo = [f for s in secs for f in s.figures]
     start = time.perf_counter()
-    with Progress(len(todo), "rvc demo", stream=stream) as bar:
-        for f in todo:
-            bar.update(f"Figure {f.number}")
-            fig = f.draw()
-            f.file = f"figures/fig_{f.number.replace('.', '_')}.png"
-            fig.savefig(os.path.join(out_dir, f.file), dpi=110)
-            plt.close(fig)
-            if f.media is not None:
-                f.media_file = f.media(out_dir)
+    sec = _build(title)
+    for f in sec.figures:
+        fig = f.draw()
+        f.file = f"figures/fig_{f.number.replace('.', '_')}.png"
+        fig.savefig(os.path.join(out_dir, f.file), dpi=110)
+        plt.close(fig)
+        if f.media is not None:
+            f.media_file = f.media(out_dir)
+        f.draw, f.media = None, None
+    return sec, time.perf_counter() - start
+
+
+def build_report(out_dir: str, *, only: Sequence[str] | None = None, stream=None, jobs: int = 1) -> str:
+    """Render every figure into ``out_dir`` and write ``out_dir/index.html``; return its path.
+    With `only`, the sections whose title contains one of its words (InvalidInputError for
+    a word that matches none, before any work). With ``jobs`` > 1 the sections are drawn
+    in that many worker processes; every section is seeded, so the figures are the same."""
+    from rvc.errors import InvalidInputError
+
+    if not isinstance(jobs, int) or jobs < 1:
+        raise InvalidInputError(f"jobs must be a positive integer, got {jobs!r}")
+    stream = sys.stderr if stream is None else stream
+    titles = select_sections(only)
+    os.makedirs(os.path.join(out_dir, "figures"), exist_ok=True)
+    start = time.perf_counter()
+    done: dict[str, Section] = {}
+    workers = min(jobs, len(titles))
+    with Progress(len(titles), "rvc demo", stream=stream) as bar:
+        if workers == 1:
+            for t in titles:
+                bar.update(t)
+                done[t], _ = _render(t, out_dir)
+        else:
+            import multiprocessing
+            from concurrent.futures import ProcessPoolExecutor, as_completed
+
+            # The costliest sections first, so that no worker is left with a long one at the end.
+            order = sorted(titles, key=lambda t: -_COST.get(t, 0.0))
+            ctx = multiprocessing.get_context("spawn")
+            with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+                running = {pool.submit(_render, t, out_dir): t for t in order}
+                for fut in as_completed(running):
+                    sec, took = fut.result()
+                    done[running[fut]] = sec
+                    bar.update(f"{sec.title}: {len(sec.figures)} figures in {took:.1f} s")
+    secs = [done[t] for t in titles]
+    todo = [f for s in secs for f in s.figures]
     elapsed = time.perf_counter() - start
 
     parts = [

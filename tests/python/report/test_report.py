@@ -5,12 +5,12 @@ import os
 import re
 
 from rvc.cli import main
-from rvc.report import build_report
+from rvc.report import SECTIONS, build_report
 
 
 def test_report_has_every_trajectory_figure(tmp_path):
     log = io.StringIO()
-    path = build_report(str(tmp_path), stream=log)
+    path = build_report(str(tmp_path), stream=log, jobs=2)
     with open(path, encoding="utf-8") as fh:
         page = fh.read()
     numbers = re.findall(r"<b>Figure ([0-9A-Z]\.\d+)\.</b>", page)
@@ -37,10 +37,31 @@ def test_report_has_every_trajectory_figure(tmp_path):
         tmp_path / "pick_and_place" / "program.script"
     ).exists()
     assert (tmp_path / "reconstruction" / "mesh.ply").stat().st_size > 100_000
-    assert f"{len(numbers)}/{len(numbers)}" in log.getvalue()  # the progress bar reached the end
+    n = len(SECTIONS)
+    assert f"{n}/{n}" in log.getvalue()  # the progress bar reached the end
 
 
 def test_cli_demo_only_one_section(tmp_path, capsys):
     assert main(["demo", "--out", str(tmp_path), "--only", "polynomial"]) == 0
     assert "report written to" in capsys.readouterr().out
     assert sorted(os.listdir(tmp_path / "figures")) == [f"fig_1_{i}.png" for i in range(1, 5)]
+
+
+def test_sections_drawn_in_processes_equal_those_drawn_in_one(tmp_path):
+    only = ["polynomial", "multipoint trapezoidal", "geodesics"]
+    pages, pngs = [], []
+    for jobs in (1, 2):
+        out = tmp_path / f"jobs{jobs}"
+        with open(build_report(str(out), only=only, stream=io.StringIO(), jobs=jobs), encoding="utf-8") as fh:
+            pages.append(re.sub(r"\(\d+ figures, [0-9.]+ s\)", "", fh.read()))
+        pngs.append({p.name: p.read_bytes() for p in sorted((out / "figures").iterdir())})
+    assert pages[0] == pages[1] and pngs[0] == pngs[1]
+    assert len(pngs[0]) == 4 + 2 + 1
+
+
+def test_demo_refuses_zero_jobs(tmp_path, capsys):
+    import pytest
+
+    with pytest.raises(SystemExit) as e:
+        main(["demo", "--out", str(tmp_path), "--jobs", "0"])
+    assert e.value.code == 2 and "--jobs: must be at least 1, got 0" in capsys.readouterr().err
