@@ -7,7 +7,7 @@ import matplotlib.figure
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CartesianSample', 'CartesianTrajectory', 'Path', 'Sample', 'Trajectory', 'arc', 'arc_through', 'bspline', 'bspline_fit', 'cartesian', 'compose', 'concatenate', 'cubic_spline', 'double_s', 'line', 'multipoint_blend', 'multipoint_double_s', 'multipoint_trapezoidal', 'polynomial', 'smoothing_spline', 'sphere_path', 'time_optimal', 'trapezoidal']
+__all__: list[str] = ['CartesianSample', 'CartesianTrajectory', 'OrientationSample', 'OrientationSpline', 'Path', 'Sample', 'Trajectory', 'arc', 'arc_through', 'bspline', 'bspline_fit', 'cartesian', 'compose', 'concatenate', 'cubic_spline', 'double_s', 'line', 'multipoint_blend', 'multipoint_double_s', 'multipoint_trapezoidal', 'orientation_spline', 'polynomial', 'smoothing_spline', 'sphere_path', 'time_optimal', 'trapezoidal']
 class CartesianSample:
     """
     Samples of a Cartesian trajectory.
@@ -23,6 +23,11 @@ class CartesianSample:
     def a(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Acceleration, (N, 3).
+        """
+    @property
+    def dw(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Angular acceleration dw/dt, (N, 3).
         """
     @property
     def frenet(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -54,6 +59,11 @@ class CartesianSample:
         """
         Velocity, (N, 3).
         """
+    @property
+    def w(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Angular velocity of R in the base frame (dR/dt = [w]x R), (N, 3).
+        """
 class CartesianTrajectory:
     """
     A path followed with a timing law s(t).
@@ -66,7 +76,7 @@ class CartesianTrajectory:
         """
     def sample(self, t: numpy.typing.ArrayLike | None = None, *, n: int = 501) -> CartesianSample:
         """
-        p, v, a, j, R and the Frenet frame at times t (default: n times on [t0, t1]).
+        p, v, a, j, R, the Frenet frame, w and dw at times t (default: n times on [t0, t1]).
         """
     @property
     def duration(self) -> float:
@@ -83,6 +93,64 @@ class CartesianTrajectory:
     @property
     def timing(self) -> Trajectory:
         ...
+class OrientationSample:
+    """
+    Samples of an orientation spline.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def R(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Rotations, (N, 3, 3).
+        """
+    @property
+    def dw(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Angular acceleration dw/dt, (N, 3).
+        """
+    @property
+    def t(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Times, shape (N,).
+        """
+    @property
+    def w(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Angular velocity in the base frame (dR/dt = [w]x R), (N, 3).
+        """
+class OrientationSpline:
+    """
+    A rotation R(t) through waypoint rotations.
+    """
+    def __repr__(self) -> str:
+        ...
+    def sample(self, t: numpy.typing.ArrayLike | None = None, *, n: int = 501) -> OrientationSample:
+        """
+        R, w and dw at times t (default: n times on [t0, t1]).
+        """
+    @property
+    def duration(self) -> float:
+        ...
+    @property
+    def method(self) -> str:
+        ...
+    @property
+    def quaternions(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The waypoint rotations as unit quaternions (x, y, z, w), each in the hemisphere of the one before.
+        """
+    @property
+    def t0(self) -> float:
+        ...
+    @property
+    def t1(self) -> float:
+        ...
+    @property
+    def times(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The waypoint times.
+        """
 class Path:
     """
     
@@ -291,7 +359,14 @@ def cartesian(path: Path, timing: Trajectory, *, orientation: numpy.typing.Array
     from s = 0 to s = path.length, for example traj.trapezoidal(0, path.length, ...)).
     
     orientation: "frenet" (R = [t n b]), "normal" (x along t, z along n), a 3x3 rotation
-    (constant), or a pair (R0, R1): slerp from R0 to R1 with the fraction s / length.
+    (constant), a pair (R0, R1): slerp from R0 to R1 with the fraction s / length, or an
+    OrientationSpline (traj.orientation_spline) whose times are arc lengths from 0 to
+    path.length: the tool reaches each waypoint rotation where the path is at that arc length.
+    
+    The sample's w and dw are the angular velocity and acceleration of R in the base frame
+    (dR/dt = [w]x R): w = s' w_s(s) for a spline. The Frenet and normal frames turn at
+    s' p' x p'' (zero on lines, s'/r about an arc's axis), so their w steps where a line
+    meets an arc.
     """
 def compose(parts: collections.abc.Sequence[Path], *, blend_radius: float | None = None, tolerance: float = 1e-09) -> Path:
     """
@@ -381,6 +456,34 @@ def multipoint_trapezoidal(q: numpy.typing.ArrayLike, *, amax: numpy.typing.Arra
     that would make a segment infeasible is halved until it is feasible (down to zero).
     A repeated waypoint adds a segment of zero duration; waypoints that are all equal give a
     trajectory of zero duration (t0 == t1). Limits as trapezoidal's (magnitudes up to 1e15).
+    """
+def orientation_spline(times: numpy.typing.ArrayLike, rotations: numpy.typing.ArrayLike, *, method: str = 'cubic', w0: numpy.typing.ArrayLike | None = None, w1: numpy.typing.ArrayLike | None = None) -> OrientationSpline:
+    """
+    A smooth rotation R(t) through waypoint rotations at strictly increasing times.
+    
+    rotations: (n, 3, 3) rotation matrices or (n, 4) unit quaternions in the order (x, y, z, w)
+    (scipy's and ROS's order); each is checked to 1e-6.
+    
+    method:
+      - "cubic" (default): on each interval R(t) = R_i Exp(theta(t)) with theta a cubic in the
+        tangent space; the knot angular velocities make the angular acceleration continuous (C2
+        on SO(3)). They solve a block-tridiagonal system, nonlinear through the derivative of
+        the right Jacobian, by Newton's method (Park & Ravani's construction). Where steps near
+        pi meet short intervals no such spline may exist: rvc.InvalidInputError then names the
+        largest step (add waypoints, lengthen the intervals, or use "squad").
+      - "squad": Shoemake's spherical quadrangle interpolation, C1: its inner control points are
+        chosen for unequal intervals so that the angular velocity is continuous, at waypoint i
+        the body angular velocity (Log(R_{i-1}^T R_i) + Log(R_i^T R_{i+1})) / (t_{i+1} - t_{i-1}).
+      - "slerp": the geodesic between consecutive waypoints at constant angular velocity (C0).
+    
+    w0, w1: angular velocities (rad/s, base frame) at t0 and t1. Without them "cubic" takes zero
+    angular acceleration at the ends (natural) and "squad" its end control points at the
+    waypoints; "slerp" accepts neither.
+    
+    The result's sample(t) gives R (N, 3, 3), w (N, 3) the angular velocity in the base frame
+    (dR/dt = [w]x R, the frame of a Jacobian's angular rows) and dw (N, 3), all exact (no
+    differences). Outside [t0, t1] R holds its end value with w = dw = 0. Consecutive
+    rotations pi apart (the geodesic is not unique) and non-rotations raise rvc.InvalidInputError.
     """
 def polynomial(q0: numpy.typing.ArrayLike, q1: numpy.typing.ArrayLike, *, t0: float = 0.0, t1: float | None = None, duration: float | None = None, order: int = 5, v0: numpy.typing.ArrayLike = 0.0, v1: numpy.typing.ArrayLike = 0.0, a0: numpy.typing.ArrayLike = 0.0, a1: numpy.typing.ArrayLike = 0.0, j0: numpy.typing.ArrayLike = 0.0, j1: numpy.typing.ArrayLike = 0.0) -> Trajectory:
     """

@@ -28,6 +28,7 @@ MASK[4:12, 5:20] = True
 LABELS = MASK.astype(np.int32)
 SPLINE = traj.cubic_spline([0.0, 1.0, 2.0], [0.0, 1.0, 0.0])
 PATH = traj.line([0.0, 0.0, 0.0], [1.0, 0.0, 0.0])
+ORIENTATION = traj.orientation_spline([0.0, 1.0, 2.0], np.stack([np.eye(3)] * 3))
 TIMING = traj.trapezoidal(0.0, 1.0, amax=1.0, vmax=0.5)
 UR5 = robot.UR5()
 ARM = robot.SerialRobot.from_dh(
@@ -81,6 +82,17 @@ CASES = {
         ([[0.0, 0.0], [1.0, 0.5], [0.5, 1.0]],),
         dict(vmax=1.0, amax=2.0, blend_radius=0.05),
     ),
+    "traj.orientation_spline": (
+        traj.orientation_spline,
+        ([0.0, 1.0, 2.5], [[0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.38268343, 0.92387953], [0.5, 0.5, 0.5, 0.5]]),
+        dict(w0=[0.0, 0.1, 0.0]),
+    ),
+    "traj.orientation_spline/squad": (
+        traj.orientation_spline,
+        ([0.0, 1.0, 2.5], np.stack([np.eye(3)] * 3)),
+        dict(method="squad", w1=[0.2, 0.0, 0.0]),
+    ),
+    "OrientationSpline.sample": (ORIENTATION.sample, ([0.0, 0.5, 2.0],), {}),
     "traj.polynomial": (traj.polynomial, (0.0, 1.0), dict(duration=2.0, order=5, v0=0.1)),
     "traj.multipoint_trapezoidal": (traj.multipoint_trapezoidal, ([0.0, 1.0, 0.5],), dict(amax=1.0, vmax=0.5)),
     "traj.cubic_spline": (traj.cubic_spline, ([0.0, 1.0, 2.0], [0.0, 1.0, 0.0]), dict(v0=0.1)),
@@ -195,6 +207,9 @@ def check_result(result) -> None:
     if isinstance(result, traj.Trajectory):
         s = result.sample(n=11)
         assert np.all(np.isfinite(s.q)) and np.all(np.isfinite(s.qd)) and np.all(np.isfinite(s.qdd))
+    elif isinstance(result, traj.OrientationSpline):
+        s = result.sample(n=11)
+        assert np.all(np.isfinite(s.R)) and np.all(np.isfinite(s.w)) and np.all(np.isfinite(s.dw))
     elif isinstance(result, traj.Path):
         assert np.all(np.isfinite(result.evaluate(np.linspace(0.0, result.length, 5))[0]))
     elif isinstance(result, vision.Plane):

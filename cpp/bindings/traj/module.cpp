@@ -14,6 +14,7 @@ PYBIND11_MODULE(_traj, m) {
   rvc::bindings::bind_time_optimal(m);
   rvc::bindings::bind_bspline(m);
   rvc::bindings::bind_multipoint_blend(m);
+  rvc::bindings::bind_orientation_spline(m);
   rvc::bindings::bind_cubic_spline(m);
   rvc::bindings::bind_path(m);
 }

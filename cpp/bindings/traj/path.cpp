@@ -40,13 +40,13 @@ py::array_t<double> path_frenet(const Path& path, const ArrayLike& s_obj) {
 }
 
 struct CartesianSample {
-  py::array_t<double> t, s, p, v, a, j, R, frenet;
+  py::array_t<double> t, s, p, v, a, j, R, frenet, w, dw;
 };
 
 CartesianSample cartesian_sample(const CartesianTrajectory& ct, const std::optional<ArrayLike>& t_obj,
                                  const Integer& n) {
   // t, s, sd, sdd, p, v, a (3 each), R (9)
-  const DoubleArray t = sample_times(t_obj, n, ct.timing().t0(), ct.timing().t1(), 8.0 * (4 + 9 + 9));
+  const DoubleArray t = sample_times(t_obj, n, ct.timing().t0(), ct.timing().t1(), 8.0 * (2 + 6 * 3 + 2 * 9));
   const auto v3 = with_tail(t, {3}), m33 = with_tail(t, {3, 3});
   CartesianSample r{t,
                     new_array(std::vector<py::ssize_t>(t.shape(), t.shape() + t.ndim())),
@@ -55,13 +55,16 @@ CartesianSample cartesian_sample(const CartesianTrajectory& ct, const std::optio
                     new_array(v3),
                     new_array(v3),
                     new_array(m33),
-                    new_array(m33)};
+                    new_array(m33),
+                    new_array(v3),
+                    new_array(v3)};
   // The output pointers are taken with the GIL held.
-  double* const out[7] = {r.s.mutable_data(), r.p.mutable_data(), r.v.mutable_data(),     r.a.mutable_data(),
-                          r.j.mutable_data(), r.R.mutable_data(), r.frenet.mutable_data()};
+  double* const out[9] = {r.s.mutable_data(), r.p.mutable_data(),      r.v.mutable_data(),
+                          r.a.mutable_data(), r.j.mutable_data(),      r.R.mutable_data(),
+                          r.frenet.mutable_data(), r.w.mutable_data(), r.dw.mutable_data()};
   const double* const times = t.data();
   const std::size_t count = static_cast<std::size_t>(t.size());
-  auto run = [&] { ct.sample(times, count, out[0], out[1], out[2], out[3], out[4], out[5], out[6]); };
+  auto run = [&] { ct.sample(times, count, out[0], out[1], out[2], out[3], out[4], out[5], out[6], out[7], out[8]); };
   if (count >= kReleaseGil / 8) {
     py::gil_scoped_release release;
     run();
@@ -75,6 +78,7 @@ CartesianTrajectory cartesian(const Path& path, const traj::PiecewisePolynomial&
   Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity(), R1 = Eigen::Matrix3d::Identity();
   Orientation o;
   const py::handle h = orientation.h;
+  if (py::isinstance<traj::OrientationSpline>(h)) return CartesianTrajectory(path, timing, h.cast<traj::OrientationSpline>());
   if (py::isinstance<py::str>(h)) {
     const std::string name = py::cast<std::string>(h);
     if (name == "frenet")
@@ -85,7 +89,8 @@ CartesianTrajectory cartesian(const Path& path, const traj::PiecewisePolynomial&
       o = Orientation::Constant;
     else
       throw InvalidInput(
-          str("orientation='", name, "' must be 'frenet', 'normal', 'constant', a 3x3 rotation or a pair (R0, R1)"));
+          str("orientation='", name,
+              "' must be 'frenet', 'normal', 'constant', a 3x3 rotation, a pair (R0, R1) or an OrientationSpline"));
   } else if (py::isinstance<py::tuple>(h) || py::isinstance<py::list>(h)) {
     const py::sequence seq = py::reinterpret_borrow<py::sequence>(h);
     if (py::len(seq) != 2) throw InvalidInput("orientation=(R0, R1) needs exactly two rotations");
@@ -223,6 +228,8 @@ rvc.InvalidInputError with the reason.
       .def_readonly("j", &CartesianSample::j, "Jerk, (N, 3).")
       .def_readonly("R", &CartesianSample::R, "Orientation, (N, 3, 3).")
       .def_readonly("frenet", &CartesianSample::frenet, "Frenet frames [t n b] as columns, (N, 3, 3).")
+      .def_readonly("w", &CartesianSample::w, "Angular velocity of R in the base frame (dR/dt = [w]x R), (N, 3).")
+      .def_readonly("dw", &CartesianSample::dw, "Angular acceleration dw/dt, (N, 3).")
       .def("__repr__", [](const CartesianSample& s) {
         const py::ssize_t n = s.t.size();
         return str("CartesianSample(n=", n, n ? str(", t=[", s.t.data()[0], ", ", s.t.data()[n - 1], "]") : "", ")");
@@ -235,7 +242,7 @@ rvc.InvalidInputError with the reason.
       .def_property_readonly("t1", [](const CartesianTrajectory& c) { return c.timing().t1(); })
       .def_property_readonly("duration", [](const CartesianTrajectory& c) { return c.timing().duration(); })
       .def("sample", &cartesian_sample, py::arg("t") = py::none(), py::kw_only(), py::arg("n") = 501,
-           "p, v, a, j, R and the Frenet frame at times t (default: n times on [t0, t1]).")
+           "p, v, a, j, R, the Frenet frame, w and dw at times t (default: n times on [t0, t1]).")
       .def(
           "plot",
           [](py::object self, py::args args, py::kwargs kwargs) {
@@ -253,7 +260,14 @@ A Cartesian trajectory: `path` followed with the timing law `timing` (a 1-dof Tr
 from s = 0 to s = path.length, for example traj.trapezoidal(0, path.length, ...)).
 
 orientation: "frenet" (R = [t n b]), "normal" (x along t, z along n), a 3x3 rotation
-(constant), or a pair (R0, R1): slerp from R0 to R1 with the fraction s / length.
+(constant), a pair (R0, R1): slerp from R0 to R1 with the fraction s / length, or an
+OrientationSpline (traj.orientation_spline) whose times are arc lengths from 0 to
+path.length: the tool reaches each waypoint rotation where the path is at that arc length.
+
+The sample's w and dw are the angular velocity and acceleration of R in the base frame
+(dR/dt = [w]x R): w = s' w_s(s) for a spline. The Frenet and normal frames turn at
+s' p' x p'' (zero on lines, s'/r about an arc's axis), so their w steps where a line
+meets an arc.
 )doc");
 }
 

@@ -37,6 +37,7 @@ void bind_double_s(py::module_& m);
 void bind_time_optimal(py::module_& m);
 void bind_bspline(py::module_& m);
 void bind_multipoint_blend(py::module_& m);
+void bind_orientation_spline(py::module_& m);
 void bind_cubic_spline(py::module_& m);
 void bind_path(py::module_& m);
 

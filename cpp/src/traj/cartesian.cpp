@@ -33,10 +33,27 @@ CartesianTrajectory::CartesianTrajectory(Path path, PiecewisePolynomial timing, 
   require_rotation(R1, "R1");
   q0_ = Eigen::Quaterniond(R0);
   q1_ = Eigen::Quaterniond(R1);
+  if (orientation_ == Orientation::Spline) throw InvalidInput("Orientation::Spline takes an OrientationSpline");
+  if (orientation_ == Orientation::Slerp && L > 0) {
+    Eigen::Quaterniond d = q0_.conjugate() * q1_;
+    if (d.w() < 0) d.coeffs() *= -1.0;  // the shorter way, as slerp takes
+    const double sv = d.vec().norm();
+    if (sv > 0) slerp_axis_ = R0 * (2.0 * std::atan2(sv, d.w()) / sv * d.vec()) / L;
+  }
+}
+
+CartesianTrajectory::CartesianTrajectory(Path path, PiecewisePolynomial timing, OrientationSpline orientation)
+    : CartesianTrajectory(std::move(path), std::move(timing), Orientation::Constant) {
+  const double L = path_.length(), tol = 1e-9 * std::max(1.0, L);
+  if (std::abs(orientation.t0()) > tol || std::abs(orientation.t1() - L) > tol)
+    throw InvalidInput(str("the orientation spline runs over s in [", orientation.t0(), ", ", orientation.t1(),
+                           "]; the path needs [0, ", L, "] (its times are arc lengths)"));
+  orientation_ = Orientation::Spline;
+  spline_ = std::make_shared<const OrientationSpline>(std::move(orientation));
 }
 
 void CartesianTrajectory::sample(const double* t, std::size_t n, double* s_out, double* p, double* v, double* a,
-                                 double* j, double* R, double* frame) const {
+                                 double* j, double* R, double* frame, double* w, double* dw) const {
   // Blocks of kBlock times keep the timing's and the path's intermediate values in cache;
   // large calls spread the blocks over threads.
   constexpr std::size_t kBlock = 512;
@@ -45,7 +62,8 @@ void CartesianTrajectory::sample(const double* t, std::size_t n, double* s_out, 
       const std::size_t m = std::min(kBlock, end - b);
       auto at = [b](double* x, int width) { return x ? x + width * b : nullptr; };
       try {
-        sample_block(t + b, m, at(s_out, 1), at(p, 3), at(v, 3), at(a, 3), at(j, 3), at(R, 9), at(frame, 9));
+        sample_block(t + b, m, at(s_out, 1), at(p, 3), at(v, 3), at(a, 3), at(j, 3), at(R, 9), at(frame, 9), at(w, 3),
+                     at(dw, 3));
       } catch (const InvalidInput&) {  // name the time by its index in the whole call
         for (std::size_t i = b; i < b + m; ++i)
           if (!std::isfinite(t[i])) throw InvalidInput(str("t[", i, "]=", t[i], " is not finite"));
@@ -57,7 +75,7 @@ void CartesianTrajectory::sample(const double* t, std::size_t n, double* s_out, 
 }
 
 void CartesianTrajectory::sample_block(const double* t, std::size_t n, double* s_out, double* p, double* v, double* a,
-                                       double* j, double* R, double* frame) const {
+                                       double* j, double* R, double* frame, double* w, double* dw) const {
   thread_local std::vector<double> sd, d, fr;
   sd.resize(4 * n);
   d.resize(12 * n);
@@ -79,6 +97,28 @@ void CartesianTrajectory::sample_block(const double* t, std::size_t n, double* s
       if (j) j[3 * i + c] = d3 * s1 * s1 * s1 + 3.0 * d2 * s1 * s2 + d1 * s3;
     }
     if (frame) std::copy_n(fr.data() + 9 * i, 9, frame + 9 * i);
+    if (w || dw) {
+      Eigen::Vector3d wi = Eigen::Vector3d::Zero(), dwi = Eigen::Vector3d::Zero();
+      if (orientation_ == Orientation::Frenet || orientation_ == Orientation::Normal) {
+        const Eigen::Vector3d d1(dk[1] + 3 * i), d2(dk[2] + 3 * i), d3(dk[3] + 3 * i);
+        const Eigen::Vector3d k = d1.cross(d2);  // curvature times binormal: the frame's turn per unit s
+        wi = s1 * k;
+        dwi = s2 * k + s1 * s1 * d1.cross(d3);
+      } else if (orientation_ == Orientation::Slerp) {
+        wi = s1 * slerp_axis_;
+        dwi = s2 * slerp_axis_;
+      } else if (orientation_ == Orientation::Spline) {
+        Eigen::Matrix3d Rs;
+        Eigen::Vector3d ws, dws;
+        spline_->eval(s, Rs, ws, dws);
+        wi = s1 * ws;
+        dwi = s1 * s1 * dws + s2 * ws;
+      }
+      for (int c = 0; c < 3; ++c) {
+        if (w) w[3 * i + c] = wi[c];
+        if (dw) dw[3 * i + c] = dwi[c];
+      }
+    }
     if (!R) continue;
     double* Ri = R + 9 * i;  // row-major
     switch (orientation_) {
@@ -97,6 +137,14 @@ void CartesianTrajectory::sample_block(const double* t, std::size_t n, double* s
       }
       case Orientation::Slerp: {
         const Eigen::Matrix3d M = q0_.slerp(std::clamp(s / L, 0.0, 1.0), q1_).toRotationMatrix();
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) Ri[3 * r + c] = M(r, c);
+        break;
+      }
+      case Orientation::Spline: {
+        Eigen::Matrix3d M;
+        Eigen::Vector3d ws, dws;
+        spline_->eval(s, M, ws, dws);
         for (int r = 0; r < 3; ++r)
           for (int c = 0; c < 3; ++c) Ri[3 * r + c] = M(r, c);
         break;

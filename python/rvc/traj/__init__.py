@@ -13,6 +13,8 @@ from rvc._signature import checked
 from rvc._traj import (
     CartesianSample,
     CartesianTrajectory,
+    OrientationSample,
+    OrientationSpline,
     Path,
     Sample,
     Trajectory,
@@ -29,6 +31,7 @@ from rvc._traj import (
     multipoint_blend,
     multipoint_double_s,
     multipoint_trapezoidal,
+    orientation_spline,
     polynomial,
     smoothing_spline,
     sphere_path,
@@ -48,6 +51,7 @@ time_optimal = checked(time_optimal)
 cubic_spline = checked(cubic_spline)
 bspline = checked(bspline)
 bspline_fit = checked(bspline_fit)
+orientation_spline = checked(orientation_spline)
 smoothing_spline = checked(smoothing_spline)
 arc = checked(arc)
 compose = checked(compose)
@@ -57,6 +61,8 @@ cartesian = checked(cartesian)
 __all__ = [
     "CartesianSample",
     "CartesianTrajectory",
+    "OrientationSample",
+    "OrientationSpline",
     "Path",
     "Sample",
     "Trajectory",
@@ -73,6 +79,7 @@ __all__ = [
     "multipoint_blend",
     "multipoint_double_s",
     "multipoint_trapezoidal",
+    "orientation_spline",
     "plot_trajectory",
     "polynomial",
     "smoothing_spline",

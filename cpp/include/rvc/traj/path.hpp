@@ -4,8 +4,10 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
 #include <vector>
 
+#include "rvc/traj/orientation_spline.hpp"
 #include "rvc/traj/piecewise_polynomial.hpp"
 
 namespace rvc::traj {
@@ -73,37 +75,48 @@ Path sphere_path(const Eigen::Vector3d& center, double radius, const std::vector
                  double tolerance = 1e-9);
 
 /// How a Cartesian trajectory orients the end effector.
-enum class Orientation { Constant, Frenet, Normal, Slerp };
+enum class Orientation { Constant, Frenet, Normal, Slerp, Spline };
 
 /// A path with a timing law s(t) (a 1-dof trajectory from 0 to the path length).
 /// Orientation: Constant (R0), Frenet (R = [t n b]), Normal (x along t, z along n: on a
-/// sphere path z points to the centre), Slerp (from R0 to R1, the fraction s/L).
+/// sphere path z points to the centre), Slerp (from R0 to R1, the fraction s/L), Spline (an
+/// OrientationSpline whose times are arc lengths from 0 to L: its waypoint rotations are
+/// reached where the path is at those arc lengths).
 class CartesianTrajectory {
  public:
   CartesianTrajectory(Path path, PiecewisePolynomial timing, Orientation orientation,
                       const Eigen::Matrix3d& R0 = Eigen::Matrix3d::Identity(),
                       const Eigen::Matrix3d& R1 = Eigen::Matrix3d::Identity());
+  /// Orientation::Spline; throws rvc::InvalidInput unless the spline runs over [0, L].
+  CartesianTrajectory(Path path, PiecewisePolynomial timing, OrientationSpline orientation);
 
   const Path& path() const { return path_; }
   const PiecewisePolynomial& timing() const { return timing_; }
   Orientation orientation() const { return orientation_; }
 
-  /// At n times: s (n), p, v, a, j (n, 3), R and the Frenet frame (n, 3, 3), all row-major;
-  /// any output may be null. v = p' s', a = p'' s'^2 + p' s'', j = p''' s'^3 + 3 p'' s' s'' + p' s'''.
+  /// At n times: s (n), p, v, a, j (n, 3), R and the Frenet frame (n, 3, 3), the angular
+  /// velocity w and acceleration dw (n, 3, base frame: dR/dt = [w]x R), all row-major; any
+  /// output may be null. The Frenet and normal frames turn at w = s' p' x p'' (zero on lines,
+  /// s'/r about an arc's axis), so w steps where a line meets an arc. v = p' s', a = p'' s'^2 + p' s'', j = p''' s'^3 + 3 p'' s' s'' + p' s'''.
   /// Large calls run on several threads (RVC_NUM_THREADS caps them); throws rvc::InvalidInput
   /// naming the first non-finite time.
   void sample(const double* t, std::size_t n, double* s, double* p, double* v, double* a, double* j, double* R,
-              double* frame) const;
+              double* frame, double* w = nullptr, double* dw = nullptr) const;
+
+  /// The orientation spline (Orientation::Spline), else null.
+  const OrientationSpline* orientation_spline() const { return spline_.get(); }
 
  private:
   void sample_block(const double* t, std::size_t n, double* s, double* p, double* v, double* a, double* j, double* R,
-                    double* frame) const;
+                    double* frame, double* w, double* dw) const;
 
   Path path_;
   PiecewisePolynomial timing_;
   Orientation orientation_;
   Eigen::Quaterniond q0_, q1_;
   Eigen::Matrix3d R0_;
+  Eigen::Vector3d slerp_axis_ = Eigen::Vector3d::Zero();  // R0 Log(R0^T R1) / L: w = it times ds/dt
+  std::shared_ptr<const OrientationSpline> spline_;
 };
 
 }  // namespace rvc::traj
