@@ -26,8 +26,8 @@ std::vector<Eigen::Quaterniond> as_rotations(const ArrayLike& obj) {
   const bool matrices = a.ndim() == 3 && a.shape(1) == 3 && a.shape(2) == 3;
   const bool quaternions = a.ndim() == 2 && a.shape(1) == 4;
   if (!matrices && !quaternions)
-    throw InvalidInput(str("rotations must have shape (n, 3, 3) (matrices) or (n, 4) (quaternions x, y, z, w), got ",
-                           shape_of(a)));
+    throw InvalidInput(
+        str("rotations must have shape (n, 3, 3) (matrices) or (n, 4) (quaternions x, y, z, w), got ", shape_of(a)));
   std::vector<Eigen::Quaterniond> q;
   const double* d = a.data();
   for (py::ssize_t i = 0; i < a.shape(0); ++i) {
@@ -36,8 +36,8 @@ std::vector<Eigen::Quaterniond> as_rotations(const ArrayLike& obj) {
       if (!R.allFinite()) throw InvalidInput(str("rotations[", i, "] is not finite"));
       const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
       if (err > kRotationTolerance || R.determinant() < 0)
-        throw InvalidInput(str("rotations[", i, "] is not a rotation: |R^T R - I| = ", err, ", det R = ",
-                               R.determinant(), " (tolerance ", kRotationTolerance, ")"));
+        throw InvalidInput(str("rotations[", i, "] is not a rotation: |R^T R - I| = ", err,
+                               ", det R = ", R.determinant(), " (tolerance ", kRotationTolerance, ")"));
       q.emplace_back(R);
     } else {
       const Eigen::Quaterniond v(d[4 * i + 3], d[4 * i], d[4 * i + 1], d[4 * i + 2]);
@@ -69,8 +69,7 @@ const char* method_name(OrientationMethod m) {
 
 OrientationSample sample(const OrientationSpline& sp, const std::optional<ArrayLike>& t_obj, const Integer& n) {
   const DoubleArray t = sample_times(t_obj, n, sp.t0(), sp.t1(), 8.0 * (1 + 9 + 3 + 3));
-  OrientationSample r{t, new_array(with_tail(t, {3, 3})), new_array(with_tail(t, {3})),
-                      new_array(with_tail(t, {3}))};
+  OrientationSample r{t, new_array(with_tail(t, {3, 3})), new_array(with_tail(t, {3})), new_array(with_tail(t, {3}))};
   const std::size_t count = static_cast<std::size_t>(t.size());
   auto run = [&] { sp.sample(t.data(), count, r.R.mutable_data(), r.w.mutable_data(), r.dw.mutable_data()); };
   if (count >= kReleaseGil / 8) {
@@ -92,8 +91,7 @@ void bind_orientation_spline(py::module_& m) {
       .def_readonly("dw", &OrientationSample::dw, "Angular acceleration dw/dt, (N, 3).")
       .def("__repr__", [](const OrientationSample& s) {
         const py::ssize_t n = s.t.size();
-        return str("OrientationSample(n=", n, n ? str(", t=[", s.t.data()[0], ", ", s.t.data()[n - 1], "]") : "",
-                   ")");
+        return str("OrientationSample(n=", n, n ? str(", t=[", s.t.data()[0], ", ", s.t.data()[n - 1], "]") : "", ")");
       });
 
   py::class_<OrientationSpline>(m, "OrientationSpline", "A rotation R(t) through waypoint rotations.")
@@ -102,8 +100,7 @@ void bind_orientation_spline(py::module_& m) {
       .def_property_readonly("duration", [](const OrientationSpline& s) { return s.t1() - s.t0(); })
       .def_property_readonly("method", [](const OrientationSpline& s) { return method_name(s.method()); })
       .def_property_readonly(
-          "times",
-          [](const OrientationSpline& s) { return py::array_t<double>(s.times().size(), s.times().data()); },
+          "times", [](const OrientationSpline& s) { return py::array_t<double>(s.times().size(), s.times().data()); },
           "The waypoint times.")
       .def_property_readonly(
           "quaternions",

@@ -59,8 +59,8 @@ CartesianSample cartesian_sample(const CartesianTrajectory& ct, const std::optio
                     new_array(v3),
                     new_array(v3)};
   // The output pointers are taken with the GIL held.
-  double* const out[9] = {r.s.mutable_data(), r.p.mutable_data(),      r.v.mutable_data(),
-                          r.a.mutable_data(), r.j.mutable_data(),      r.R.mutable_data(),
+  double* const out[9] = {r.s.mutable_data(),      r.p.mutable_data(), r.v.mutable_data(),
+                          r.a.mutable_data(),      r.j.mutable_data(), r.R.mutable_data(),
                           r.frenet.mutable_data(), r.w.mutable_data(), r.dw.mutable_data()};
   const double* const times = t.data();
   const std::size_t count = static_cast<std::size_t>(t.size());
@@ -78,7 +78,8 @@ CartesianTrajectory cartesian(const Path& path, const traj::PiecewisePolynomial&
   Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity(), R1 = Eigen::Matrix3d::Identity();
   Orientation o;
   const py::handle h = orientation.h;
-  if (py::isinstance<traj::OrientationSpline>(h)) return CartesianTrajectory(path, timing, h.cast<traj::OrientationSpline>());
+  if (py::isinstance<traj::OrientationSpline>(h))
+    return CartesianTrajectory(path, timing, h.cast<traj::OrientationSpline>());
   if (py::isinstance<py::str>(h)) {
     const std::string name = py::cast<std::string>(h);
     if (name == "frenet")

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rvc/error.hpp"
 #include "../parallel.hpp"
+#include "rvc/error.hpp"
 #include "rvc/traj/linear_solvers.hpp"
 #include "so3.hpp"
 
@@ -51,13 +51,13 @@ OrientationSpline::OrientationSpline(std::vector<double> times, std::vector<Eige
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(t_[i])) throw InvalidInput(str("times[", i, "] = ", t_[i], " is not finite"));
     if (i > 0 && !(t_[i] > t_[i - 1]))
-      throw InvalidInput(str("times must be strictly increasing: times[", i, "] = ", t_[i], " <= times[", i - 1,
-                             "] = ", t_[i - 1]));
+      throw InvalidInput(
+          str("times must be strictly increasing: times[", i, "] = ", t_[i], " <= times[", i - 1, "] = ", t_[i - 1]));
   }
   for (const auto* w : {&w0, &w1})
     if (*w && !(*w)->allFinite())
-      throw InvalidInput(str(w == &w0 ? "w0" : "w1", " must be finite, got [", (**w)(0), ", ", (**w)(1), ", ",
-                             (**w)(2), "]"));
+      throw InvalidInput(
+          str(w == &w0 ? "w0" : "w1", " must be finite, got [", (**w)(0), ", ", (**w)(1), ", ", (**w)(2), "]"));
   R_.resize(n);
   step_.resize(n - 1);
   for (std::size_t i = 0; i < n; ++i) {
@@ -220,9 +220,9 @@ void OrientationSpline::solve_cubic(std::optional<Vector3d> w0, std::optional<Ve
       if (step_[i].norm() / h[i] > step_[worst].norm() / h[worst]) worst = i;
     throw InvalidInput(str("no C2 cubic orientation spline found through these rotations: Newton's method ",
                            stalled ? "stalled" : "did not converge", " with the angular-acceleration mismatch at ",
-                           residual, " rad/s^2; the steps are large for their intervals (",
-                           step_[worst].norm(), " rad in ", h[worst], " s between waypoints ", worst, " and ",
-                           worst + 1, "): add waypoints, lengthen the intervals or use method='squad'"));
+                           residual, " rad/s^2; the steps are large for their intervals (", step_[worst].norm(),
+                           " rad in ", h[worst], " s between waypoints ", worst, " and ", worst + 1,
+                           "): add waypoints, lengthen the intervals or use method='squad'"));
   }
   coef_.resize(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) {

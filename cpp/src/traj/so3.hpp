@@ -63,8 +63,8 @@ inline Eigen::Matrix3d jr(const Eigen::Vector3d& theta, const JrCoefficients& k)
 /// Jr(theta)^-1 = I + [theta]x / 2 + (1/a^2 - cot(a/2) / (2a)) [theta]x^2 (a < 2 pi).
 inline Eigen::Matrix3d jr_inverse(const Eigen::Vector3d& theta) {
   const double a = theta.norm(), a2 = a * a;
-  const double e = a < 0.25 ? 1.0 / 12 + a2 / 720 * (1 + a2 / 42 * (1 + a2 / 40))
-                            : 1.0 / a2 - 1.0 / (2.0 * a * std::tan(a / 2));
+  const double e =
+      a < 0.25 ? 1.0 / 12 + a2 / 720 * (1 + a2 / 42 * (1 + a2 / 40)) : 1.0 / a2 - 1.0 / (2.0 * a * std::tan(a / 2));
   const Eigen::Matrix3d S = skew(theta);
   return Eigen::Matrix3d::Identity() + 0.5 * S + e * S * S;
 }

@@ -97,8 +97,8 @@ class CartesianTrajectory {
   /// At n times: s (n), p, v, a, j (n, 3), R and the Frenet frame (n, 3, 3), the angular
   /// velocity w and acceleration dw (n, 3, base frame: dR/dt = [w]x R), all row-major; any
   /// output may be null. The Frenet and normal frames turn at w = s' p' x p'' (zero on lines,
-  /// s'/r about an arc's axis), so w steps where a line meets an arc. v = p' s', a = p'' s'^2 + p' s'', j = p''' s'^3 + 3 p'' s' s'' + p' s'''.
-  /// Large calls run on several threads (RVC_NUM_THREADS caps them); throws rvc::InvalidInput
+  /// s'/r about an arc's axis), so w steps where a line meets an arc. v = p' s', a = p'' s'^2 + p' s'', j = p''' s'^3 +
+  /// 3 p'' s' s'' + p' s'''. Large calls run on several threads (RVC_NUM_THREADS caps them); throws rvc::InvalidInput
   /// naming the first non-finite time.
   void sample(const double* t, std::size_t n, double* s, double* p, double* v, double* a, double* j, double* R,
               double* frame, double* w = nullptr, double* dw = nullptr) const;
