@@ -5,6 +5,7 @@
 #include "rvc/traj/bspline.hpp"
 #include "rvc/traj/cubic_spline.hpp"
 #include "rvc/traj/double_s.hpp"
+#include "rvc/traj/orientation_spline.hpp"
 #include "rvc/traj/path.hpp"
 #include "rvc/traj/polynomial.hpp"
 #include "rvc/traj/time_optimal.hpp"
@@ -82,6 +83,23 @@ int main() {
     double p[3], v[3];
     ct.sample(&ti, 1, nullptr, p, v, nullptr, nullptr, nullptr, nullptr);
     std::printf("%8.4f %9.4f %9.4f %9.4f   %9.4f %9.4f %9.4f\n", ti, p[0], p[1], p[2], v[0], v[1], v[2]);
+  }
+
+  // The tool turned through three orientations along the same path: a C2 orientation spline
+  // in arc length (0, half way, the end), its angular velocity in the base frame.
+  const double L = path.length();
+  const std::vector<Eigen::Quaterniond> turns = {
+      Eigen::Quaterniond::Identity(), Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitZ())),
+      Eigen::Quaterniond(Eigen::AngleAxisd(1.2, Eigen::Vector3d(0, 1, 1).normalized()))};
+  const CartesianTrajectory turning(
+      path, trapezoidal(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, L), timing),
+      OrientationSpline({0.0, 0.5 * L, L}, turns, OrientationMethod::Cubic));
+  std::printf("orientation spline (cubic, 3 waypoints along the path)\n%8s %30s %30s\n", "t", "x axis", "w [rad/s]");
+  for (int i = 0; i <= 6; ++i) {
+    const double ti = turning.timing().t1() * i / 6.0;
+    double R[9], w[3];
+    turning.sample(&ti, 1, nullptr, nullptr, nullptr, nullptr, nullptr, R, nullptr, w);
+    std::printf("%8.4f %9.4f %9.4f %9.4f   %9.4f %9.4f %9.4f\n", ti, R[0], R[3], R[6], w[0], w[1], w[2]);
   }
   return 0;
 }

@@ -286,6 +286,9 @@ def main() -> int:
 
     jerk_bench(best, row)
     cartesian_bench()
+    from orientation import orientation_bench
+
+    orientation_bench(best, row)
     from bandwidth import bandwidth_bench
 
     bandwidth_bench(best)

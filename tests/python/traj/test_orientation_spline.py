@@ -278,3 +278,29 @@ def test_cartesian_angular_velocity_of_every_orientation_is_the_derivative_of_R(
     a, b, m = ct.sample(tt + h), ct.sample(tt - h), ct.sample(tt)
     assert np.abs(vee((a.R - b.R) / (2 * h) @ np.transpose(m.R, (0, 2, 1))) - m.w).max() < 1e-7
     assert np.abs((a.w - b.w) / (2 * h) - m.dw).max() < 1e-6
+
+
+def test_cubic_with_chord_rates_at_the_ends_equals_scipys_rotation_spline():
+    """scipy's RotationSpline is the same construction with the end rates Log(R_0^T R_1) / h_0
+    and Log(R_{n-2}^T R_{n-1}) / h_{n-2}; it iterates to a 1e-9 tolerance, 10 times at most,
+    so the comparison takes gentle waypoints, where it converges, and checks that it did."""
+    from scipy.spatial.transform import RotationSpline
+
+    for seed in range(20):
+        rng = np.random.default_rng(seed)
+        n = 6
+        t = np.cumsum(rng.uniform(0.5, 1.5, n))
+        rots = [Rotation.random(random_state=seed)]
+        for v in rng.normal(size=(n - 1, 3)) * 0.3:
+            rots.append(rots[-1] * Rotation.from_rotvec(v))
+        rot = Rotation.concatenate(rots)
+        R = rot.as_matrix()
+        first, last = (rot[0].inv() * rot[1]).as_rotvec(), (rot[-2].inv() * rot[-1]).as_rotvec()
+        ours = traj.orientation_spline(t, R, w0=R[0] @ first / (t[1] - t[0]), w1=R[-1] @ last / (t[-1] - t[-2]))
+        ref = RotationSpline(t, rot)
+        assert np.abs(ref(t[1:-1] - 1e-9, 2) - ref(t[1:-1] + 1e-9, 2)).max() < 1e-6  # scipy converged
+        tt = np.linspace(t[0], t[-1], 1001)
+        s = ours.sample(tt)
+        assert np.abs(s.R - ref(tt).as_matrix()).max() < 1e-9
+        body = np.einsum("nji,nj->ni", s.R, s.w)  # scipy's rate is in the body frame
+        assert np.abs(body - ref(tt, 1)).max() < 1e-8
