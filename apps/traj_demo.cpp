@@ -91,9 +91,9 @@ int main() {
   const std::vector<Eigen::Quaterniond> turns = {
       Eigen::Quaterniond::Identity(), Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitZ())),
       Eigen::Quaterniond(Eigen::AngleAxisd(1.2, Eigen::Vector3d(0, 1, 1).normalized()))};
-  const CartesianTrajectory turning(
-      path, trapezoidal(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, L), timing),
-      OrientationSpline({0.0, 0.5 * L, L}, turns, OrientationMethod::Cubic));
+  const CartesianTrajectory turning(path,
+                                    trapezoidal(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, L), timing),
+                                    OrientationSpline({0.0, 0.5 * L, L}, turns, OrientationMethod::Cubic));
   std::printf("orientation spline (cubic, 3 waypoints along the path)\n%8s %30s %30s\n", "t", "x axis", "w [rad/s]");
   for (int i = 0; i <= 6; ++i) {
     const double ti = turning.timing().t1() * i / 6.0;

@@ -95,8 +95,7 @@ TEST(OrientationSpline, AboutOneAxisTheNaturalCubicIsTheScalarSpline) {
 }
 
 TEST(OrientationSpline, BadInputNamesTheValue) {
-  const std::vector<Quaterniond> q = {Quaterniond::Identity(),
-                                      Quaterniond(Eigen::AngleAxisd(M_PI, Vector3d::UnitX()))};
+  const std::vector<Quaterniond> q = {Quaterniond::Identity(), Quaterniond(Eigen::AngleAxisd(M_PI, Vector3d::UnitX()))};
   EXPECT_THROW(OrientationSpline({0.0, 1.0}, q, OrientationMethod::Squad), rvc::InvalidInput);
   EXPECT_THROW(OrientationSpline({0.0}, {Quaterniond::Identity()}, OrientationMethod::Cubic), rvc::InvalidInput);
   const std::vector<Quaterniond> ok = {Quaterniond::Identity(), Quaterniond::Identity()};
