@@ -52,6 +52,7 @@ SECTIONS = [
     ("1.6 Geodesics on a sphere", "cartesian_section", "sphere_section"),
     ("Jerk-limited and time-optimal motion", "jerk_section", "section"),
     ("B-splines and blends through via points", "bspline_section", "section"),
+    ("Orientation through waypoint rotations", "orientation_section", "section"),
     ("Robot kinematics", "robot_section", "section"),
     ("Scan, then pick and place four cubes (report 1.7)", "task_section", "section"),
     ("3D model creation from photos (report 2.1)", "reconstruction_section", "section"),

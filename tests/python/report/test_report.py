@@ -18,6 +18,7 @@ def test_report_has_every_trajectory_figure(tmp_path):
         [f"1.{i}" for i in range(1, 28)]
         + [f"J.{i}" for i in range(1, 8)]
         + ["B.1", "B.2", "B.3"]
+        + ["O.1", "O.2"]
         + ["K.1", "K.2", "K.3", "K.4", "K.5", "K.6"]
         + ["1.28", "1.29", "1.30", "1.31", "1.32", "T.1", "T.2", "T.3"]
         + ["2.1", "R.1", "R.2", "R.3"]
