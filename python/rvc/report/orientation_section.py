@@ -86,10 +86,9 @@ def section() -> Section:
         )
     )
 
-    path = traj.compose(
-        [traj.line([0.3, -0.2, 0.3], [0.5, -0.2, 0.3]), traj.arc_through([0.5, -0.2, 0.3], [0.6, -0.1, 0.3], [0.5, 0.0, 0.3])]
-    )
-    path = traj.compose([path, traj.line([0.5, 0.0, 0.3], [0.3, 0.0, 0.45])])
+    start, arc_end = [0.5, -0.2, 0.3], [0.5, 0.0, 0.3]
+    arc = traj.arc_through(start, [0.6, -0.1, 0.3], arc_end)
+    path = traj.compose([traj.line([0.3, -0.2, 0.3], start), arc, traj.line(arc_end, [0.3, 0.0, 0.45])])
     L = path.length
     s_way = np.array([0.0, 0.2, 0.2 + 0.05 * np.pi, 0.2 + 0.1 * np.pi, L])
     rot = np.stack([TOOL[0], TOOL[1], TOOL[2], TOOL[3], TOOL[4]])
