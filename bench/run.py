@@ -286,6 +286,9 @@ def main() -> int:
 
     jerk_bench(best, row)
     cartesian_bench()
+    from blend import blend_bench
+
+    blend_bench(best, row)
     from orientation import orientation_bench
 
     orientation_bench(best, row)
