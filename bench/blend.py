@@ -27,7 +27,8 @@ def blend_bench(best, row) -> None:
         padded = mstraj(via, dt, tacc, qdmax=vmax)
     via_times = np.abs(d["times"][1:] - tacc / 2 - theirs.arrive).max()
     print(
-        f"{'blend through 12 via points, 3 axes':<48} via times rvc - mstraj(tsegment) {via_times:.1e} s (its dt {dt:g} s); "
+        f"{'blend through 12 via points, 3 axes':<48} via times rvc - mstraj(tsegment) {via_times:.1e} s "
+        f"(its dt {dt:g} s); "
         f"durations rvc {ours.duration:.4f} s = mstraj {theirs.t[-1]:.4f} s + tacc {tacc} "
         f"(mstraj with qdmax pads each segment: {padded.t[-1]:.4f} s)"
     )
