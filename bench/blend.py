@@ -36,7 +36,11 @@ def blend_bench(best, row) -> None:
         warnings.simplefilter("ignore")
         row(
             "blend through 12 via points, build + 1 kHz samples",
-            best(lambda: traj.multipoint_blend(via, vmax=vmax, amax=50.0, blend_time=tacc).sample(
-                np.arange(0.0, ours.duration, dt)), repeat=10),
+            best(
+                lambda: traj.multipoint_blend(via, vmax=vmax, amax=50.0, blend_time=tacc).sample(
+                    np.arange(0.0, ours.duration, dt)
+                ),
+                repeat=10,
+            ),
             {"rtb mstraj": best(lambda: mstraj(via, dt, tacc, qdmax=vmax), repeat=5)},
         )
