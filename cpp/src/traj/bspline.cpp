@@ -8,12 +8,14 @@
 #include <cmath>
 #include <limits>
 
+#include "../parallel.hpp"
 #include "rvc/error.hpp"
 
 namespace rvc::traj {
 namespace {
 
 constexpr int kMaxBSplineDegree = PiecewisePolynomial::kMaxDegree;
+constexpr std::size_t kParallelRows = 16384;  // rows or spans per thread below which one thread is faster
 using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using Ders = std::array<std::array<double, kMaxBSplineDegree + 1>, kMaxBSplineDegree + 1>;
 
@@ -36,8 +38,36 @@ int next_span(const Eigen::VectorXd& U, int n_ctrl, int k, double x, int s) {
   return s;
 }
 
+// Per-thread scratch space that keeps its pages between calls: a fresh allocation of a few
+// megabytes costs more in page faults than the work done in it.
+std::vector<double>& scratch(int which, std::size_t size) {
+  thread_local std::vector<double> buffers[2];
+  buffers[which].assign(size, 0.0);
+  return buffers[which];
+}
+
+// The reciprocal knot widths 1 / (U[j + m] - U[j]) for m = 1..k (0 where a width is 0):
+// computed once per call, they replace the divisions of every Cox-de Boor recursion.
+class InverseWidths {
+ public:
+  InverseWidths(const Eigen::VectorXd& U, int k) : n_(static_cast<std::size_t>(U.size())), w_(scratch(0, k * n_)) {
+    for (int m = 1; m <= k; ++m) {
+      double* row = w_.data() + (m - 1) * n_;
+      for (std::size_t j = 0; j + m < n_; ++j) {
+        const double d = U[j + m] - U[j];
+        row[j] = d > 0.0 ? 1.0 / d : 0.0;
+      }
+    }
+  }
+  double operator()(int m, int j) const { return w_[(m - 1) * n_ + j]; }
+
+ private:
+  std::size_t n_;
+  std::vector<double>& w_;
+};
+
 // ders[d][r]: derivative d of the basis function s - k + r at x, d = 0..n_ders (A2.3).
-void basis_ders(const Eigen::VectorXd& U, int s, double x, int k, int n_ders, Ders& ders) {
+void basis_ders(const Eigen::VectorXd& U, const InverseWidths& W, int s, double x, int k, int n_ders, Ders& ders) {
   // ndu: basis functions (upper triangle) and knot differences (lower), whose reciprocals
   // (inv) serve every derivative.
   double ndu[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1], inv[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1],
@@ -48,8 +78,8 @@ void basis_ders(const Eigen::VectorXd& U, int s, double x, int k, int n_ders, De
     right[j] = U[s + j] - x;
     double saved = 0.0;
     for (int r = 0; r < j; ++r) {
-      ndu[j][r] = right[r + 1] + left[j - r];
-      inv[j][r] = 1.0 / ndu[j][r];
+      ndu[j][r] = right[r + 1] + left[j - r];  // U[s + r + 1] - U[s + r + 1 - j]
+      inv[j][r] = W(j, s + r + 1 - j);
       const double temp = ndu[r][j - 1] * inv[j][r];
       ndu[r][j] = saved + right[r + 1] * temp;
       saved = left[j - r] * temp;
@@ -91,7 +121,7 @@ void basis_ders(const Eigen::VectorXd& U, int s, double x, int k, int n_ders, De
 // rows): row r holds columns r - kl .. r + kl + ku.
 class Band {
  public:
-  Band(int n, int kl, int ku) : n_(n), kl_(kl), ku_(ku), w_(2 * kl + ku + 1), a_(std::size_t(n) * w_, 0.0) {}
+  Band(int n, int kl, int ku) : n_(n), kl_(kl), ku_(ku), w_(2 * kl + ku + 1), a_(scratch(1, std::size_t(n) * w_)) {}
   double& at(int r, int c) { return a_[std::size_t(r) * w_ + (c - r + kl_)]; }
 
   // Solves A X = B in place (B: n x m, row-major); false for a (numerically) singular A.
@@ -147,7 +177,7 @@ class Band {
 
  private:
   int n_, kl_, ku_, w_;
-  std::vector<double> a_;
+  std::vector<double>& a_;
 };
 
 void check_degree(int k) {
@@ -191,43 +221,52 @@ void check_knots(const Eigen::VectorXd& U, int k, int n_ctrl) {
 //   f^(d)(x) = sum_i N_{i+d, k-d}(x) P^(d)_i,
 //   P^(d)_i = (k - d + 1) (P^(d-1)_{i+1} - P^(d-1)_i) / (U_{i+k+1} - U_{i+d})
 // (Piegl and Tiller, eq. 3.8), with the basis values of every degree from one triangle.
-PiecewisePolynomial to_pieces(const Eigen::VectorXd& U, int k, const Rows& P) {
+PiecewisePolynomial to_pieces(const Eigen::VectorXd& U, const InverseWidths& W, int k, const Rows& P) {
   const int n_ctrl = static_cast<int>(P.rows()), dof = static_cast<int>(P.cols());
-  std::vector<double> breaks, coeffs;
-  breaks.reserve(n_ctrl - k + 1);
-  coeffs.reserve(std::size_t(n_ctrl - k) * dof * (k + 1));
-  double fact[kMaxBSplineDegree + 1] = {1.0};
-  for (int j = 1; j <= k; ++j) fact[j] = fact[j - 1] * j;
-  double N[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1];  // N[p][r]: N_{s-p+r, p}(U[s])
-  double c[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1];
-  for (int s = k; s < n_ctrl; ++s) {
-    if (!(U[s] < U[s + 1])) continue;
-    breaks.push_back(U[s]);
-    const double x = U[s];
-    N[0][0] = 1.0;
-    for (int p = 1; p <= k; ++p) {  // Cox-de Boor, one degree at a time
-      double saved = 0.0;
-      for (int r = 0; r < p; ++r) {
-        const double right = U[s + r + 1] - x, left = x - U[s + r + 1 - p];
-        const double temp = N[p - 1][r] / (right + left);
-        N[p][r] = saved + right * temp;
-        saved = left * temp;
+  // The non-empty spans, each the piece that starts at U[s].
+  std::vector<int> spans;
+  spans.reserve(n_ctrl - k);
+  for (int s = k; s < n_ctrl; ++s)
+    if (U[s] < U[s + 1]) spans.push_back(s);
+  const std::size_t pieces = spans.size();
+  std::vector<double> breaks(pieces + 1), coeffs(pieces * std::size_t(dof) * (k + 1));
+  const std::size_t stride = std::size_t(dof) * (k + 1);
+  double inv_fact[kMaxBSplineDegree + 1] = {1.0};
+  for (int j = 1; j <= k; ++j) inv_fact[j] = inv_fact[j - 1] / j;
+  auto run = [&](int, std::size_t begin, std::size_t end) {
+    double N[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1];  // N[p][r]: N_{s-p+r, p}(U[s])
+    double c[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1];
+    for (std::size_t piece = begin; piece < end; ++piece) {
+      const int s = spans[piece];
+      const double x = U[s];
+      breaks[piece] = x;
+      N[0][0] = 1.0;
+      for (int p = 1; p <= k; ++p) {  // Cox-de Boor, one degree at a time
+        double saved = 0.0;
+        for (int r = 0; r < p; ++r) {
+          const double right = U[s + r + 1] - x, left = x - U[s + r + 1 - p];
+          const double temp = N[p - 1][r] * W(p, s + r + 1 - p);  // 1 / (right + left)
+          N[p][r] = saved + right * temp;
+          saved = left * temp;
+        }
+        N[p][p] = saved;
       }
-      N[p][p] = saved;
-    }
-    for (int a = 0; a < dof; ++a) {
-      for (int i = 0; i <= k; ++i) c[0][i] = P(s - k + i, a);
-      for (int d = 1; d <= k; ++d)
-        for (int i = 0; i <= k - d; ++i)
-          c[d][i] = (k - d + 1) * (c[d - 1][i + 1] - c[d - 1][i]) / (U[s + i + 1] - U[s - k + i + d]);
-      for (int d = 0; d <= k; ++d) {
-        double v = 0.0;
-        for (int i = 0; i <= k - d; ++i) v += N[k - d][i] * c[d][i];
-        coeffs.push_back(v / fact[d]);
+      double* out = coeffs.data() + piece * stride;
+      for (int a = 0; a < dof; ++a) {
+        for (int i = 0; i <= k; ++i) c[0][i] = P(s - k + i, a);
+        for (int d = 1; d <= k; ++d)
+          for (int i = 0; i <= k - d; ++i)
+            c[d][i] = (k - d + 1) * (c[d - 1][i + 1] - c[d - 1][i]) * W(k - d + 1, s - k + i + d);
+        for (int d = 0; d <= k; ++d) {
+          double v = 0.0;
+          for (int i = 0; i <= k - d; ++i) v += N[k - d][i] * c[d][i];
+          *out++ = v * inv_fact[d];
+        }
       }
     }
-  }
-  breaks.push_back(U[n_ctrl]);
+  };
+  rvc::detail::for_parts(rvc::detail::parts_for(pieces, kParallelRows), pieces, 1, run);
+  breaks[pieces] = U[n_ctrl];
   return PiecewisePolynomial(std::move(breaks), dof, k, std::move(coeffs));
 }
 
@@ -284,6 +323,7 @@ PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, 
     throw InvalidInput(str("degree ", k, " needs at least ", k + 1, " points and end conditions, got ", n + nl + nr));
   const int N = n + nl + nr;
   check_knots(U, k, N);
+  const InverseWidths W(U, k);
   if (t[0] < U[k] || t[n - 1] > U[N])
     throw InvalidInput(str("the points span [", t[0], ", ", t[n - 1], "] beyond the knots' [", U[k], ", ", U[N], "]"));
   for (const auto* end : {&left, &right})
@@ -308,25 +348,28 @@ PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, 
     ku = std::max(ku, c0 + k - r);
   }
   Band A(N, kl, ku);
-  Ders D;
-  for (int r = 0; r < N; ++r) {
-    int order = 0;
-    double x;
-    if (r < nl) {
-      order = left[r].first, x = t[0], B.row(r) = left[r].second.transpose();
-    } else if (r >= nl + n) {
-      order = right[r - nl - n].first, x = t[n - 1], B.row(r) = right[r - nl - n].second.transpose();
-    } else {
-      x = t[r - nl], B.row(r) = q.row(r - nl);
+  auto assemble = [&](int, std::size_t begin, std::size_t end) {
+    Ders D;
+    for (int r = static_cast<int>(begin); r < static_cast<int>(end); ++r) {
+      int order = 0;
+      double x;
+      if (r < nl) {
+        order = left[r].first, x = t[0], B.row(r) = left[r].second.transpose();
+      } else if (r >= nl + n) {
+        order = right[r - nl - n].first, x = t[n - 1], B.row(r) = right[r - nl - n].second.transpose();
+      } else {
+        x = t[r - nl], B.row(r) = q.row(r - nl);
+      }
+      basis_ders(U, W, spans[r], x, k, order, D);
+      for (int j = 0; j <= k; ++j) A.at(r, spans[r] - k + j) = D[order][j];
     }
-    basis_ders(U, spans[r], x, k, order, D);
-    for (int j = 0; j <= k; ++j) A.at(r, spans[r] - k + j) = D[order][j];
-  }
+  };
+  rvc::detail::for_parts(rvc::detail::parts_for(N, kParallelRows), N, 1, assemble);
   if (!A.solve(B, 64 * std::numeric_limits<double>::epsilon()))
     throw InvalidInput(
         str("the interpolation system is singular: the knots do not fit the points (each control "
             "point's support must hold a point or an end condition: Schoenberg-Whitney)"));
-  return to_pieces(U, k, B);
+  return to_pieces(U, W, k, B);
 }
 
 PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, int k, const Eigen::VectorXd& U,
@@ -342,6 +385,7 @@ PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd&
   const int N = static_cast<int>(U.size()) - k - 1;
   if (N < k + 1) throw InvalidInput(str("knots has ", U.size(), " entries: degree ", k, " needs at least ", 2 * k + 2));
   check_knots(U, k, N);
+  const InverseWidths W(U, k);
   if (n < 1 || t[0] < U[k] || t[n - 1] > U[N])
     throw InvalidInput(str("the points span [", n ? t[0] : 0.0, ", ", n ? t[n - 1] : 0.0, "] beyond the knots' [", U[k],
                            ", ", U[N], "]"));
@@ -351,7 +395,7 @@ PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd&
   int s = k;
   for (int i = 0; i < n; ++i) {
     s = next_span(U, N, k, t[i], s);
-    basis_ders(U, s, t[i], k, 0, D);
+    basis_ders(U, W, s, t[i], k, 0, D);
     const double wi = w.size() ? w[i] : 1.0;
     for (int a = 0; a <= k; ++a) {
       for (int b = 0; b <= k; ++b) A.at(s - k + a, s - k + b) += wi * D[0][a] * D[0][b];
@@ -379,7 +423,7 @@ PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd&
       if (!(h > 0.0)) continue;
       for (int p = 0; p < g; ++p) {
         const double x = U[s] + 0.5 * h * (1.0 + nodes[g - 1][p]), wq = 0.5 * h * weights[g - 1][p];
-        basis_ders(U, s, x, k, m, D);
+        basis_ders(U, W, s, x, k, m, D);
         for (int a = 0; a <= k; ++a)
           for (int b = 0; b <= k; ++b) A.at(s - k + a, s - k + b) += smoothing * wq * D[m][a] * D[m][b];
       }
@@ -405,7 +449,7 @@ PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd&
             "control point (Schoenberg-Whitney)",
             hint, smoothing == 0.0 ? "; add points, remove knots or smooth" : "; add points"));
   }
-  return to_pieces(U, k, B);
+  return to_pieces(U, W, k, B);
 }
 
 }  // namespace rvc::traj
