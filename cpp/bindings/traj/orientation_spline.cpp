@@ -72,12 +72,7 @@ OrientationSample sample(const OrientationSpline& sp, const std::optional<ArrayL
   OrientationSample r{t, new_array(with_tail(t, {3, 3})), new_array(with_tail(t, {3})), new_array(with_tail(t, {3}))};
   const std::size_t count = static_cast<std::size_t>(t.size());
   auto run = [&] { sp.sample(t.data(), count, r.R.mutable_data(), r.w.mutable_data(), r.dw.mutable_data()); };
-  if (count >= kReleaseGil / 8) {
-    py::gil_scoped_release release;
-    run();
-  } else {
-    run();
-  }
+  run_released_if(count >= kReleaseGil / 8, run);
   return r;
 }
 
@@ -89,10 +84,7 @@ void bind_orientation_spline(py::module_& m) {
       .def_readonly("R", &OrientationSample::R, "Rotations, (N, 3, 3).")
       .def_readonly("w", &OrientationSample::w, "Angular velocity in the base frame (dR/dt = [w]x R), (N, 3).")
       .def_readonly("dw", &OrientationSample::dw, "Angular acceleration dw/dt, (N, 3).")
-      .def("__repr__", [](const OrientationSample& s) {
-        const py::ssize_t n = s.t.size();
-        return str("OrientationSample(n=", n, n ? str(", t=[", s.t.data()[0], ", ", s.t.data()[n - 1], "]") : "", ")");
-      });
+      .def("__repr__", [](const OrientationSample& s) { return sample_repr("OrientationSample", s.t); });
 
   py::class_<OrientationSpline>(m, "OrientationSpline", "A rotation R(t) through waypoint rotations.")
       .def_property_readonly("t0", &OrientationSpline::t0)

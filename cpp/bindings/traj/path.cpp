@@ -65,12 +65,7 @@ CartesianSample cartesian_sample(const CartesianTrajectory& ct, const std::optio
   const double* const times = t.data();
   const std::size_t count = static_cast<std::size_t>(t.size());
   auto run = [&] { ct.sample(times, count, out[0], out[1], out[2], out[3], out[4], out[5], out[6], out[7], out[8]); };
-  if (count >= kReleaseGil / 8) {
-    py::gil_scoped_release release;
-    run();
-  } else {
-    run();
-  }
+  run_released_if(count >= kReleaseGil / 8, run);
   return r;
 }
 
@@ -231,10 +226,7 @@ rvc.InvalidInputError with the reason.
       .def_readonly("frenet", &CartesianSample::frenet, "Frenet frames [t n b] as columns, (N, 3, 3).")
       .def_readonly("w", &CartesianSample::w, "Angular velocity of R in the base frame (dR/dt = [w]x R), (N, 3).")
       .def_readonly("dw", &CartesianSample::dw, "Angular acceleration dw/dt, (N, 3).")
-      .def("__repr__", [](const CartesianSample& s) {
-        const py::ssize_t n = s.t.size();
-        return str("CartesianSample(n=", n, n ? str(", t=[", s.t.data()[0], ", ", s.t.data()[n - 1], "]") : "", ")");
-      });
+      .def("__repr__", [](const CartesianSample& s) { return sample_repr("CartesianSample", s.t); });
 
   py::class_<CartesianTrajectory>(m, "CartesianTrajectory", "A path followed with a timing law s(t).")
       .def_property_readonly("path", &CartesianTrajectory::path)

@@ -18,6 +18,11 @@ using Arrays = py::typing::Tuple<py::array_t<double>, py::ellipsis>;
 
 py::array_t<double> new_array(const std::vector<py::ssize_t>& shape) { return pooled_array<double>(shape); }
 
+std::string sample_repr(const char* name, const py::array_t<double>& t) {
+  const py::ssize_t n = t.size();
+  return str(name, "(n=", n, n ? str(", t=[", t.data()[0], ", ", t.data()[n - 1], "]") : "", ")");
+}
+
 Eigen::VectorXd as_positions(const ArrayLike& x, const char* name) {
   if (is_number(x.h)) return Eigen::VectorXd::Constant(1, as_double(x.h, name));
   const DoubleArray a = as_array(x, name);
@@ -123,10 +128,12 @@ Arrays evaluate_up_to(const PiecewisePolynomial& pp, const ArrayLike& t_obj, con
     const py::sequence seq = py::reinterpret_borrow<py::sequence>(h);
     for (int k = 0; k <= up_to; ++k) {
       py::object item = seq[k];
-      auto a = ensured<py::array_t<double>>(item);
-      const bool ok = a && a.ptr() == item.ptr() && (a.flags() & py::array::c_style) && a.writeable() &&
+      // Checked as it is, never converted: a converted copy would not be the caller's array
+      // (and converting arbitrary contents can itself fail).
+      const bool is_double = py::array_t<double>::check_(item);
+      auto a = is_double ? py::reinterpret_borrow<py::array_t<double>>(item) : py::array_t<double>();
+      const bool ok = is_double && (a.flags() & py::array::c_style) && a.writeable() &&
                       std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()) == shape;
-      if (!a) PyErr_Clear();
       if (!ok)
         throw InvalidInput(str("out[", k, "] must be a writeable C-contiguous float64 array of the output shape"));
       outs[k] = a.mutable_data();

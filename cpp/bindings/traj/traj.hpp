@@ -27,6 +27,20 @@ DoubleArray sample_times(const std::optional<ArrayLike>& t, const Integer& n, do
 /// Waypoints of shape (n,) or (n, dof) as an n x dof matrix.
 Eigen::MatrixXd as_waypoints(const ArrayLike& q, const char* name);
 
+/// Calls f, without the GIL when `release` (work large enough to pay for the switch).
+template <class F>
+void run_released_if(bool release, F&& f) {
+  if (release) {
+    py::gil_scoped_release unlocked;
+    f();
+  } else {
+    f();
+  }
+}
+
+/// "<name>(n=..., t=[first, last])", the repr of a sample at times t.
+std::string sample_repr(const char* name, const py::array_t<double>& t);
+
 /// `shape` followed by `tail`.
 std::vector<py::ssize_t> with_tail(const DoubleArray& t, std::initializer_list<py::ssize_t> tail);
 

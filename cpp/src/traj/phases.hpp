@@ -8,12 +8,9 @@
 
 #include "rvc/error.hpp"
 #include "rvc/traj/piecewise_polynomial.hpp"
+#include "rvc/traj/trapezoidal.hpp"  // kMaxMagnitude
 
 namespace rvc::traj::detail {
-
-/// The largest magnitude of any input of a profile planner (positions, velocities, limits,
-/// times): within it no intermediate product overflows.
-constexpr double kMaxMagnitude = 1e15;
 
 /// Throws rvc::InvalidInput unless x is finite and within kMaxMagnitude.
 inline void require_bounded(double x, const char* name) {

@@ -28,8 +28,8 @@ struct TrapezoidSpec {
   double v0 = 0.0, v1 = 0.0;
 };
 
-/// The largest magnitude of any input of a trapezoidal request (positions, velocities,
-/// accelerations, times): within it no intermediate product overflows.
+/// The largest magnitude of any input of a profile planner, trapezoidal or double-S
+/// (positions, velocities, limits, times): within it no intermediate product overflows.
 constexpr double kMaxMagnitude = 1e15;
 
 /// Plans one axis from q0 to q1, starting at time 0. Throws rvc::InvalidInput for a bad
