@@ -93,15 +93,26 @@ def _stereo_pair():
     return K, a, b, float(z.min()) * 0.9, float(np.percentile(z, 99))
 
 
-D = _inputs()
-SK, SA, SB, ZMIN, ZMAX = _stereo_pair()
-SPHERE = rng.normal(size=(4000, 3))
-SPHERE /= np.linalg.norm(SPHERE, axis=1, keepdims=True)
-DEPTHS_BIG = (1 + rng.uniform(0, 0.01, (4000, 4000))).astype(np.float32)
-SPLINE = traj.cubic_spline(D["t"], D["q"], v0=0, vn=0)
-CLOUD = vision.cloud_from_depth(D["depth"], vision.Intrinsics(1500, 1500, 1000, 750))
-LABELS = image.label(D["img"] > 128).labels
-PANDA = robot.franka_panda()
+D = SK = SA = SB = ZMIN = ZMAX = SPHERE = DEPTHS_BIG = SPLINE = CLOUD = LABELS = PANDA = None
+
+
+def _ensure_inputs() -> None:
+    """Builds the inputs (about half a gigabyte) on first use rather than at import: every test
+    process imports this module, even where the serial marker deselects it."""
+    global D, SK, SA, SB, ZMIN, ZMAX, SPHERE, DEPTHS_BIG, SPLINE, CLOUD, LABELS, PANDA
+    if D is not None:
+        return
+    D = _inputs()
+    SK, SA, SB, ZMIN, ZMAX = _stereo_pair()
+    SPHERE = rng.normal(size=(4000, 3))
+    SPHERE /= np.linalg.norm(SPHERE, axis=1, keepdims=True)
+    DEPTHS_BIG = (1 + rng.uniform(0, 0.01, (4000, 4000))).astype(np.float32)
+    SPLINE = traj.cubic_spline(D["t"], D["q"], v0=0, vn=0)
+    CLOUD = vision.cloud_from_depth(D["depth"], vision.Intrinsics(1500, 1500, 1000, 750))
+    LABELS = image.label(D["img"] > 128).labels
+    PANDA = robot.franka_panda()
+
+
 CALLS = {
     "cubic_spline": lambda: traj.cubic_spline(D["t"], D["q"], v0=0, vn=0),
     "cubic_spline natural": lambda: traj.cubic_spline(D["t"], D["q"], bc="natural"),
@@ -146,6 +157,7 @@ CALLS = {
 
 @pytest.mark.parametrize("name", list(CALLS))
 def test_a_python_thread_runs_during_the_call(name):
+    _ensure_inputs()
     runs = []
     for _ in range(ATTEMPTS):
         took, stall = longest_stall(CALLS[name])

@@ -39,12 +39,22 @@ int next_span(const Eigen::VectorXd& U, int n_ctrl, int k, double x, int s) {
 }
 
 // Per-thread scratch space that keeps its pages between calls: a fresh allocation of a few
-// megabytes costs more in page faults than the work done in it.
+// megabytes costs more in page faults than the work done in it. Above kKeepScratch values a
+// buffer is released when the call ends (ScratchRelease), so no thread keeps a large peak.
+constexpr std::size_t kKeepScratch = std::size_t{1} << 22;  // 32 MiB of doubles
+thread_local std::vector<double> scratch_buffers[2];
+
 std::vector<double>& scratch(int which, std::size_t size) {
-  thread_local std::vector<double> buffers[2];
-  buffers[which].assign(size, 0.0);
-  return buffers[which];
+  scratch_buffers[which].assign(size, 0.0);
+  return scratch_buffers[which];
 }
+
+struct ScratchRelease {
+  ~ScratchRelease() {
+    for (auto& b : scratch_buffers)
+      if (b.capacity() > kKeepScratch) std::vector<double>().swap(b);
+  }
+};
 
 // The reciprocal knot widths 1 / (U[j + m] - U[j]) for m = 1..k (0 where a width is 0):
 // computed once per call, they replace the divisions of every Cox-de Boor recursion.
@@ -315,6 +325,7 @@ Eigen::VectorXd uniform_knots(double t0, double t1, int n_ctrl, int k) {
 
 PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, int k, const Eigen::VectorXd& U,
                             const BSplineEnd& left, const BSplineEnd& right) {
+  const ScratchRelease release_scratch;  // declared first: released after every use
   check_degree(k);
   check_data(t, q, true);
   const int n = static_cast<int>(t.size()), dof = static_cast<int>(q.cols());
@@ -374,6 +385,7 @@ PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, 
 
 PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, int k, const Eigen::VectorXd& U,
                                 const Eigen::VectorXd& w, double smoothing) {
+  const ScratchRelease release_scratch;  // declared first: released after every use
   check_degree(k);
   check_data(t, q, false);
   const int n = static_cast<int>(t.size()), dof = static_cast<int>(q.cols());

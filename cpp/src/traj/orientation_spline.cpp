@@ -12,11 +12,13 @@
 
 namespace rvc::traj {
 
+using detail::exp_quat;
 using detail::exp_so3;
 using detail::jr;
 using detail::jr_dot;
 using detail::jr_inverse;
 using detail::JrCoefficients;
+using detail::log_quat;
 using detail::log_so3;
 using detail::skew;
 using Eigen::Matrix3d;
@@ -71,6 +73,14 @@ OrientationSpline::OrientationSpline(std::vector<double> times, std::vector<Eige
       throw InvalidInput(str("rotations[", i - 1, "] and rotations[", i, "] are ", angle,
                              " rad apart (pi): the geodesic between them is not unique"));
   }
+  if (!std::isfinite(t_.back() - t_.front()))
+    throw InvalidInput(str("times run from ", t_.front(), " to ", t_.back(), ": their span overflows"));
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double h = t_[i + 1] - t_[i], angle = step_[i].norm();
+    if (!std::isfinite(angle / h) || !std::isfinite(angle / (h * h)))
+      throw InvalidInput(str("times[", i + 1, "] - times[", i, "] = ", h, " s is too short for the step of ", angle,
+                             " rad: its angular rates overflow"));
+  }
   if (method_ == OrientationMethod::Cubic)
     solve_cubic(w0, w1);
   else if (method_ == OrientationMethod::Squad)
@@ -93,10 +103,10 @@ void OrientationSpline::squad_points(std::optional<Vector3d> w0, std::optional<V
       throw InvalidInput(str("squad: the control rotation at waypoint ", i, " turns ", alpha_[i].norm(),
                              " rad from it (pi or more): ", (i == 0 ? "w0" : "w1"),
                              " is too fast for the interval next to it"));
-  S_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) S_[i] = R_[i] * exp_so3(alpha_[i]);
+  s_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) s_[i] = q_[i] * exp_quat(alpha_[i]);
   inner_step_.resize(n - 1);
-  for (std::size_t i = 0; i + 1 < n; ++i) inner_step_[i] = log_matrix(S_[i].transpose() * S_[i + 1]);
+  for (std::size_t i = 0; i + 1 < n; ++i) inner_step_[i] = log_quat(s_[i].conjugate() * s_[i + 1]);
 }
 
 // Unknowns: the body angular velocities om[k] at the knots. Piece i (length h, step D,
@@ -195,11 +205,25 @@ void OrientationSpline::solve_cubic(std::optional<Vector3d> w0, std::optional<Ve
     BandMatrix A(m, 5, 5);
     assemble(it == 0, om, &A, F);
     const double before = it == 0 ? 0.0 : norm(F);
-    A.solve(F.data());
+    try {
+      A.solve(F.data());
+    } catch (const InvalidInput&) {  // a singular Newton matrix: reported as no solution below
+      stalled = true;
+      residual = before;
+      break;
+    }
+    double full = 0.0;  // the undamped step, which decides convergence
+    for (std::size_t k = 0; k < n; ++k) {
+      const double d = Vector3d(F[3 * k], F[3 * k + 1], F[3 * k + 2]).norm();
+      if (!(d <= full)) full = d;  // NaN propagates
+    }
+    // Quadratic convergence: after a full step this small the next one is at rounding, where
+    // the residual no longer falls, so the step is taken without the descent test.
+    converged = it > 0 && full <= 1e-12 * std::max(scale, 1e-300);
     double lambda = 1.0;
     for (int halving = 0;; ++halving) {
       for (std::size_t k = 0; k < n; ++k) trial[k] = om[k] - lambda * Vector3d(F[3 * k], F[3 * k + 1], F[3 * k + 2]);
-      if (it == 0) break;
+      if (it == 0 || converged) break;
       if (halving == 20) {  // no descent: a minimum of |F| that is not a root
         stalled = true;
         break;
@@ -209,19 +233,20 @@ void OrientationSpline::solve_cubic(std::optional<Vector3d> w0, std::optional<Ve
       lambda *= 0.5;
     }
     residual = before;
-    last = 0.0;
-    for (std::size_t k = 0; k < n; ++k) last = std::max(last, (trial[k] - om[k]).norm());
+    last = full;
     om.swap(trial);
-    converged = it > 0 && last <= 1e-12 * std::max(scale, 1e-300);  // quadratic: the next step is at rounding
   }
   if (!converged) {
     std::size_t worst = 0;
     for (std::size_t i = 0; i + 1 < n; ++i)
       if (step_[i].norm() / h[i] > step_[worst].norm() / h[worst]) worst = i;
-    throw InvalidInput(str("no C2 cubic orientation spline found through these rotations: Newton's method ",
-                           stalled ? "stalled" : "did not converge", " with the angular-acceleration mismatch at ",
-                           residual, " rad/s^2; the steps are large for their intervals (", step_[worst].norm(),
-                           " rad in ", h[worst], " s between waypoints ", worst, " and ", worst + 1,
+    const std::string how = !std::isfinite(residual)
+                                ? std::string("overflowed")
+                                : str(stalled ? "stalled" : "did not converge",
+                                      " with the angular-acceleration mismatch at ", residual, " rad/s^2");
+    throw InvalidInput(str("no C2 cubic orientation spline found through these rotations: Newton's method ", how,
+                           "; the steps are large for their intervals (", step_[worst].norm(), " rad in ", h[worst],
+                           " s between waypoints ", worst, " and ", worst + 1,
                            "): add waypoints, lengthen the intervals or use method='squad'"));
   }
   coef_.resize(n - 1);
@@ -230,6 +255,9 @@ void OrientationSpline::solve_cubic(std::optional<Vector3d> w0, std::optional<Ve
     coef_[i].col(0) = a;
     coef_[i].col(1) = (3.0 * D - h[i] * (2.0 * a + v)) / (h[i] * h[i]);
     coef_[i].col(2) = (h[i] * (a + v) - 2.0 * D) / (h[i] * h[i] * h[i]);
+    if (!coef_[i].allFinite())
+      throw InvalidInput(str("the cubic orientation spline overflows on the interval [", t_[i], ", ", t_[i + 1],
+                             "]: its rates are beyond the double range (end velocities or intervals too extreme)"));
   }
 }
 
@@ -262,14 +290,16 @@ void OrientationSpline::eval(double t, Matrix3d& R, Vector3d& w, Vector3d& dw) c
     om = jr(th, k) * thd;
     dom = jr(th, k) * thdd + jr_dot(th, thd, thd, k);
   } else {
-    // R = A Exp(phi), A = R_i Exp(u L), B = S_i Exp(u M), phi = g(u) Log(A^T B), g = 2u(1 - u);
-    // derivatives in u, then divided by h (velocity) and h^2 (acceleration).
+    // R = A Exp(phi), A = q_i exp(u L), B = s_i exp(u M), phi = g(u) log(A^-1 B), g = 2u(1 - u),
+    // all in quaternions without a change of sign (Shoemake's slerps); derivatives in u, then
+    // divided by h (velocity) and h^2 (acceleration).
     const double u = tau / h, g = 2.0 * u * (1.0 - u), gd = 2.0 - 4.0 * u, gdd = -4.0;
     const Vector3d& L = step_[i];
     const Vector3d& M = inner_step_[i];
-    const Matrix3d A = R_[i] * exp_so3(u * L);
-    const Matrix3d D = A.transpose() * S_[i] * exp_so3(u * M);
-    const Vector3d c = log_matrix(D);
+    const Eigen::Quaterniond qA = q_[i] * exp_quat(u * L);
+    const Eigen::Quaterniond qD = qA.conjugate() * s_[i] * exp_quat(u * M);
+    const Matrix3d A = qA.toRotationMatrix(), D = qD.toRotationMatrix();
+    const Vector3d c = log_quat(qD);  // below 2 pi, where Jr^-1 holds
     const JrCoefficients kc(c.norm());
     const Vector3d DtL = D.transpose() * L;
     const Vector3d omD = M - DtL;  // body angular velocity of D

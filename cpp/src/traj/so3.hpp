@@ -18,7 +18,7 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 /// The coefficients of Jr(theta) = I - c1 [theta]x + c2 [theta]x^2 at the angle a:
 /// c1 = (1 - cos a) / a^2, c2 = (a - sin a) / a^3, and d1 = c1'(a) / a, d2 = c2'(a) / a
 /// (so that d/dt c = d (theta . theta')). Taylor series below a = 0.25, where the closed
-/// forms lose digits to cancellation (their truncation error there is below 1e-17).
+/// forms lose digits to cancellation (their truncation error there is below 2e-16).
 struct JrCoefficients {
   double c1, c2, d1, d2;
   explicit JrCoefficients(double a) {
@@ -44,7 +44,24 @@ inline Eigen::Matrix3d exp_so3(const Eigen::Vector3d& theta) {
   return Eigen::AngleAxisd(a, theta / a).toRotationMatrix();
 }
 
-/// The rotation vector of a unit quaternion (angle in [0, pi]).
+/// The unit quaternion of the rotation vector theta (any angle: past pi its w is negative).
+inline Eigen::Quaterniond exp_quat(const Eigen::Vector3d& theta) {
+  const double a = theta.norm();
+  if (a == 0.0) return Eigen::Quaterniond::Identity();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(a, theta / a));
+}
+
+/// The rotation vector of a unit quaternion on its own branch: angle 2 atan2(|v|, w) in
+/// [0, 2 pi), so that exp_quat gives back q itself (not -q); continuous along a path of
+/// quaternions that avoids -1.
+inline Eigen::Vector3d log_quat(const Eigen::Quaterniond& q) {
+  const Eigen::Vector3d v = q.vec();
+  const double s = v.norm();
+  if (s == 0.0) return Eigen::Vector3d::Zero();
+  return 2.0 * std::atan2(s, q.w()) / s * v;
+}
+
+/// The rotation vector of a unit quaternion (angle in [0, pi]: the shorter way).
 inline Eigen::Vector3d log_so3(const Eigen::Quaterniond& q) {
   const Eigen::Vector3d v = q.vec();
   const double s = v.norm();
@@ -63,8 +80,8 @@ inline Eigen::Matrix3d jr(const Eigen::Vector3d& theta, const JrCoefficients& k)
 /// Jr(theta)^-1 = I + [theta]x / 2 + (1/a^2 - cot(a/2) / (2a)) [theta]x^2 (a < 2 pi).
 inline Eigen::Matrix3d jr_inverse(const Eigen::Vector3d& theta) {
   const double a = theta.norm(), a2 = a * a;
-  const double e =
-      a < 0.25 ? 1.0 / 12 + a2 / 720 * (1 + a2 / 42 * (1 + a2 / 40)) : 1.0 / a2 - 1.0 / (2.0 * a * std::tan(a / 2));
+  const double e = a < 0.25 ? 1.0 / 12 + a2 / 720 * (1 + a2 / 42 * (1 + a2 / 40 * (1 + a2 / 39.6)))
+                            : 1.0 / a2 - 1.0 / (2.0 * a * std::tan(a / 2));
   const Eigen::Matrix3d S = skew(theta);
   return Eigen::Matrix3d::Identity() + 0.5 * S + e * S * S;
 }

@@ -137,7 +137,9 @@ def build_report(out_dir: str, *, only: Sequence[str] | None = None, stream=None
     """Render every figure into ``out_dir`` and write ``out_dir/index.html``; return its path.
     With `only`, the sections whose title contains one of its words (InvalidInputError for
     a word that matches none, before any work). With ``jobs`` > 1 the sections are drawn
-    in that many worker processes; every section is seeded, so the figures are the same."""
+    in that many worker processes; every section is seeded, so the figures are the same. The
+    workers are spawned: a script that calls this with jobs > 1 must do so under
+    ``if __name__ == "__main__":``."""
     from rvc.errors import InvalidInputError
 
     if not isinstance(jobs, int) or jobs < 1:

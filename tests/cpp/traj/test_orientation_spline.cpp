@@ -20,7 +20,7 @@ void walk(unsigned seed, int n, std::vector<double>& t, std::vector<Quaterniond>
   std::normal_distribution<double> normal;
   std::uniform_real_distribution<double> angle(0.1, 2.5), dt(0.2, 2.0);
   t = {0.0};
-  q = {Quaterniond::UnitRandom()};
+  q = {Quaterniond(normal(gen), normal(gen), normal(gen), normal(gen)).normalized()};
   for (int i = 1; i < n; ++i) {
     const Vector3d axis = Vector3d(normal(gen), normal(gen), normal(gen)).normalized();
     t.push_back(t.back() + dt(gen));

@@ -84,6 +84,19 @@ def test_angular_velocity_is_continuous_at_the_waypoints(method):
         assert worst_dw > 1e-3
 
 
+@pytest.mark.parametrize("method", METHODS)
+def test_rotation_is_continuous_between_the_waypoints(method):
+    """Densely sampled, R moves at most as far as its angular velocity takes it: no jump
+    inside an interval (where two rotations of the construction pass pi apart, say)."""
+    for seed in range(40):
+        _, t, rot = random_case(seed)
+        s = traj.orientation_spline(t, rot.as_matrix(), method=method).sample(n=40001)
+        step = np.linalg.norm(np.diff(s.R, axis=0), axis=(1, 2))
+        dt = s.t[1] - s.t[0]
+        bound = np.sqrt(2) * np.maximum(np.linalg.norm(s.w[1:], axis=1), np.linalg.norm(s.w[:-1], axis=1)) * dt
+        assert np.all(step <= 1.01 * bound + 1e-12), (seed, step.max(), np.argmax(step - bound))
+
+
 def test_the_slerp_chain_steps_its_angular_velocity():
     _, t, rot = random_case(3, n=5)
     sp = traj.orientation_spline(t, rot.as_matrix(), method="slerp")
@@ -119,8 +132,7 @@ def _qinv(a):
     return np.r_[-a[:3], a[3]]
 
 
-def _slerp(a, b, u):
-    b = b if a @ b >= 0 else -b  # the shorter way, as rotations (rvc) take
+def _slerp(a, b, u):  # on the quaternions as they are: no change of sign (Shoemake)
     return _qmul(a, _quat_exp(u * _quat_log(_qmul(_qinv(a), b))))
 
 

@@ -62,10 +62,12 @@ class OrientationSpline {
   OrientationMethod method_;
   // Cubic: per piece the coefficients of theta(tau) = b1 tau + b2 tau^2 + b3 tau^3.
   std::vector<Eigen::Matrix3d> coef_;
-  // Per piece the step Log(R[i]^T R[i+1]); Squad: per knot the inner control point
-  // S[i] = R[i] Exp(alpha[i]), and per piece Log(S[i]^T S[i+1]).
+  // Per piece the step Log(R[i]^T R[i+1]). Squad: per knot the inner control point
+  // s[i] = q[i] exp(alpha[i]) as a quaternion, and per piece the rotation vector of
+  // s[i]^-1 s[i+1] on its own branch (up to 2 pi: quaternion slerps never flip a sign,
+  // so that the curve is continuous where two rotations pass pi apart).
   std::vector<Eigen::Vector3d> step_, alpha_, inner_step_;
-  std::vector<Eigen::Matrix3d> S_;
+  std::vector<Eigen::Quaterniond> s_;
 };
 
 }  // namespace rvc::traj
