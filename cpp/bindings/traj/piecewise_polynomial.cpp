@@ -18,6 +18,18 @@ using Arrays = py::typing::Tuple<py::array_t<double>, py::ellipsis>;
 
 py::array_t<double> new_array(const std::vector<py::ssize_t>& shape) { return pooled_array<double>(shape); }
 
+namespace {
+
+constexpr int kNpyAligned = 0x0100;  // NPY_ARRAY_ALIGNED
+
+/// An ndarray itself, not a subclass (np.matrix, a masked array).
+bool is_plain_ndarray(py::handle h) {
+  static PyTypeObject* const ndarray = Py_TYPE(py::array_t<double>(0).ptr());
+  return Py_TYPE(h.ptr()) == ndarray;
+}
+
+}  // namespace
+
 std::string sample_repr(const char* name, const py::array_t<double>& t) {
   const py::ssize_t n = t.size();
   return str(name, "(n=", n, n ? str(", t=[", t.data()[0], ", ", t.data()[n - 1], "]") : "", ")");
@@ -130,7 +142,9 @@ Arrays evaluate_up_to(const PiecewisePolynomial& pp, const ArrayLike& t_obj, con
       py::object item = seq[k];
       // Checked as it is, never converted: a converted copy would not be the caller's array
       // (and converting arbitrary contents can itself fail).
-      const bool is_double = py::array_t<double>::check_(item);
+      // An ndarray itself (not a subclass such as a masked array), of native float64, aligned.
+      const bool is_double = py::array_t<double>::check_(item) && is_plain_ndarray(item) &&
+                             (py::reinterpret_borrow<py::array>(item).flags() & kNpyAligned);
       auto a = is_double ? py::reinterpret_borrow<py::array_t<double>>(item) : py::array_t<double>();
       const bool ok = is_double && (a.flags() & py::array::c_style) && a.writeable() &&
                       std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()) == shape;

@@ -358,6 +358,12 @@ PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, 
     kl = std::max(kl, r - c0);
     ku = std::max(ku, c0 + k - r);
   }
+  // Schoenberg-Whitney puts each row's span within k of its own column, so a wider band
+  // means a singular system: refused before the band is allocated.
+  if (kl > k || ku > k)
+    throw InvalidInput(
+        str("the interpolation system is singular: the knots do not fit the points (each control "
+            "point's support must hold a point or an end condition: Schoenberg-Whitney)"));
   Band A(N, kl, ku);
   auto assemble = [&](int, std::size_t begin, std::size_t end) {
     Ders D;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "../parallel.hpp"
 #include "rvc/error.hpp"
@@ -57,7 +58,7 @@ OrientationSpline::OrientationSpline(std::vector<double> times, std::vector<Eige
           str("times must be strictly increasing: times[", i, "] = ", t_[i], " <= times[", i - 1, "] = ", t_[i - 1]));
   }
   for (const auto* w : {&w0, &w1})
-    if (*w && !(*w)->allFinite())
+    if (*w && !std::isfinite((*w)->norm()))
       throw InvalidInput(
           str(w == &w0 ? "w0" : "w1", " must be finite, got [", (**w)(0), ", ", (**w)(1), ", ", (**w)(2), "]"));
   R_.resize(n);
@@ -76,10 +77,17 @@ OrientationSpline::OrientationSpline(std::vector<double> times, std::vector<Eige
   if (!std::isfinite(t_.back() - t_.front()))
     throw InvalidInput(str("times run from ", t_.front(), " to ", t_.back(), ": their span overflows"));
   for (std::size_t i = 0; i + 1 < n; ++i) {
+    // Slerp divides the step by h; squad and the cubic by up to h^2 and h^3 (those must not
+    // underflow: a subnormal h^3 loses the digits that make the cubic C2).
     const double h = t_[i + 1] - t_[i], angle = step_[i].norm();
-    if (!std::isfinite(angle / h) || !std::isfinite(angle / (h * h)))
-      throw InvalidInput(str("times[", i + 1, "] - times[", i, "] = ", h, " s is too short for the step of ", angle,
-                             " rad: its angular rates overflow"));
+    const bool slerp = method_ == OrientationMethod::Slerp;
+    const bool overflow = !std::isfinite(angle / h) || (!slerp && !std::isfinite(angle / (h * h)));
+    if (overflow || (!slerp && !(h * h * h >= std::numeric_limits<double>::min())))
+      throw InvalidInput(str("times[", i + 1, "] - times[", i, "] = ", h, " s is too short",
+                             overflow ? str(" for the step of ", angle, " rad: its angular rates overflow")
+                                      : std::string(" for method '") +
+                                            (method_ == OrientationMethod::Cubic ? "cubic" : "squad") +
+                                            "' (h^3 underflows)"));
   }
   if (method_ == OrientationMethod::Cubic)
     solve_cubic(w0, w1);
@@ -98,10 +106,13 @@ void OrientationSpline::squad_points(std::optional<Vector3d> w0, std::optional<V
   }
   if (w0) alpha_[0] = 0.5 * ((t_[1] - t_[0]) * (R_[0].transpose() * *w0) - step_[0]);
   if (w1) alpha_[n - 1] = 0.5 * (step_[n - 2] - (t_[n - 1] - t_[n - 2]) * (R_[n - 1].transpose() * *w1));
-  for (std::size_t i = 0; i < n; ++i)
-    if (alpha_[i].norm() >= kPi - kAntipodal)
+  // Inner control points turn less than pi/2 from their waypoints (half the larger step), and
+  // so must the end ones: then the two rotations each piece slerps between never pass 2 pi
+  // apart as quaternions, where the construction has no defined axis and jumps.
+  for (std::size_t i : {std::size_t{0}, n - 1})
+    if (alpha_[i].norm() >= kPi / 2 - kAntipodal)
       throw InvalidInput(str("squad: the control rotation at waypoint ", i, " turns ", alpha_[i].norm(),
-                             " rad from it (pi or more): ", (i == 0 ? "w0" : "w1"),
+                             " rad from it (pi/2 or more): ", (i == 0 ? "w0" : "w1"),
                              " is too fast for the interval next to it"));
   s_.resize(n);
   for (std::size_t i = 0; i < n; ++i) s_[i] = q_[i] * exp_quat(alpha_[i]);
@@ -193,10 +204,11 @@ void OrientationSpline::solve_cubic(std::optional<Vector3d> w0, std::optional<Ve
   // Newton's method from the linear solution, each step halved until the residual falls
   // (the system is a smooth perturbation of a linear one, so full steps are the rule).
   std::vector<double> F(m), G(m);
-  auto norm = [](const std::vector<double>& x) {
+  auto norm = [](const std::vector<double>& x) {  // the largest magnitude: no overflow on the way
     double s = 0.0;
-    for (double v : x) s += v * v;
-    return std::sqrt(s);
+    for (double v : x)
+      if (!(std::abs(v) <= s)) s = std::abs(v);  // NaN propagates
+    return s;
   };
   bool converged = false, stalled = false;
   double last = 0.0, residual = 0.0;

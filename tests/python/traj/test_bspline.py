@@ -126,6 +126,11 @@ def test_smoothing_solves_the_penalised_problem():
         (lambda: traj.bspline_fit(T, Q, 3, n_ctrl=6, smoothing=-1.0), "smoothing"),
         (lambda: traj.bspline_fit(T, Q, 3, n_ctrl=6, weights=np.ones(3)), "weights"),
         (lambda: traj.bspline(T, np.where(Q > 1, np.nan, Q), 3), "not finite"),
+        # Knots crowded at one end: most points beyond their control points' support.
+        (
+            lambda: traj.bspline(T, Q, 3, knots=np.r_[[T[0]] * 4, np.linspace(T[0], T[1], 12)[1:-1], [T[-1]] * 4]),
+            "Schoenberg-Whitney",
+        ),
     ],
 )
 def test_bad_input(call, match):

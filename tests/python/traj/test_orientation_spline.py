@@ -84,13 +84,21 @@ def test_angular_velocity_is_continuous_at_the_waypoints(method):
         assert worst_dw > 1e-3
 
 
-@pytest.mark.parametrize("method", METHODS)
-def test_rotation_is_continuous_between_the_waypoints(method):
+@pytest.mark.parametrize(
+    "method, ends", [("cubic", False), ("squad", False), ("slerp", False), ("cubic", True), ("squad", True)]
+)
+def test_rotation_is_continuous_between_the_waypoints(method, ends):
     """Densely sampled, R moves at most as far as its angular velocity takes it: no jump
     inside an interval (where two rotations of the construction pass pi apart, say)."""
     for seed in range(40):
-        _, t, rot = random_case(seed)
-        s = traj.orientation_spline(t, rot.as_matrix(), method=method).sample(n=40001)
+        rng, t, rot = random_case(seed)
+        kw = dict(w0=0.5 * rng.normal(size=3), w1=0.5 * rng.normal(size=3)) if ends else {}
+        try:
+            sp = traj.orientation_spline(t, rot.as_matrix(), method=method, **kw)
+        except rvc.InvalidInputError as e:  # an end rate too fast for squad's first or last interval
+            assert method == "squad" and "too fast for the interval" in str(e)
+            continue
+        s = sp.sample(n=40001)
         step = np.linalg.norm(np.diff(s.R, axis=0), axis=(1, 2))
         dt = s.t[1] - s.t[0]
         bound = np.sqrt(2) * np.maximum(np.linalg.norm(s.w[1:], axis=1), np.linalg.norm(s.w[:-1], axis=1)) * dt
@@ -178,13 +186,20 @@ def test_cubic_about_one_axis_is_the_scalar_cubic_spline_of_the_angle(ends):
 
 @pytest.mark.parametrize("method", ["cubic", "squad"])
 def test_end_angular_velocities_as_given(method):
+    built = 0
     for seed in range(20):
         rng, t, rot = random_case(seed)
         w0, w1 = 0.5 * rng.normal(size=3), 0.5 * rng.normal(size=3)
-        sp = traj.orientation_spline(t, rot.as_matrix(), method=method, w0=w0, w1=w1)
+        try:
+            sp = traj.orientation_spline(t, rot.as_matrix(), method=method, w0=w0, w1=w1)
+        except rvc.InvalidInputError as e:  # squad: an end control point pi/2 or more from its waypoint
+            assert method == "squad" and "too fast for the interval" in str(e)
+            continue
+        built += 1
         a, b = one_sided(sp, t[0], +1), one_sided(sp, t[-1], -1)
         scale = 1 + np.abs(sp.sample(n=201).dw).max()
         assert np.abs(a.w[()] - w0).max() < 1e-12 * scale and np.abs(b.w[()] - w1).max() < 1e-12 * scale
+    assert built >= (20 if method == "cubic" else 12), built
 
 
 def test_natural_cubic_ends_have_zero_angular_acceleration():
@@ -235,6 +250,16 @@ def test_bad_input_is_named():
     for method in METHODS:
         with pytest.raises(rvc.InvalidInputError, match=r"rotations\[0\] and rotations\[1\] are 3.14159.* not unique"):
             traj.orientation_spline(t, flip, method=method)
+    # squad's end control points stay within pi/2 of their waypoints, where its slerps are
+    # continuous: a 2.99 rad step in 1 s started at 1.3 rad/s the other way is refused.
+    q = [[0, 0, 0, 1], [-0.00872252365544566, -0.9654174865879622, 0.24909252266637205, 0.07645854643507526]]
+    w0, w1 = [-0.1442982193280592, 1.2648810744187227, -0.2663211808519407], [-0.066, -0.566, 0.0096]
+    with pytest.raises(rvc.InvalidInputError, match=r"waypoint 0 turns .* \(pi/2 or more\): w0 is too fast"):
+        traj.orientation_spline([0.0, 1.0], q, method="squad", w0=w0, w1=w1)
+    with pytest.raises(rvc.InvalidInputError, match="w0 must be finite"):
+        traj.orientation_spline(t, R, w0=[1e155, 3e154, 1e155])
+    with pytest.raises(rvc.InvalidInputError, match=r"too short for method 'cubic' \(h\^3 underflows\)"):
+        traj.orientation_spline([0.0, 1e-105, 2e-105], R)
     sp = traj.orientation_spline(t, R)
     with pytest.raises(rvc.InvalidInputError, match=r"t\[1\] = nan"):
         sp.sample([0.5, np.nan])

@@ -136,6 +136,12 @@ def test_evaluate_in_one_pass_and_into_out_arrays():
         tr.evaluate(t, up_to=0, out=[np.empty((len(t), 2), dtype=np.float32)])
     with pytest.raises(rvc.InvalidInputError, match=r"out\[0\]"):
         tr.evaluate(t, up_to=0, out=[np.empty((len(t), 3))])
+    masked = np.ma.masked_array(np.zeros((len(t), 2)))  # a subclass: written behind its mask
+    with pytest.raises(rvc.InvalidInputError, match=r"out\[0\]"):
+        tr.evaluate(t, up_to=0, out=[masked])
+    misaligned = np.zeros(len(t) * 2 * 8 + 1, np.uint8)[1:].view(np.float64).reshape(len(t), 2)
+    with pytest.raises(rvc.InvalidInputError, match=r"out\[0\]"):
+        tr.evaluate(t, up_to=0, out=[misaligned])
 
 
 def test_large_outputs_are_independent_and_survive_their_trajectory():
