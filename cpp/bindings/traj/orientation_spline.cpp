@@ -149,7 +149,8 @@ method:
 
 w0, w1: angular velocities (rad/s, base frame) at t0 and t1. Without them "cubic" takes zero
 angular acceleration at the ends (natural) and "squad" its end control points at the
-waypoints; "slerp" accepts neither.
+waypoints; "slerp" accepts neither. For "squad" an end rate must leave its control point
+within pi/2 of the waypoint (where its slerps stay continuous): a faster one is refused.
 
 The result's sample(t) gives R (N, 3, 3), w (N, 3) the angular velocity in the base frame
 (dR/dt = [w]x R, the frame of a Jacobian's angular rows) and dw (N, 3), all exact (no
