@@ -9,19 +9,6 @@ namespace rvc::bindings {
 
 namespace {
 
-struct Data {
-  Eigen::VectorXd t;
-  Eigen::MatrixXd q;
-};
-
-Data as_data(const ArrayLike& t_obj, const ArrayLike& q_obj) {
-  const DoubleArray t = as_array(t_obj, "t");
-  if (t.ndim() != 1) throw InvalidInput(str("t must be 1-D, got ", t.ndim(), "-D"));
-  Data d{Eigen::Map<const Eigen::VectorXd>(t.data(), t.shape(0)), as_waypoints(q_obj, "q")};
-  if (d.q.rows() != d.t.size()) throw InvalidInput(str("q has ", d.q.rows(), " points but t has ", d.t.size()));
-  return d;
-}
-
 int as_degree(const Integer& degree) { return static_cast<int>(as_int(degree, "degree", 1, 7)); }
 
 Eigen::VectorXd as_knots(const ArrayLike& knots) {
@@ -75,7 +62,7 @@ void bind_bspline(py::module_& m) {
       "bspline",
       [](const ArrayLike& t_obj, const ArrayLike& q_obj, const Integer& degree_obj, const py::object& bc,
          const std::optional<ArrayLike>& knots) {
-        const Data d = as_data(t_obj, q_obj);
+        const Waypoints d = as_waypoints(t_obj, q_obj);
         const int k = as_degree(degree_obj);
         traj::BSplineEnd left, right;
         if (!bc.is_none()) std::tie(left, right) = as_ends(bc, k, d.q.cols());
@@ -108,7 +95,7 @@ or knots that do not fit the points (a singular system), naming the value.
       [](const ArrayLike& t_obj, const ArrayLike& q_obj, const Integer& degree_obj,
          const std::optional<Integer>& n_ctrl, const std::optional<ArrayLike>& knots,
          const std::optional<ArrayLike>& weights, const std::optional<Number>& smoothing) {
-        const Data d = as_data(t_obj, q_obj);
+        const Waypoints d = as_waypoints(t_obj, q_obj);
         const int k = as_degree(degree_obj);
         const bool has_n = n_ctrl && !n_ctrl->h.is_none(), has_knots = knots && !knots->h.is_none();
         if (has_n == has_knots) throw InvalidInput("give exactly one of n_ctrl and knots");

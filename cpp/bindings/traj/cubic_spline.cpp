@@ -7,24 +7,6 @@
 
 namespace rvc::bindings {
 
-namespace {
-
-constexpr char kMethods[] = "'velocities', 'accelerations'";
-constexpr char kBoundaries[] = "'clamped', 'natural', 'periodic'";
-
-// Waypoint times (n,) and positions (n,) or (n, dof), viewed in place (float64 input is
-// not copied).
-struct Waypoints {
-  DoubleArray t_arr, q_arr;
-  Eigen::Map<const Eigen::VectorXd> t;
-  Eigen::Map<const traj::RowMatrix> q;
-  Waypoints(DoubleArray ta, DoubleArray qa)
-      : t_arr(std::move(ta)),
-        q_arr(std::move(qa)),
-        t(t_arr.data(), t_arr.shape(0)),
-        q(q_arr.data(), q_arr.shape(0), q_arr.ndim() == 2 ? q_arr.shape(1) : 1) {}
-};
-
 Waypoints as_waypoints(const ArrayLike& t_obj, const ArrayLike& q_obj) {
   DoubleArray t = as_array(t_obj, "t"), q = as_array(q_obj, "q");
   if (t.ndim() != 1) throw InvalidInput(str("t must be 1-D, got ", t.ndim(), "-D"));
@@ -33,6 +15,11 @@ Waypoints as_waypoints(const ArrayLike& t_obj, const ArrayLike& q_obj) {
   if (q.shape(0) != t.shape(0)) throw InvalidInput(str("q has ", q.shape(0), " waypoints but t has ", t.shape(0)));
   return Waypoints(std::move(t), std::move(q));
 }
+
+namespace {
+
+constexpr char kMethods[] = "'velocities', 'accelerations'";
+constexpr char kBoundaries[] = "'clamped', 'natural', 'periodic'";
 
 bool is_zero(const Eigen::VectorXd& v) { return (v.array() == 0.0).all(); }
 

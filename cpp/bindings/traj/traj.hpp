@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "../common/convert.hpp"
+#include "rvc/traj/cubic_spline.hpp"  // RowMatrix
 #include "rvc/traj/piecewise_polynomial.hpp"
 
 namespace rvc::bindings {
@@ -40,6 +41,22 @@ void run_released_if(bool release, F&& f) {
 
 /// "<name>(n=..., t=[first, last])", the repr of a sample at times t.
 std::string sample_repr(const char* name, const py::array_t<double>& t);
+
+// Waypoint times (n,) and positions (n,) or (n, dof), viewed in place (float64 input is
+// not copied).
+struct Waypoints {
+  DoubleArray t_arr, q_arr;
+  Eigen::Map<const Eigen::VectorXd> t;
+  Eigen::Map<const traj::RowMatrix> q;
+  Waypoints(DoubleArray ta, DoubleArray qa)
+      : t_arr(std::move(ta)),
+        q_arr(std::move(qa)),
+        t(t_arr.data(), t_arr.shape(0)),
+        q(q_arr.data(), q_arr.shape(0), q_arr.ndim() == 2 ? q_arr.shape(1) : 1) {}
+};
+
+/// Waypoint times t (n,) and positions q (n,) or (n, dof), checked for shapes and count.
+Waypoints as_waypoints(const ArrayLike& t_obj, const ArrayLike& q_obj);
 
 /// `shape` followed by `tail`.
 std::vector<py::ssize_t> with_tail(const DoubleArray& t, std::initializer_list<py::ssize_t> tail);
