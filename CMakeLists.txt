@@ -81,6 +81,7 @@ rvc_add_module(traj
     cpp/src/traj/spline_support.cpp
     cpp/src/traj/cubic_spline.cpp
     cpp/src/traj/bspline.cpp
+    cpp/src/traj/bspline_collocation.cpp
     cpp/src/traj/orientation_spline.cpp
     cpp/src/traj/smoothing_spline.cpp
     cpp/src/traj/path.cpp

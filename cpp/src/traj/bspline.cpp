@@ -1,87 +1,66 @@
 // B-spline interpolation and least squares (B&M chapter 8), converted to piecewise
-// polynomials. Basis functions and their derivatives by the Cox-de Boor recursion (Piegl and
-// Tiller, The NURBS Book, algorithms A2.1-A2.3).
+// polynomials: the checks, the knot vectors, the systems with derivative conditions (banded,
+// partial pivoting) and the least-squares normal equations. Basis derivatives by the
+// Cox-de Boor recursion (Piegl and Tiller, The NURBS Book, A2.3); interpolation at the points
+// alone and the conversion to pieces are in bspline_collocation.cpp.
 #include "rvc/traj/bspline.hpp"
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
 #include "../parallel.hpp"
+#include "bspline_basis.hpp"
 #include "rvc/error.hpp"
 
 namespace rvc::traj {
+namespace bspline_detail {
+
+namespace {
+constexpr std::size_t kKeepScratch = std::size_t{1} << 22;  // 32 MiB of doubles
+thread_local std::vector<double> scratch_buffers[4];
+}  // namespace
+
+std::vector<double>& scratch(int which, std::size_t size, bool zero) {
+  auto& b = scratch_buffers[which];
+  if (zero)
+    b.assign(size, 0.0);
+  else
+    b.resize(size);
+  return b;
+}
+
+ScratchRelease::~ScratchRelease() {
+  for (auto& b : scratch_buffers)
+    if (b.capacity() > kKeepScratch) std::vector<double>().swap(b);
+}
+
+InverseWidths::InverseWidths(const double* U, std::size_t n_knots, int k) : n_(n_knots) {
+  double* w = scratch(0, std::size_t(k) * n_, false).data();
+  for (int m = 1; m <= k; ++m) {
+    double* row = w + (m - 1) * n_;
+    for (std::size_t j = 0; j + m < n_; ++j) {
+      const double d = U[j + m] - U[j];
+      row[j] = d > 0.0 ? 1.0 / d : 0.0;
+    }
+    std::fill(row + std::max<std::ptrdiff_t>(std::ptrdiff_t(n_) - m, 0), row + n_, 0.0);
+  }
+  w_ = w;
+}
+
+}  // namespace bspline_detail
+
 namespace {
 
-constexpr int kMaxBSplineDegree = PiecewisePolynomial::kMaxDegree;
-constexpr std::size_t kParallelRows = 16384;  // rows or spans per thread below which one thread is faster
-using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-using Ders = std::array<std::array<double, kMaxBSplineDegree + 1>, kMaxBSplineDegree + 1>;
-
-// The span s (k <= s < n_ctrl) with U[s] <= x < U[s + 1], the last non-empty one at the end.
-int find_span(const Eigen::VectorXd& U, int n_ctrl, int k, double x) {
-  if (x >= U[n_ctrl]) {
-    int s = n_ctrl - 1;
-    while (s > k && !(U[s] < U[s + 1])) --s;
-    return s;
-  }
-  const double* first = U.data() + k + 1;
-  const double* last = U.data() + n_ctrl;
-  return static_cast<int>(std::upper_bound(first, last, x) - U.data()) - 1;
-}
-
-// find_span for non-decreasing x, from the span `s` of the previous x.
-int next_span(const Eigen::VectorXd& U, int n_ctrl, int k, double x, int s) {
-  if (x >= U[n_ctrl]) return find_span(U, n_ctrl, k, x);
-  while (s + 1 < n_ctrl && U[s + 1] <= x) ++s;
-  return s;
-}
-
-// Per-thread scratch space that keeps its pages between calls: a fresh allocation of a few
-// megabytes costs more in page faults than the work done in it. Above kKeepScratch values a
-// buffer is released when the call ends (ScratchRelease), so no thread keeps a large peak.
-constexpr std::size_t kKeepScratch = std::size_t{1} << 22;  // 32 MiB of doubles
-thread_local std::vector<double> scratch_buffers[2];
-
-std::vector<double>& scratch(int which, std::size_t size) {
-  scratch_buffers[which].assign(size, 0.0);
-  return scratch_buffers[which];
-}
-
-struct ScratchRelease {
-  ~ScratchRelease() {
-    for (auto& b : scratch_buffers)
-      if (b.capacity() > kKeepScratch) std::vector<double>().swap(b);
-  }
-};
-
-// The reciprocal knot widths 1 / (U[j + m] - U[j]) for m = 1..k (0 where a width is 0):
-// computed once per call, they replace the divisions of every Cox-de Boor recursion.
-class InverseWidths {
- public:
-  InverseWidths(const Eigen::VectorXd& U, int k) : n_(static_cast<std::size_t>(U.size())), w_(scratch(0, k * n_)) {
-    for (int m = 1; m <= k; ++m) {
-      double* row = w_.data() + (m - 1) * n_;
-      for (std::size_t j = 0; j + m < n_; ++j) {
-        const double d = U[j + m] - U[j];
-        row[j] = d > 0.0 ? 1.0 / d : 0.0;
-      }
-    }
-  }
-  double operator()(int m, int j) const { return w_[(m - 1) * n_ + j]; }
-
- private:
-  std::size_t n_;
-  std::vector<double>& w_;
-};
+using namespace bspline_detail;
+using Ders = std::array<std::array<double, kMaxDegree + 1>, kMaxDegree + 1>;
 
 // ders[d][r]: derivative d of the basis function s - k + r at x, d = 0..n_ders (A2.3).
-void basis_ders(const Eigen::VectorXd& U, const InverseWidths& W, int s, double x, int k, int n_ders, Ders& ders) {
+void basis_ders(const double* U, const InverseWidths& W, int s, double x, int k, int n_ders, Ders& ders) {
   // ndu: basis functions (upper triangle) and knot differences (lower), whose reciprocals
   // (inv) serve every derivative.
-  double ndu[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1], inv[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1],
-      left[kMaxBSplineDegree + 1], right[kMaxBSplineDegree + 1], a[2][kMaxBSplineDegree + 1];
+  double ndu[kMaxDegree + 1][kMaxDegree + 1], inv[kMaxDegree + 1][kMaxDegree + 1],
+      left[kMaxDegree + 1], right[kMaxDegree + 1], a[2][kMaxDegree + 1];
   ndu[0][0] = 1.0;
   for (int j = 1; j <= k; ++j) {
     left[j] = x - U[s + 1 - j];
@@ -138,9 +117,7 @@ class Band {
   // Every row (with its right-hand side) is first scaled to a largest entry of 1, so the
   // singularity test, a pivot below `relative` times 1, does not depend on the units of the
   // rows (derivative conditions of order d scale as 1/h^d).
-  bool solve(Rows& B, double relative) {
-    const int m = static_cast<int>(B.cols());
-    double* b = B.data();
+  bool solve(double* b, int m, double relative) {
     auto row = [&](int r) { return a_.data() + std::size_t(r) * w_ + kl_ - r; };  // row(r)[c] = A(r, c)
     for (int r = 0; r < n_; ++r) {
       double* rr = row(r);
@@ -190,14 +167,27 @@ class Band {
   std::vector<double>& a_;
 };
 
-void check_degree(int k) {
-  if (k < 1 || k > kMaxBSplineDegree) throw InvalidInput(str("degree=", k, " is outside 1..", kMaxBSplineDegree));
+InvalidInput singular_interpolation() {
+  return InvalidInput(
+      "the interpolation system is singular: the knots do not fit the points (each control point's support must "
+      "hold a point or an end condition: Schoenberg-Whitney)");
 }
 
-void check_data(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, bool strict) {
+void check_degree(int k) {
+  if (k < 1 || k > kMaxDegree) throw InvalidInput(str("degree=", k, " is outside 1..", kMaxDegree));
+}
+
+void check_data(Times t, Points q, bool strict) {
   if (q.rows() != t.size()) throw InvalidInput(str("q has ", q.rows(), " rows but t has ", t.size(), " entries"));
   if (q.cols() < 1) throw InvalidInput("q has no axes");
-  for (Eigen::Index i = 0; i < t.size(); ++i) {
+  // One branch-free pass; the offending entry is searched for only when something is wrong.
+  const Eigen::Index n = t.size();
+  bool ok = n == 0 || t[0] - t[0] == 0.0;
+  for (Eigen::Index i = 1; i < n; ++i) ok &= (strict ? t[i] > t[i - 1] : t[i] >= t[i - 1]) & (t[i] - t[i] == 0.0);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index a = 0; a < q.cols(); ++a) ok &= q(i, a) - q(i, a) == 0.0;
+  if (ok) return;
+  for (Eigen::Index i = 0; i < n; ++i) {
     if (!std::isfinite(t[i])) throw InvalidInput(str("t[", i, "]=", t[i], " is not finite"));
     if (i > 0 && (strict ? !(t[i] > t[i - 1]) : t[i] < t[i - 1]))
       throw InvalidInput(str("t[", i, "]=", t[i], strict ? " is not after" : " is before", " t[", i - 1, "]=", t[i - 1],
@@ -208,81 +198,37 @@ void check_data(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, bool strict)
 }
 
 // Knots: finite, non-decreasing, no knot more than k + 1 times, n_ctrl + k + 1 of them.
-void check_knots(const Eigen::VectorXd& U, int k, int n_ctrl) {
+void check_knots(Times U, int k, int n_ctrl) {
   if (U.size() != n_ctrl + k + 1)
     throw InvalidInput(
         str("knots has ", U.size(), " entries; ", n_ctrl, " control points of degree ", k, " need ", n_ctrl + k + 1));
-  int run = 1;
-  for (Eigen::Index i = 0; i < U.size(); ++i) {
-    if (!std::isfinite(U[i])) throw InvalidInput(str("knots[", i, "]=", U[i], " is not finite"));
-    if (i == 0) continue;
-    if (U[i] < U[i - 1])
-      throw InvalidInput(
-          str("knots[", i, "]=", U[i], " is below knots[", i - 1, "]=", U[i - 1], ": knots must not decrease"));
-    run = U[i] == U[i - 1] ? run + 1 : 1;
-    if (run > k + 1)
-      throw InvalidInput(str("knot ", U[i], " appears ", run, " times: at most degree + 1 = ", k + 1, " are allowed"));
+  // Non-decreasing with no k + 2 equal in a row: every knot above the one k + 1 before it.
+  bool ok = U[0] - U[0] == 0.0;
+  for (Eigen::Index i = 1; i < U.size(); ++i) ok &= (U[i] >= U[i - 1]) & (U[i] - U[i] == 0.0);
+  for (Eigen::Index i = k + 1; i < U.size(); ++i) ok &= U[i] > U[i - k - 1];
+  if (!ok) {
+    int run = 1;
+    for (Eigen::Index i = 0; i < U.size(); ++i) {
+      if (!std::isfinite(U[i])) throw InvalidInput(str("knots[", i, "]=", U[i], " is not finite"));
+      if (i == 0) continue;
+      if (U[i] < U[i - 1])
+        throw InvalidInput(
+            str("knots[", i, "]=", U[i], " is below knots[", i - 1, "]=", U[i - 1], ": knots must not decrease"));
+      run = U[i] == U[i - 1] ? run + 1 : 1;
+      if (run > k + 1)
+        throw InvalidInput(str("knot ", U[i], " appears ", run, " times: at most degree + 1 = ", k + 1, " are allowed"));
+    }
   }
   if (!(U[k] < U[n_ctrl])) throw InvalidInput(str("the knots span no interval: knots[", k, "] == knots[", n_ctrl, "]"));
-}
-
-// The pieces of the spline with control points P (n_ctrl x dof) on every non-empty span:
-// on span s the derivatives at its left knot are those of the derivative splines,
-//   f^(d)(x) = sum_i N_{i+d, k-d}(x) P^(d)_i,
-//   P^(d)_i = (k - d + 1) (P^(d-1)_{i+1} - P^(d-1)_i) / (U_{i+k+1} - U_{i+d})
-// (Piegl and Tiller, eq. 3.8), with the basis values of every degree from one triangle.
-PiecewisePolynomial to_pieces(const Eigen::VectorXd& U, const InverseWidths& W, int k, const Rows& P) {
-  const int n_ctrl = static_cast<int>(P.rows()), dof = static_cast<int>(P.cols());
-  // The non-empty spans, each the piece that starts at U[s].
-  std::vector<int> spans;
-  spans.reserve(n_ctrl - k);
-  for (int s = k; s < n_ctrl; ++s)
-    if (U[s] < U[s + 1]) spans.push_back(s);
-  const std::size_t pieces = spans.size();
-  std::vector<double> breaks(pieces + 1), coeffs(pieces * std::size_t(dof) * (k + 1));
-  const std::size_t stride = std::size_t(dof) * (k + 1);
-  double inv_fact[kMaxBSplineDegree + 1] = {1.0};
-  for (int j = 1; j <= k; ++j) inv_fact[j] = inv_fact[j - 1] / j;
-  auto run = [&](int, std::size_t begin, std::size_t end) {
-    double N[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1];  // N[p][r]: N_{s-p+r, p}(U[s])
-    double c[kMaxBSplineDegree + 1][kMaxBSplineDegree + 1];
-    for (std::size_t piece = begin; piece < end; ++piece) {
-      const int s = spans[piece];
-      const double x = U[s];
-      breaks[piece] = x;
-      N[0][0] = 1.0;
-      for (int p = 1; p <= k; ++p) {  // Cox-de Boor, one degree at a time
-        double saved = 0.0;
-        for (int r = 0; r < p; ++r) {
-          const double right = U[s + r + 1] - x, left = x - U[s + r + 1 - p];
-          const double temp = N[p - 1][r] * W(p, s + r + 1 - p);  // 1 / (right + left)
-          N[p][r] = saved + right * temp;
-          saved = left * temp;
-        }
-        N[p][p] = saved;
-      }
-      double* out = coeffs.data() + piece * stride;
-      for (int a = 0; a < dof; ++a) {
-        for (int i = 0; i <= k; ++i) c[0][i] = P(s - k + i, a);
-        for (int d = 1; d <= k; ++d)
-          for (int i = 0; i <= k - d; ++i)
-            c[d][i] = (k - d + 1) * (c[d - 1][i + 1] - c[d - 1][i]) * W(k - d + 1, s - k + i + d);
-        for (int d = 0; d <= k; ++d) {
-          double v = 0.0;
-          for (int i = 0; i <= k - d; ++i) v += N[k - d][i] * c[d][i];
-          *out++ = v * inv_fact[d];
-        }
-      }
-    }
-  };
-  rvc::detail::for_parts(rvc::detail::parts_for(pieces, kParallelRows), pieces, 1, run);
-  breaks[pieces] = U[n_ctrl];
-  return PiecewisePolynomial(std::move(breaks), dof, k, std::move(coeffs));
+  const double tmax = PiecewisePolynomial::kMaxTime;
+  for (const int i : {k, n_ctrl})
+    if (!(std::abs(U[i]) <= tmax))
+      throw InvalidInput(str("knots[", i, "]=", U[i], " is beyond the time range +-", tmax, " s of a trajectory"));
 }
 
 }  // namespace
 
-Eigen::VectorXd not_a_knot_knots(const Eigen::VectorXd& t, int k) {
+Eigen::VectorXd not_a_knot_knots(Times t, int k) {
   check_degree(k);
   const Eigen::Index n = t.size();
   if (n < k + 1) throw InvalidInput(str("degree ", k, " needs at least ", k + 1, " points, got ", n));
@@ -301,7 +247,7 @@ Eigen::VectorXd not_a_knot_knots(const Eigen::VectorXd& t, int k) {
   return U;
 }
 
-Eigen::VectorXd end_condition_knots(const Eigen::VectorXd& t, int k) {
+Eigen::VectorXd end_condition_knots(Times t, int k) {
   check_degree(k);
   if (t.size() < 2) throw InvalidInput(str("at least 2 points are needed, got ", t.size()));
   Eigen::VectorXd U(t.size() + 2 * k);
@@ -323,8 +269,7 @@ Eigen::VectorXd uniform_knots(double t0, double t1, int n_ctrl, int k) {
   return U;
 }
 
-PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, int k, const Eigen::VectorXd& U,
-                            const BSplineEnd& left, const BSplineEnd& right) {
+PiecewisePolynomial bspline(Times t, Points q, int k, Times U, const BSplineEnd& left, const BSplineEnd& right) {
   const ScratchRelease release_scratch;  // declared first: released after every use
   check_degree(k);
   check_data(t, q, true);
@@ -334,7 +279,7 @@ PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, 
     throw InvalidInput(str("degree ", k, " needs at least ", k + 1, " points and end conditions, got ", n + nl + nr));
   const int N = n + nl + nr;
   check_knots(U, k, N);
-  const InverseWidths W(U, k);
+  const InverseWidths W(U.data(), U.size(), k);
   if (t[0] < U[k] || t[n - 1] > U[N])
     throw InvalidInput(str("the points span [", t[0], ", ", t[n - 1], "] beyond the knots' [", U[k], ", ", U[N], "]"));
   for (const auto* end : {&left, &right})
@@ -345,25 +290,27 @@ PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, 
       for (Eigen::Index a = 0; a < dof; ++a)
         if (!std::isfinite(value[a])) throw InvalidInput(str("an end condition value ", value[a], " is not finite"));
     }
+  if (nl == 0 && nr == 0) {
+    double* P = scratch(3, std::size_t(N) * dof, false).data();  // every entry written
+    if (!collocation_solve(U.data(), W, k, t, q, P)) throw singular_interpolation();
+    return to_pieces(U.data(), W, k, N, dof, P);
+  }
+  Rows B(N, dof);
   // Rows: the left conditions, the points, the right conditions; row r has its k + 1
   // entries from column c0(r).
   std::vector<int> spans(N);
-  Rows B(N, dof);
   int kl = 0, ku = 0;
   int span = k;
   for (int r = 0; r < N; ++r) {
     const double x = r < nl ? t[0] : r >= nl + n ? t[n - 1] : t[r - nl];
-    spans[r] = span = next_span(U, N, k, x, span);
+    spans[r] = span = next_span(U.data(), N, k, x, span);
     const int c0 = spans[r] - k;
     kl = std::max(kl, r - c0);
     ku = std::max(ku, c0 + k - r);
   }
   // Schoenberg-Whitney puts each row's span within k of its own column, so a wider band
   // means a singular system: refused before the band is allocated.
-  if (kl > k || ku > k)
-    throw InvalidInput(
-        str("the interpolation system is singular: the knots do not fit the points (each control "
-            "point's support must hold a point or an end condition: Schoenberg-Whitney)"));
+  if (kl > k || ku > k) throw singular_interpolation();
   Band A(N, kl, ku);
   auto assemble = [&](int, std::size_t begin, std::size_t end) {
     Ders D;
@@ -377,20 +324,16 @@ PiecewisePolynomial bspline(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, 
       } else {
         x = t[r - nl], B.row(r) = q.row(r - nl);
       }
-      basis_ders(U, W, spans[r], x, k, order, D);
+      basis_ders(U.data(), W, spans[r], x, k, order, D);
       for (int j = 0; j <= k; ++j) A.at(r, spans[r] - k + j) = D[order][j];
     }
   };
   rvc::detail::for_parts(rvc::detail::parts_for(N, kParallelRows), N, 1, assemble);
-  if (!A.solve(B, 64 * std::numeric_limits<double>::epsilon()))
-    throw InvalidInput(
-        str("the interpolation system is singular: the knots do not fit the points (each control "
-            "point's support must hold a point or an end condition: Schoenberg-Whitney)"));
-  return to_pieces(U, W, k, B);
+  if (!A.solve(B.data(), dof, 64 * std::numeric_limits<double>::epsilon())) throw singular_interpolation();
+  return to_pieces(U.data(), W, k, N, dof, B.data());
 }
 
-PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd& q, int k, const Eigen::VectorXd& U,
-                                const Eigen::VectorXd& w, double smoothing) {
+PiecewisePolynomial bspline_fit(Times t, Points q, int k, Times U, Times w, double smoothing) {
   const ScratchRelease release_scratch;  // declared first: released after every use
   check_degree(k);
   check_data(t, q, false);
@@ -403,7 +346,7 @@ PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd&
   const int N = static_cast<int>(U.size()) - k - 1;
   if (N < k + 1) throw InvalidInput(str("knots has ", U.size(), " entries: degree ", k, " needs at least ", 2 * k + 2));
   check_knots(U, k, N);
-  const InverseWidths W(U, k);
+  const InverseWidths W(U.data(), U.size(), k);
   if (n < 1 || t[0] < U[k] || t[n - 1] > U[N])
     throw InvalidInput(str("the points span [", n ? t[0] : 0.0, ", ", n ? t[n - 1] : 0.0, "] beyond the knots' [", U[k],
                            ", ", U[N], "]"));
@@ -412,8 +355,8 @@ PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd&
   Ders D;
   int s = k;
   for (int i = 0; i < n; ++i) {
-    s = next_span(U, N, k, t[i], s);
-    basis_ders(U, W, s, t[i], k, 0, D);
+    s = next_span(U.data(), N, k, t[i], s);
+    basis_ders(U.data(), W, s, t[i], k, 0, D);
     const double wi = w.size() ? w[i] : 1.0;
     for (int a = 0; a <= k; ++a) {
       for (int b = 0; b <= k; ++b) A.at(s - k + a, s - k + b) += wi * D[0][a] * D[0][b];
@@ -441,7 +384,7 @@ PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd&
       if (!(h > 0.0)) continue;
       for (int p = 0; p < g; ++p) {
         const double x = U[s] + 0.5 * h * (1.0 + nodes[g - 1][p]), wq = 0.5 * h * weights[g - 1][p];
-        basis_ders(U, W, s, x, k, m, D);
+        basis_ders(U.data(), W, s, x, k, m, D);
         for (int a = 0; a <= k; ++a)
           for (int b = 0; b <= k; ++b) A.at(s - k + a, s - k + b) += smoothing * wq * D[m][a] * D[m][b];
       }
@@ -449,7 +392,7 @@ PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd&
   }
   // The normal equations square the condition number: only a pivot at rounding level of the
   // scaled rows marks a singular system.
-  if (!A.solve(B, 4 * std::numeric_limits<double>::epsilon())) {
+  if (!A.solve(B.data(), dof, 4 * std::numeric_limits<double>::epsilon())) {
     std::string hint;
     for (int s2 = k; s2 < N && smoothing == 0.0; ++s2) {
       const bool has = [&] {
@@ -467,7 +410,7 @@ PiecewisePolynomial bspline_fit(const Eigen::VectorXd& t, const Eigen::MatrixXd&
             "control point (Schoenberg-Whitney)",
             hint, smoothing == 0.0 ? "; add points, remove knots or smooth" : "; add points"));
   }
-  return to_pieces(U, W, k, B);
+  return to_pieces(U.data(), W, k, N, dof, B.data());
 }
 
 }  // namespace rvc::traj
