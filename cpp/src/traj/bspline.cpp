@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../clones.hpp"
 #include "../parallel.hpp"
 #include "bspline_basis.hpp"
 #include "rvc/error.hpp"
@@ -35,16 +36,28 @@ ScratchRelease::~ScratchRelease() {
     if (b.capacity() > kKeepScratch) std::vector<double>().swap(b);
 }
 
+namespace {
+
+// Rows m = 1..k of the reciprocal widths for j in [begin, end): one division per entry, with
+// no branch, so that the loop vectorises.
+RVC_CLONES void inverse_widths(const double* U, std::size_t n, int k, std::size_t begin, std::size_t end, double* w) {
+  for (int m = 1; m <= k; ++m) {
+    double* row = w + (m - 1) * n;
+    const std::size_t stop = std::min(end, n - std::min<std::size_t>(n, m));
+    for (std::size_t j = begin; j < stop; ++j) {
+      const double d = U[j + m] - U[j], r = 1.0 / d;
+      row[j] = d > 0.0 ? r : 0.0;
+    }
+    for (std::size_t j = std::max(begin, stop); j < end; ++j) row[j] = 0.0;
+  }
+}
+
+}  // namespace
+
 InverseWidths::InverseWidths(const double* U, std::size_t n_knots, int k) : n_(n_knots) {
   double* w = scratch(0, std::size_t(k) * n_, false).data();
-  for (int m = 1; m <= k; ++m) {
-    double* row = w + (m - 1) * n_;
-    for (std::size_t j = 0; j + m < n_; ++j) {
-      const double d = U[j + m] - U[j];
-      row[j] = d > 0.0 ? 1.0 / d : 0.0;
-    }
-    std::fill(row + std::max<std::ptrdiff_t>(std::ptrdiff_t(n_) - m, 0), row + n_, 0.0);
-  }
+  rvc::detail::for_parts(rvc::detail::parts_for(n_, kParallelRows), n_, 8,
+                         [&](int, std::size_t begin, std::size_t end) { inverse_widths(U, n_, k, begin, end, w); });
   w_ = w;
 }
 
@@ -232,17 +245,14 @@ Eigen::VectorXd not_a_knot_knots(Times t, int k) {
   check_degree(k);
   const Eigen::Index n = t.size();
   if (n < k + 1) throw InvalidInput(str("degree ", k, " needs at least ", k + 1, " points, got ", n));
-  std::vector<double> inner;
-  if (k % 2 == 1) {
-    const int k2 = (k + 1) / 2;
-    for (Eigen::Index i = k2; i < n - k2; ++i) inner.push_back(t[i]);
-  } else {
-    const int k2 = k / 2;
-    for (Eigen::Index i = k2; i < n - 1 - k2; ++i) inner.push_back(0.5 * (t[i] + t[i + 1]));
-  }
-  Eigen::VectorXd U(2 * (k + 1) + inner.size());
+  // Odd degree: t[(k + 1) / 2 .. n - (k + 1) / 2 - 1]; even: the midpoints from t[k / 2].
+  const Eigen::Index h = (k + 1) / 2, inner = n - k - 1;
+  Eigen::VectorXd U(n + k + 1);
   U.head(k + 1).setConstant(t[0]);
-  for (std::size_t i = 0; i < inner.size(); ++i) U[k + 1 + i] = inner[i];
+  if (k % 2 == 1)
+    U.segment(k + 1, inner) = t.segment(h, inner);
+  else
+    U.segment(k + 1, inner) = 0.5 * (t.segment(k / 2, inner) + t.segment(k / 2 + 1, inner));
   U.tail(k + 1).setConstant(t[n - 1]);
   return U;
 }

@@ -48,13 +48,76 @@ RVC_CLONES bool form_rows(const double* U, const InverseWidths& W, int n, const 
   return inside;
 }
 
+// Gaussian elimination without pivoting of the formed rows (see solve) and back substitution,
+// in place on P (n x m). U (unit diagonal) keeps its K superdiagonals in u; the last K rows of
+// U, and with one axis (kOne) the last K right-hand sides and solutions, stay in registers, so
+// that each row waits only on the one before it.
+template <int K, bool kOne>
+bool eliminate(const double* rows, int n, int m, double* P, double* u) {
+  constexpr int kRow = K + 2;
+  double last[K][K] = {};  // last[i]: U's superdiagonal of row r - K + i (rows before 0: zero)
+  double rhs[K] = {};      // kOne: the reduced right-hand sides of rows r - K .. r - 1
+  for (int r = 0; r < n; ++r) {
+    const double* row = rows + std::size_t(r) * kRow;
+    double w[2 * K + 1];  // row r at columns r - K .. r + K
+    const int offset = static_cast<int>(row[0]);
+    RVC_UNROLL for (int i = 0; i <= 2 * K; ++i) {  // constant indices: w stays in registers
+      const int j = i - offset;
+      w[i] = j >= 0 && j <= K ? row[1 + std::clamp(j, 0, K)] : 0.0;
+    }
+    double* pr = P + std::size_t(r) * m;
+    double b = kOne ? pr[0] : 0.0;
+    RVC_UNROLL for (int i = 0; i < K; ++i) {  // eliminate column r - K + i with row r - K + i
+      const double l = w[i];
+      RVC_UNROLL for (int j = 1; j <= K; ++j) w[i + j] -= l * last[i][j - 1];
+      if constexpr (kOne) {
+        b -= l * rhs[i];
+      } else if (l != 0.0) {
+        const double* pi = pr - std::ptrdiff_t(K - i) * m;
+        for (int a = 0; a < m; ++a) pr[a] -= l * pi[a];
+      }
+    }
+    if (!(std::abs(w[K]) > kTiny)) return false;
+    const double inv = 1.0 / w[K];
+    RVC_UNROLL for (int i = 0; i + 1 < K; ++i) {
+      RVC_UNROLL for (int j = 0; j < K; ++j) last[i][j] = last[i + 1][j];
+      rhs[i] = rhs[i + 1];
+    }
+    RVC_UNROLL for (int j = 0; j < K; ++j) u[std::size_t(r) * K + j] = last[K - 1][j] = w[K + 1 + j] * inv;
+    if constexpr (kOne) {
+      pr[0] = rhs[K - 1] = b * inv;
+    } else {
+      for (int a = 0; a < m; ++a) pr[a] *= inv;
+    }
+  }
+  if constexpr (kOne) {
+    double x[K] = {};  // x[j - 1]: the solution at row r + j (beyond the last row: zero)
+    for (int r = n - 1; r >= 0; --r) {
+      const double* ur = u + std::size_t(r) * K;
+      double v = P[r];
+      RVC_UNROLL for (int j = K; j >= 1; --j) v -= ur[j - 1] * x[j - 1];  // the row solved last comes last
+      RVC_UNROLL for (int j = K - 1; j >= 1; --j) x[j] = x[j - 1];
+      P[r] = x[0] = v;
+    }
+  } else {
+    for (int r = n - 1; r >= 0; --r) {
+      double* pr = P + std::size_t(r) * m;
+      const double* ur = u + std::size_t(r) * K;
+      for (int j = std::min(K, n - 1 - r); j >= 1; --j) {
+        const double* pj = pr + std::ptrdiff_t(j) * m;
+        for (int a = 0; a < m; ++a) pr[a] -= ur[j - 1] * pj[a];
+      }
+    }
+  }
+  return true;
+}
+
 // Row r of the collocation matrix holds the K + 1 basis values at t[r] from column s_r - K.
 // The matrix is totally positive (Karlin; de Boor 1976), so Gaussian elimination without
 // pivoting is stable (de Boor and Pinkus 1977) and keeps the band: U has a unit diagonal and
 // K superdiagonals. Schoenberg-Whitney puts every s_r in r .. r + K; outside that the system
 // is singular. A row of basis values sums to 1, so a pivot at or below kTiny marks a singular
-// system too. The rows are formed in parallel; the elimination keeps the last K rows of U in
-// registers.
+// system too. The rows are formed in parallel.
 template <int K>
 bool solve(const double* U, const InverseWidths& W, const Eigen::Ref<const Eigen::VectorXd>& t,
            const Eigen::Ref<const Rows>& q, double* P) {
@@ -69,39 +132,7 @@ bool solve(const double* U, const InverseWidths& W, const Eigen::Ref<const Eigen
   for (const char in : inside)
     if (!in) return false;
   double* u = scratch(1, std::size_t(n) * K, false).data();  // row r written before it is read
-  double last[K][K] = {};  // last[i]: U's superdiagonal of row r - K + i (rows before 0: zero)
-  for (int r = 0; r < n; ++r) {
-    const double* row = rows + std::size_t(r) * kRow;
-    double w[2 * K + 1];  // row r at columns r - K .. r + K
-    const int offset = static_cast<int>(row[0]);
-    RVC_UNROLL for (int i = 0; i <= 2 * K; ++i) {  // constant indices: w stays in registers
-      const int j = i - offset;
-      w[i] = j >= 0 && j <= K ? row[1 + std::clamp(j, 0, K)] : 0.0;
-    }
-    double* pr = P + std::size_t(r) * m;
-    RVC_UNROLL for (int i = 0; i < K; ++i) {  // eliminate column r - K + i with row r - K + i
-      const double l = w[i];
-      RVC_UNROLL for (int j = 1; j <= K; ++j) w[i + j] -= l * last[i][j - 1];
-      if (l != 0.0) {
-        const double* pi = pr - std::ptrdiff_t(K - i) * m;
-        for (int a = 0; a < m; ++a) pr[a] -= l * pi[a];
-      }
-    }
-    if (!(std::abs(w[K]) > kTiny)) return false;
-    const double inv = 1.0 / w[K];
-    RVC_UNROLL for (int i = 0; i + 1 < K; ++i) RVC_UNROLL for (int j = 0; j < K; ++j) last[i][j] = last[i + 1][j];
-    RVC_UNROLL for (int j = 0; j < K; ++j) u[std::size_t(r) * K + j] = last[K - 1][j] = w[K + 1 + j] * inv;
-    for (int a = 0; a < m; ++a) pr[a] *= inv;
-  }
-  for (int r = n - 1; r >= 0; --r) {
-    double* pr = P + std::size_t(r) * m;
-    const double* ur = u + std::size_t(r) * K;
-    for (int j = std::min(K, n - 1 - r); j >= 1; --j) {  // the row solved last comes last
-      const double* pj = pr + std::ptrdiff_t(j) * m;
-      for (int a = 0; a < m; ++a) pr[a] -= ur[j - 1] * pj[a];
-    }
-  }
-  return true;
+  return m == 1 ? eliminate<K, true>(rows, n, 1, P, u) : eliminate<K, false>(rows, n, m, P, u);
 }
 
 // Pieces [begin, end) of the spline with control points P: piece p on span span(p) (strictly
