@@ -106,14 +106,17 @@ inline void basis_triangle(const double* U, const InverseWidths& W, int s, doubl
 }
 
 // basis_triangle for `count` <= kBlock points x[j] in the consecutive spans s0 + j:
-// N[p][r][j] = N_{s0+j-p+r, p}(x[j]). Every load is contiguous in j.
-template <int K>
+// N[p][r][j] = N_{s0+j-p+r, p}(x[j]). Every load is contiguous in j. kAtKnot: every x[j] is
+// the left knot U[s0 + j] of its span, where N_{s,p} = 0 for p >= 1, and so is the last step
+// of every degree from 2 on.
+template <int K, bool kAtKnot = false>
 inline void basis_block(const double* U, const InverseWidths& W, int s0, const double* x, int count,
                         double (&N)[K + 1][K + 1][kBlock]) {
   for (int j = 0; j < count; ++j) N[0][0][j] = 1.0;
   RVC_UNROLL for (int p = 1; p <= K; ++p) {
     double saved[kBlock] = {};
-    RVC_UNROLL for (int r = 0; r < p; ++r) {
+    const int steps = kAtKnot && p >= 2 ? p - 1 : p;
+    RVC_UNROLL for (int r = 0; r < steps; ++r) {
       const double* right_knot = U + s0 + r + 1;
       const double* left_knot = U + s0 + r + 1 - p;
       const double* inv = W.row(p) + s0 + r + 1 - p;
@@ -123,7 +126,11 @@ inline void basis_block(const double* U, const InverseWidths& W, int s0, const d
         saved[j] = (x[j] - left_knot[j]) * temp;
       }
     }
-    for (int j = 0; j < count; ++j) N[p][p][j] = saved[j];
+    if (kAtKnot && p >= 2) {
+      for (int j = 0; j < count; ++j) N[p][p - 1][j] = saved[j], N[p][p][j] = 0.0;
+    } else {
+      for (int j = 0; j < count; ++j) N[p][p][j] = saved[j];
+    }
   }
 }
 

@@ -137,11 +137,12 @@ bool solve(const double* U, const InverseWidths& W, const Eigen::Ref<const Eigen
 
 // Pieces [begin, end) of the spline with control points P: piece p on span span(p) (strictly
 // increasing). On span s the derivatives at its left knot are those of the derivative splines
-//   f^(d)(x) = sum_i N_{i+d, K-d}(x) P^(d)_i,
-//   P^(d)_i = (K - d + 1) (P^(d-1)_{i+1} - P^(d-1)_i) / (U_{i+K+1} - U_{i+d})
+//   f^(d)(U[s]) = sum_i N_{s-K+d+i, K-d}(U[s]) P^(d)_{s-K+i},  i = 0..K-d,
+//   P^(d)_g = (K - d + 1) (P^(d-1)_{g+1} - P^(d-1)_g) / (U[g+K+1] - U[g+d])
 // (Piegl and Tiller, eq. 3.8), with the basis values of every degree from one triangle. Runs
-// of consecutive spans are one block. Returns 0, or NaN if a piece's derivatives up to snap
-// can overflow (PiecewisePolynomial's own bound).
+// of consecutive spans are one block, whose derivative control points are differenced once
+// over the block's window. Returns 0, or NaN if a piece's derivatives up to snap can overflow
+// (PiecewisePolynomial's own bound).
 template <int K, class Span>
 RVC_CLONES double convert(const double* U, const InverseWidths& W, Span span, int begin, int end, const double* P,
                           int dof, double* breaks, double* coeffs) {
@@ -149,7 +150,8 @@ RVC_CLONES double convert(const double* U, const InverseWidths& W, Span span, in
   for (int j = 1; j <= K; ++j) inv_fact[j] = inv_fact[j - 1] / j;
   double dmax = 1.0;  // degree^kMaxDerivative bounds the derivative factors
   for (int j = 0; j < PiecewisePolynomial::kMaxDerivative; ++j) dmax *= K;
-  double N[K + 1][K + 1][kBlock], rate[K + 1][K + 1][kBlock], c[K + 1][K + 1][kBlock], x[kBlock], M[kBlock];
+  double N[K + 1][K + 1][kBlock], x[kBlock], M[kBlock], coef[K + 1][kBlock];
+  double G[K + 1][kBlock + K];  // G[d][e] = P^(d)_{s0 - K + e}
   double bad = 0.0;
   for (int p0 = begin; p0 < end;) {
     const int s0 = span(p0), limit = std::min(kBlock, end - p0);
@@ -159,30 +161,27 @@ RVC_CLONES double convert(const double* U, const InverseWidths& W, Span span, in
       x[j] = breaks[p0 + j] = U[s0 + j];
       M[j] = std::max(1.0, U[s0 + j + 1] - U[s0 + j]);
     }
-    basis_block<K>(U, W, s0, x, count, N);
-    RVC_UNROLL for (int d = 1; d <= K; ++d) RVC_UNROLL for (int i = 0; i <= K - d; ++i) {
-      const double* inv = W.row(K - d + 1) + s0 - K + i + d;
-      for (int j = 0; j < count; ++j) rate[d][i][j] = (K - d + 1) * inv[j];
-    }
+    basis_block<K, true>(U, W, s0, x, count, N);
     for (int a = 0; a < dof; ++a) {
-      RVC_UNROLL for (int i = 0; i <= K; ++i) {
-        const double* p = P + std::ptrdiff_t(s0 - K + i) * dof + a;
-        for (int j = 0; j < count; ++j) c[0][i][j] = p[std::ptrdiff_t(j) * dof];
+      const double* pa = P + std::ptrdiff_t(s0 - K) * dof + a;
+      for (int e = 0; e < count + K; ++e) G[0][e] = pa[std::ptrdiff_t(e) * dof];
+      RVC_UNROLL for (int d = 1; d <= K; ++d) {
+        const double* inv = W.row(K - d + 1) + s0 - K + d;  // 1 / (U[g + K + 1] - U[g + d])
+        for (int e = 0; e < count + K - d; ++e) G[d][e] = (K - d + 1) * ((G[d - 1][e + 1] - G[d - 1][e]) * inv[e]);
       }
-      RVC_UNROLL for (int d = 1; d <= K; ++d) RVC_UNROLL for (int i = 0; i <= K - d; ++i) for (int j = 0; j < count; ++j)
-        c[d][i][j] = (c[d - 1][i + 1][j] - c[d - 1][i][j]) * rate[d][i][j];
-      // c[d][0] becomes the coefficient of (x - U[s])^d.
-      RVC_UNROLL for (int d = 0; d <= K; ++d) for (int j = 0; j < count; ++j) {
+      // At the knot N_{s, K-d} = 0: the sum stops one short, except for d = K (N_{s,0} = 1).
+      RVC_UNROLL for (int d = 0; d < K; ++d) for (int j = 0; j < count; ++j) {
         double v = 0.0;
-        RVC_UNROLL for (int i = 0; i <= K - d; ++i) v += N[K - d][i][j] * c[d][i][j];
-        c[d][0][j] = v * inv_fact[d];
+        RVC_UNROLL for (int i = 0; i < K - d; ++i) v += N[K - d][i][j] * G[d][j + i];
+        coef[d][j] = v * inv_fact[d];
       }
+      for (int j = 0; j < count; ++j) coef[K][j] = G[K][j] * inv_fact[K];
       for (int j = 0; j < count; ++j) {
         double bound = 0.0;
-        RVC_UNROLL for (int d = K; d >= 0; --d) bound = bound * M[j] + std::abs(c[d][0][j]);
+        RVC_UNROLL for (int d = K; d >= 0; --d) bound = bound * M[j] + std::abs(coef[d][j]);
         bad += bound * dmax * 0.0;  // NaN for an infinite bound
         double* out = coeffs + (std::size_t(p0 + j) * dof + a) * (K + 1);
-        RVC_UNROLL for (int d = 0; d <= K; ++d) out[d] = c[d][0][j];
+        RVC_UNROLL for (int d = 0; d <= K; ++d) out[d] = coef[d][j];
       }
     }
     p0 += count;

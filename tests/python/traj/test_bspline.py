@@ -75,6 +75,42 @@ def test_given_knots():
     agree(traj.bspline(T, Q, 3, knots=U), make_interp_spline(T, Q, k=3, t=U), TT, 3, 1e-10)
 
 
+@pytest.mark.parametrize("k", [2, 3, 4, 5])
+@pytest.mark.parametrize("dof", [1, 3])
+def test_many_points_equal_make_interp_spline(k, dof):
+    # Enough points for every core's share and many blocks of spans; one axis and several.
+    rng = np.random.default_rng(k + 10 * dof)
+    t = np.cumsum(rng.uniform(0.5, 1.5, 70_000))
+    q = np.cumsum(rng.normal(size=(70_000, dof)), axis=0)
+    q = q[:, 0] if dof == 1 else q
+    ours, ref = traj.bspline(t, q, k), make_interp_spline(t, q, k=k)
+    x = np.sort(rng.uniform(t[0], t[-1], 20_000))
+    scale = np.abs(q).max()
+    for d in range(k):
+        assert np.abs(ours(x, d).reshape(len(x), -1) - ref(x, nu=d).reshape(len(x), -1)).max() <= 1e-9 * scale
+    assert np.abs(ours(t).reshape(q.shape) - q).max() <= 1e-10 * scale
+
+
+@pytest.mark.parametrize("k", [3, 4, 5])
+def test_irregular_and_repeated_knots_equal_scipys(k):
+    # Knots moved off the sites (spans a varying distance from their rows) and one inner knot
+    # doubled (an empty span, so that pieces skip a span): the same curve as scipy's.
+    rng = np.random.default_rng(k)
+    t = np.cumsum(rng.uniform(0.5, 1.5, 400))
+    U = make_interp_spline(t, t, k=k).t.copy()
+    inner = slice(k + 1, len(U) - k - 1)
+    gaps = np.diff(U[k:-k])
+    U[inner] += rng.uniform(-0.3, 0.3, U[inner].size) * np.minimum(gaps[:-1], gaps[1:])
+    U[inner] = np.sort(U[inner])
+    U[200] = U[201]  # a double knot
+    ref = make_interp_spline(t, np.sin(t / 7.0), k=k, t=U)
+    ours = traj.bspline(t, np.sin(t / 7.0), k, knots=U)
+    x = np.linspace(t[0], t[-1], 5001)
+    for d in range(k - 1):  # (C^(k-2) at the double knot)
+        np.testing.assert_allclose(ours(x, d), ref(x, nu=d), atol=1e-9 * 7.0 ** (-d) * 10)
+    assert ours.pieces == len(np.unique(U[k : len(U) - k])) - 1
+
+
 @pytest.mark.parametrize("k", [1, 2, 3, 5, 7])
 def test_least_squares_equals_make_lsq_spline(k):
     x = np.sort(RNG.uniform(0, 10, 300))
