@@ -25,6 +25,17 @@ def best(fn: Callable[[], object], repeat: int = 15, number: int = 1) -> float:
     return min(timeit.repeat(fn, repeat=repeat, number=number)) / number
 
 
+def best_pair(ours: Callable[[], object], theirs: Callable[[], object], repeat: int = 15) -> tuple[float, float]:
+    """Best wall times of two calls measured in turns, so that a slow spell of the machine
+    (a shared virtual machine's speed drifts over seconds) weighs on both alike."""
+    ours(), theirs()
+    a = b = float("inf")
+    for _ in range(repeat):
+        a = min(a, min(timeit.repeat(ours, repeat=1, number=1)))
+        b = min(b, min(timeit.repeat(theirs, repeat=1, number=1)))
+    return a, b
+
+
 def numpy_horner(c: np.ndarray, t: np.ndarray, out=None):
     """q, qd, qdd of a polynomial (ascending c) with in-place numpy Horner sweeps."""
     ys = []
@@ -96,16 +107,12 @@ def bsplines(t, q, x) -> None:
     for k in (3, 5):
         ours, ref = traj.bspline(t, q, k), make_interp_spline(t, q, k=k)
         np.testing.assert_allclose(ours(x[:1000]), ref(x[:1000]), atol=1e-8)
-        row(
-            f"B-spline degree {k}, build, 1e5 waypoints",
-            best(lambda k=k: traj.bspline(t, q, k), repeat=10),
-            {"scipy make_interp_spline": best(lambda k=k: make_interp_spline(t, q, k=k), repeat=10)},
+        build, peer = best_pair(lambda k=k: traj.bspline(t, q, k), lambda k=k: make_interp_spline(t, q, k=k), 20)
+        row(f"B-spline degree {k}, build, 1e5 waypoints", build, {"scipy make_interp_spline": peer})
+        evaluate, peer = best_pair(
+            lambda ours=ours: ours.evaluate(x, up_to=2), lambda ref=ref: (ref(x), ref(x, 1), ref(x, 2)), 5
         )
-        row(
-            f"B-spline degree {k}, q,qd,qdd at 1e6 sorted times",
-            best(lambda ours=ours: ours.evaluate(x, up_to=2)),
-            {"scipy BSpline": best(lambda ref=ref: (ref(x), ref(x, 1), ref(x, 2)), repeat=5)},
-        )
+        row(f"B-spline degree {k}, q,qd,qdd at 1e6 sorted times", evaluate, {"scipy BSpline": peer})
 
 
 def numpy_cartesian(path, timing, t):

@@ -72,8 +72,8 @@ using Ders = std::array<std::array<double, kMaxDegree + 1>, kMaxDegree + 1>;
 void basis_ders(const double* U, const InverseWidths& W, int s, double x, int k, int n_ders, Ders& ders) {
   // ndu: basis functions (upper triangle) and knot differences (lower), whose reciprocals
   // (inv) serve every derivative.
-  double ndu[kMaxDegree + 1][kMaxDegree + 1], inv[kMaxDegree + 1][kMaxDegree + 1],
-      left[kMaxDegree + 1], right[kMaxDegree + 1], a[2][kMaxDegree + 1];
+  double ndu[kMaxDegree + 1][kMaxDegree + 1], inv[kMaxDegree + 1][kMaxDegree + 1], left[kMaxDegree + 1],
+      right[kMaxDegree + 1], a[2][kMaxDegree + 1];
   ndu[0][0] = 1.0;
   for (int j = 1; j <= k; ++j) {
     left[j] = x - U[s + 1 - j];
@@ -229,7 +229,8 @@ void check_knots(Times U, int k, int n_ctrl) {
             str("knots[", i, "]=", U[i], " is below knots[", i - 1, "]=", U[i - 1], ": knots must not decrease"));
       run = U[i] == U[i - 1] ? run + 1 : 1;
       if (run > k + 1)
-        throw InvalidInput(str("knot ", U[i], " appears ", run, " times: at most degree + 1 = ", k + 1, " are allowed"));
+        throw InvalidInput(
+            str("knot ", U[i], " appears ", run, " times: at most degree + 1 = ", k + 1, " are allowed"));
     }
   }
   if (!(U[k] < U[n_ctrl])) throw InvalidInput(str("the knots span no interval: knots[", k, "] == knots[", n_ctrl, "]"));

@@ -78,13 +78,20 @@ decltype(auto) with_degree(int k, F&& f) {
   using std::integral_constant;
   static_assert(kMaxDegree == 7, "with_degree covers degrees 1..7");
   switch (k) {
-    case 1: return f(integral_constant<int, 1>{});
-    case 2: return f(integral_constant<int, 2>{});
-    case 3: return f(integral_constant<int, 3>{});
-    case 4: return f(integral_constant<int, 4>{});
-    case 5: return f(integral_constant<int, 5>{});
-    case 6: return f(integral_constant<int, 6>{});
-    default: return f(integral_constant<int, 7>{});
+    case 1:
+      return f(integral_constant<int, 1>{});
+    case 2:
+      return f(integral_constant<int, 2>{});
+    case 3:
+      return f(integral_constant<int, 3>{});
+    case 4:
+      return f(integral_constant<int, 4>{});
+    case 5:
+      return f(integral_constant<int, 5>{});
+    case 6:
+      return f(integral_constant<int, 6>{});
+    default:
+      return f(integral_constant<int, 7>{});
   }
 }
 

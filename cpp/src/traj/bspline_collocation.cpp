@@ -204,10 +204,11 @@ PiecewisePolynomial pieces_of(const double* U, const InverseWidths& W, int n_ctr
   const int parts = rvc::detail::parts_for(pieces, kParallelRows);
   std::vector<double> bad(parts, 0.0);
   rvc::detail::for_parts(parts, pieces, 1, [&](int part, std::size_t begin, std::size_t end) {
-    bad[part] = all ? convert<K>(U, W, [](int p) { return K + p; }, int(begin), int(end), P, dof, breaks.data(),
-                                 coeffs.data())
-                    : convert<K>(U, W, [&](int p) { return spans[p]; }, int(begin), int(end), P, dof, breaks.data(),
-                                 coeffs.data());
+    bad[part] =
+        all ? convert<K>(
+                  U, W, [](int p) { return K + p; }, int(begin), int(end), P, dof, breaks.data(), coeffs.data())
+            : convert<K>(
+                  U, W, [&](int p) { return spans[p]; }, int(begin), int(end), P, dof, breaks.data(), coeffs.data());
   });
   for (const double b : bad)
     if (b != 0.0)

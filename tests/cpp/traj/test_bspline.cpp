@@ -68,6 +68,29 @@ TEST(BSpline, ClampedCubicIsTheCubicSplineOfZeroEndVelocities) {
     for (int der = 0; der <= 2; ++der) EXPECT_NEAR(b(x, der)[0], c(x, der)[0], 1e-10);
 }
 
+TEST(BSpline, EliminationWithoutPivotingEqualsThePivotedNormalEquations) {
+  // Interpolation at the points alone (elimination without pivoting, rows formed in blocks of
+  // spans on every core) against least squares on the same knots with as many points as
+  // control points (the normal equations by partial pivoting): the same square system, so the
+  // same control points. (Both share the conversion to pieces, which the interpolation check
+  // below and the comparisons with scipy test.)
+  for (const int dof : {1, 2})
+    for (const int k : {2, 3, 5, 7}) {
+      const Data d = spline_data(40000, dof, 10 + k);
+      const Eigen::VectorXd U = not_a_knot_knots(d.t, k);
+      const PiecewisePolynomial a = bspline(d.t, d.q, k, U), b = bspline_fit(d.t, d.q, k, U, Eigen::VectorXd(), 0.0);
+      ASSERT_EQ(a.pieces(), b.pieces());
+      double worst = 0.0;
+      for (int p = 0; p < a.pieces(); p += 7)
+        for (int ax = 0; ax < dof; ++ax)
+          for (int j = 0; j <= k; ++j)
+            worst = std::max(worst, std::abs(a.coefficient(p, ax, j) - b.coefficient(p, ax, j)) /
+                                        std::max(1.0, std::abs(b.coefficient(p, ax, j))));
+      EXPECT_LT(worst, 1e-7) << "degree " << k << ", " << dof << " axes";
+      for (int i = 0; i < d.t.size(); i += 13) EXPECT_TRUE(a(d.t[i]).isApprox(d.q.row(i).transpose(), 1e-9));
+    }
+}
+
 TEST(BSpline, LeastSquaresOfASplineIsThatSpline) {
   // Data sampled from a spline of the same knots is fitted exactly, whatever the weights.
   const Data d = spline_data(8, 1, 3);
