@@ -49,43 +49,43 @@ RVC_CLONES bool form_rows(const double* U, const InverseWidths& W, int n, const 
 }
 
 // Gaussian elimination without pivoting of the formed rows (see solve) and back substitution,
-// in place on P (n x m). U (unit diagonal) keeps its K superdiagonals in u; the last K rows of
-// U, and with one axis (kOne) the last K right-hand sides and solutions, stay in registers, so
-// that each row waits only on the one before it.
+// in place on P (n x m). U (unit diagonal) keeps its K superdiagonals in u. Row r - 1 of U, and
+// with one axis (kOne) its right-hand side, stay in registers: each row waits on that one
+// alone; the older rows are read back from memory, and columns left of a row's first entry
+// are skipped.
 template <int K, bool kOne>
 bool eliminate(const double* rows, int n, int m, double* P, double* u) {
   constexpr int kRow = K + 2;
-  double last[K][K] = {};  // last[i]: U's superdiagonal of row r - K + i (rows before 0: zero)
-  double rhs[K] = {};      // kOne: the reduced right-hand sides of rows r - K .. r - 1
+  double prev[K] = {};  // U's superdiagonal of row r - 1
+  double prev_b = 0.0;  // kOne: the reduced right-hand side of row r - 1
   for (int r = 0; r < n; ++r) {
     const double* row = rows + std::size_t(r) * kRow;
     double w[2 * K + 1];  // row r at columns r - K .. r + K
-    const int offset = static_cast<int>(row[0]);
+    const int offset = static_cast<int>(row[0]);  // its first entry is in column r - K + offset
     RVC_UNROLL for (int i = 0; i <= 2 * K; ++i) {  // constant indices: w stays in registers
       const int j = i - offset;
       w[i] = j >= 0 && j <= K ? row[1 + std::clamp(j, 0, K)] : 0.0;
     }
     double* pr = P + std::size_t(r) * m;
     double b = kOne ? pr[0] : 0.0;
-    RVC_UNROLL for (int i = 0; i < K; ++i) {  // eliminate column r - K + i with row r - K + i
+    // Eliminate column r - K + i with row r - K + i (which exists where i >= offset: s_r >= K).
+    RVC_UNROLL for (int i = 0; i < K; ++i) {
+      if (i < offset) continue;
       const double l = w[i];
-      RVC_UNROLL for (int j = 1; j <= K; ++j) w[i + j] -= l * last[i][j - 1];
+      const double* ui = i == K - 1 ? prev : u + std::ptrdiff_t(r - K + i) * K;
+      RVC_UNROLL for (int j = 1; j <= K; ++j) w[i + j] -= l * ui[j - 1];
+      const double* pi = pr - std::ptrdiff_t(K - i) * m;
       if constexpr (kOne) {
-        b -= l * rhs[i];
-      } else if (l != 0.0) {
-        const double* pi = pr - std::ptrdiff_t(K - i) * m;
+        b -= l * (i == K - 1 ? prev_b : pi[0]);
+      } else {
         for (int a = 0; a < m; ++a) pr[a] -= l * pi[a];
       }
     }
     if (!(std::abs(w[K]) > kTiny)) return false;
     const double inv = 1.0 / w[K];
-    RVC_UNROLL for (int i = 0; i + 1 < K; ++i) {
-      RVC_UNROLL for (int j = 0; j < K; ++j) last[i][j] = last[i + 1][j];
-      rhs[i] = rhs[i + 1];
-    }
-    RVC_UNROLL for (int j = 0; j < K; ++j) u[std::size_t(r) * K + j] = last[K - 1][j] = w[K + 1 + j] * inv;
+    RVC_UNROLL for (int j = 0; j < K; ++j) u[std::size_t(r) * K + j] = prev[j] = w[K + 1 + j] * inv;
     if constexpr (kOne) {
-      pr[0] = rhs[K - 1] = b * inv;
+      pr[0] = prev_b = b * inv;
     } else {
       for (int a = 0; a < m; ++a) pr[a] *= inv;
     }
