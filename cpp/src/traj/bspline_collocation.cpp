@@ -60,8 +60,8 @@ bool eliminate(const double* rows, int n, int m, double* P, double* u) {
   double prev_b = 0.0;  // kOne: the reduced right-hand side of row r - 1
   for (int r = 0; r < n; ++r) {
     const double* row = rows + std::size_t(r) * kRow;
-    double w[2 * K + 1];  // row r at columns r - K .. r + K
-    const int offset = static_cast<int>(row[0]);  // its first entry is in column r - K + offset
+    double w[2 * K + 1];                           // row r at columns r - K .. r + K
+    const int offset = static_cast<int>(row[0]);   // its first entry is in column r - K + offset
     RVC_UNROLL for (int i = 0; i <= 2 * K; ++i) {  // constant indices: w stays in registers
       const int j = i - offset;
       w[i] = j >= 0 && j <= K ? row[1 + std::clamp(j, 0, K)] : 0.0;
