@@ -1,7 +1,6 @@
-// The B-spline basis shared by the interpolating and least-squares solvers: knot spans,
-// reciprocal knot widths, per-thread scratch and the Cox-de Boor recursion of a fixed degree
-// (Piegl and Tiller, The NURBS Book, A2.1-A2.2), one point at a time or for a block of
-// consecutive spans with the span index innermost, where the loops vectorise.
+// Knot spans, reciprocal knot widths and per-thread scratch for the B-spline solvers, and the
+// Cox-de Boor recursion of a compile-time degree (Piegl and Tiller, The NURBS Book, A2.1-A2.2)
+// for a block of consecutive spans with the span index innermost, where the loops vectorise.
 #pragma once
 
 #include <Eigen/Core>
@@ -95,25 +94,9 @@ decltype(auto) with_degree(int k, F&& f) {
   }
 }
 
-// N[p][r] = N_{s-p+r, p}(x), the basis functions of every degree p = 0..K that are non-zero on
-// span s (Cox-de Boor, one degree at a time, keeping each degree).
-template <int K>
-inline void basis_triangle(const double* U, const InverseWidths& W, int s, double x, double (&N)[K + 1][K + 1]) {
-  N[0][0] = 1.0;
-  RVC_UNROLL for (int p = 1; p <= K; ++p) {
-    double saved = 0.0;
-    RVC_UNROLL for (int r = 0; r < p; ++r) {
-      const double right = U[s + r + 1] - x, left = x - U[s + r + 1 - p];
-      const double temp = N[p - 1][r] * W(p, s + r + 1 - p);  // 1 / (right + left)
-      N[p][r] = saved + right * temp;
-      saved = left * temp;
-    }
-    N[p][p] = saved;
-  }
-}
-
-// basis_triangle for `count` <= kBlock points x[j] in the consecutive spans s0 + j:
-// N[p][r][j] = N_{s0+j-p+r, p}(x[j]). Every load is contiguous in j. kAtKnot: every x[j] is
+// The Cox-de Boor triangle (A2.2, keeping every degree) for `count` <= kBlock points x[j] in
+// the consecutive spans s0 + j: N[p][r][j] = N_{s0+j-p+r, p}(x[j]), the basis functions of
+// degree p = 0..K that are non-zero on span s0 + j. Every load is contiguous in j. kAtKnot: every x[j] is
 // the left knot U[s0 + j] of its span, where N_{s,p} = 0 for p >= 1, and so is the last step
 // of every degree from 2 on.
 template <int K, bool kAtKnot = false>

@@ -1,8 +1,10 @@
 // Interpolation at the points alone by elimination without pivoting, and the conversion of a
-// B-spline to the polynomials of its knot spans, for a degree fixed at compile time. Both
-// work on blocks of consecutive spans with the span index innermost, so that their loops
-// vectorise (built for AVX-512, AVX2 and baseline x86-64: RVC_CLONES).
+// B-spline to the polynomials of its knot spans, for a degree fixed at compile time. The
+// collocation rows and the conversion work on blocks of consecutive spans with the span index
+// innermost, so that their loops vectorise (built for AVX-512, AVX2 and baseline x86-64:
+// RVC_CLONES), on every core; the elimination is serial.
 #include <cmath>
+#include <limits>
 
 #include "../clones.hpp"
 #include "../parallel.hpp"

@@ -75,7 +75,7 @@ def test_given_knots():
     agree(traj.bspline(T, Q, 3, knots=U), make_interp_spline(T, Q, k=3, t=U), TT, 3, 1e-10)
 
 
-@pytest.mark.parametrize("k", [2, 3, 4, 5])
+@pytest.mark.parametrize("k", range(1, 8))
 @pytest.mark.parametrize("dof", [1, 3])
 def test_many_points_equal_make_interp_spline(k, dof):
     # Enough points for every core's share and many blocks of spans; one axis and several.
@@ -86,7 +86,7 @@ def test_many_points_equal_make_interp_spline(k, dof):
     ours, ref = traj.bspline(t, q, k), make_interp_spline(t, q, k=k)
     x = np.sort(rng.uniform(t[0], t[-1], 20_000))
     scale = np.abs(q).max()
-    for d in range(k):
+    for d in range(min(k, 5)):  # (the evaluator's limit is 4)
         assert np.abs(ours(x, d).reshape(len(x), -1) - ref(x, nu=d).reshape(len(x), -1)).max() <= 1e-9 * scale
     assert np.abs(ours(t).reshape(q.shape) - q).max() <= 1e-10 * scale
 
@@ -103,11 +103,11 @@ def test_irregular_and_repeated_knots_equal_scipys(k):
     U[inner] += rng.uniform(-0.3, 0.3, U[inner].size) * np.minimum(gaps[:-1], gaps[1:])
     U[inner] = np.sort(U[inner])
     U[200] = U[201]  # a double knot
-    ref = make_interp_spline(t, np.sin(t / 7.0), k=k, t=U)
-    ours = traj.bspline(t, np.sin(t / 7.0), k, knots=U)
+    q = np.column_stack([np.sin(t / 7.0), np.cos(t / 5.0)])  # two axes
+    ref, ours = make_interp_spline(t, q, k=k, t=U), traj.bspline(t, q, k, knots=U)
     x = np.linspace(t[0], t[-1], 5001)
     for d in range(k - 1):  # (C^(k-2) at the double knot)
-        np.testing.assert_allclose(ours(x, d), ref(x, nu=d), atol=1e-9 * 7.0 ** (-d) * 10)
+        np.testing.assert_allclose(ours(x, d), ref(x, nu=d), atol=1e-8 * 5.0 ** (-d))
     assert ours.pieces == len(np.unique(U[k : len(U) - k])) - 1
 
 
@@ -162,6 +162,13 @@ def test_smoothing_solves_the_penalised_problem():
         (lambda: traj.bspline_fit(T, Q, 3, n_ctrl=6, smoothing=-1.0), "smoothing"),
         (lambda: traj.bspline_fit(T, Q, 3, n_ctrl=6, weights=np.ones(3)), "weights"),
         (lambda: traj.bspline(T, np.where(Q > 1, np.nan, Q), 3), "not finite"),
+        # Every row within the band, but the fifth basis function is zero at its point: a zero pivot.
+        (
+            lambda: traj.bspline([0, 0.01, 0.02, 0.03, 0.04, 1], np.ones(6), 3, knots=[0, 0, 0, 0, 0.04, 0.5, 1, 1, 1, 1]),
+            "Schoenberg-Whitney",
+        ),
+        (lambda: traj.bspline(T, Q, 3, knots=np.r_[[-2e15] * 4, T[2:-2], [T[-1]] * 4]), "beyond the time range"),
+        (lambda: traj.bspline(np.arange(8) * 1e-100, 1e300 * (-1.0) ** np.arange(8), 3), "overflows"),
         # Knots crowded at one end: most points beyond their control points' support.
         (
             lambda: traj.bspline(T, Q, 3, knots=np.r_[[T[0]] * 4, np.linspace(T[0], T[1], 12)[1:-1], [T[-1]] * 4]),

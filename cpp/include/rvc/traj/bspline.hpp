@@ -37,8 +37,9 @@ Eigen::VectorXd uniform_knots(double t0, double t1, int n_ctrl, int degree);
 ///
 /// Throws rvc::InvalidInput for non-finite or non-increasing t, a degree outside 1..7,
 /// fewer points than the degree needs, knots of the wrong count, decreasing, too often
-/// repeated or not covering t, a condition order outside 1..degree, or a singular system
-/// (the knots violate the Schoenberg-Whitney conditions), naming the value.
+/// repeated, not covering t or spanning beyond the time range +-PiecewisePolynomial::kMaxTime,
+/// a condition order outside 1..degree, a singular system (the knots violate the
+/// Schoenberg-Whitney conditions), or pieces that overflow double precision, naming the value.
 PiecewisePolynomial bspline(Times t, Points q, int degree, Times knots, const BSplineEnd& left = {},
                             const BSplineEnd& right = {});
 
