@@ -164,7 +164,9 @@ def test_smoothing_solves_the_penalised_problem():
         (lambda: traj.bspline(T, np.where(Q > 1, np.nan, Q), 3), "not finite"),
         # Every row within the band, but the fifth basis function is zero at its point: a zero pivot.
         (
-            lambda: traj.bspline([0, 0.01, 0.02, 0.03, 0.04, 1], np.ones(6), 3, knots=[0, 0, 0, 0, 0.04, 0.5, 1, 1, 1, 1]),
+            lambda: traj.bspline(
+                [0, 0.01, 0.02, 0.03, 0.04, 1], np.ones(6), 3, knots=[0, 0, 0, 0, 0.04, 0.5, 1, 1, 1, 1]
+            ),
             "Schoenberg-Whitney",
         ),
         (lambda: traj.bspline(T, Q, 3, knots=np.r_[[-2e15] * 4, T[2:-2], [T[-1]] * 4]), "beyond the time range"),
