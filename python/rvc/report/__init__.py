@@ -133,6 +133,17 @@ def _render(title: str, out_dir: str) -> tuple[Section, float]:
     return sec, time.perf_counter() - start
 
 
+def _png_width(path: str) -> int:
+    """The width in pixels from a PNG's header (0 for another file): figures of several panels
+    side by side are shown at the page's full width."""
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(24)
+    except OSError:
+        return 0
+    return int.from_bytes(head[16:20], "big") if head[:8] == b"\x89PNG\r\n\x1a\n" else 0
+
+
 def build_report(out_dir: str, *, only: Sequence[str] | None = None, stream=None, jobs: int = 1) -> str:
     """Render every figure into ``out_dir`` and write ``out_dir/index.html``; return its path.
     With `only`, the sections whose title contains one of its words (InvalidInputError for
@@ -172,18 +183,27 @@ def build_report(out_dir: str, *, only: Sequence[str] | None = None, stream=None
     todo = [f for s in secs for f in s.figures]
     elapsed = time.perf_counter() - start
 
+    import rvc
+
+    stamp = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     parts = [
         "<!doctype html><html><head><meta charset='utf-8'><title>rvc report</title>",
         "<style>body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em}"
         "figure{display:inline-block;vertical-align:top;width:520px;margin:0.5em}"
+        "figure.wide{display:block;width:auto}"
         "figure img{width:100%}figcaption{font-size:0.9em}"
         "table.p{font-size:0.8em;border-collapse:collapse}table.p td{padding:0 0.6em 0 0}"
+        "nav ol{columns:2}"
         "</style></head><body>",
         "<h1>rvc — Robotics, Vision and Control</h1>",
-        f"<p>Every figure below was computed by rvc in this run ({len(todo)} figures, {elapsed:.1f} s).</p>",
+        f"<p class='run'>rvc {html.escape(rvc.__version__)}, {stamp}: every figure below was computed by rvc in "
+        f"this run ({len(todo)} figures, {elapsed:.1f} s). Click a figure for its full size.</p>",
+        "<nav><h2>Contents</h2><ol>"
+        + "".join(f"<li><a href='#section-{i}'>{html.escape(s.title)}</a></li>" for i, s in enumerate(secs, 1))
+        + "</ol></nav>",
     ]
-    for s in secs:
-        parts.append(f"<h2>{html.escape(s.title)}</h2><p>{html.escape(s.intro)}</p>")
+    for i, s in enumerate(secs, 1):
+        parts.append(f"<h2 id='section-{i}'>{i}. {html.escape(s.title)}</h2><p>{html.escape(s.intro)}</p>")
         for f in s.figures:
             rows = "".join(
                 f"<tr><td>{html.escape(k)}</td><td>{html.escape(_fmt(v))}</td></tr>" for k, v in f.params.items()
@@ -191,8 +211,10 @@ def build_report(out_dir: str, *, only: Sequence[str] | None = None, stream=None
             notes = f"<br>{html.escape(f.notes)}" if f.notes else ""
             if f.media_file:
                 notes += f"<br><a href='{html.escape(f.media_file)}'>{html.escape(f.media_file)}</a>"
+            wide = " class='wide'" if _png_width(os.path.join(out_dir, f.file)) > 1000 else ""
             parts.append(
-                f"<figure><img src='{f.file}' alt='Figure {f.number}'><figcaption><b>Figure {f.number}.</b> "
+                f"<figure id='figure-{html.escape(f.number)}'{wide}><a href='{f.file}'>"
+                f"<img src='{f.file}' alt='Figure {f.number}'></a><figcaption><b>Figure {f.number}.</b> "
                 f"{html.escape(f.caption)}{notes}<table class='p'>{rows}</table></figcaption></figure>"
             )
     parts.append("</body></html>")

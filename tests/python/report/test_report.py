@@ -54,10 +54,28 @@ def test_sections_drawn_in_processes_equal_those_drawn_in_one(tmp_path):
     for jobs in (1, 2):
         out = tmp_path / f"jobs{jobs}"
         with open(build_report(str(out), only=only, stream=io.StringIO(), jobs=jobs), encoding="utf-8") as fh:
-            pages.append(re.sub(r"\(\d+ figures, [0-9.]+ s\)", "", fh.read()))
+            pages.append(re.sub(r"<p class='run'>.*?</p>", "", fh.read()))
         pngs.append({p.name: p.read_bytes() for p in sorted((out / "figures").iterdir())})
     assert pages[0] == pages[1] and pngs[0] == pngs[1]
     assert len(pngs[0]) == 4 + 2 + 1
+
+
+def test_page_has_contents_anchors_and_full_size_links(tmp_path):
+    only = ["polynomial", "multipoint trapezoidal"]
+    with open(build_report(str(tmp_path), only=only, stream=io.StringIO()), encoding="utf-8") as fh:
+        page = fh.read()
+    import rvc
+
+    assert f"rvc {rvc.__version__}, " in page and " UTC: every figure" in page
+    links = re.findall(r"<li><a href='#(section-\d+)'>", page)
+    assert links == ["section-1", "section-2"]
+    for a in links:  # every contents entry has its heading, numbered once
+        assert page.count(f"id='{a}'") == 1
+    assert re.search(r"<h2 id='section-1'>1\. ", page) and re.search(r"<h2 id='section-2'>2\. ", page)
+    images = re.findall(r"<a href='([^']+)'><img src='([^']+)'", page)
+    assert len(images) == page.count("<img ") == 6 and all(a == b for a, b in images)
+    for _, src in images:
+        assert (tmp_path / src).stat().st_size > 10_000
 
 
 def test_demo_refuses_zero_jobs(tmp_path, capsys):
