@@ -54,13 +54,13 @@ SECTIONS = [
     ("B-splines and blends through via points", "bspline_section", "section"),
     ("Orientation through waypoint rotations", "orientation_section", "section"),
     ("Robot kinematics", "robot_section", "section"),
-    ("Scan, then pick and place four cubes (report 1.7)", "task_section", "section"),
-    ("3D model creation from photos (report 2.1)", "reconstruction_section", "section"),
-    ("RGB-D to point cloud and mesh (report 2.2)", "vision_section", "clouds_and_meshes"),
-    ("Canonical orientation (report 2.3)", "vision_section", "canonical"),
-    ("Image analysis with morphological operators (report 2.4)", "image_section", "morphology"),
-    ("3D analysis pipeline (report 2.5)", "vision_section", "analysis"),
-    ("Object-to-camera pose with Fiore's method (report 2.6)", "pose_section", "section"),
+    ("Scan, then pick and place four cubes", "task_section", "section"),
+    ("3D model creation from photos", "reconstruction_section", "section"),
+    ("RGB-D to point cloud and mesh", "vision_section", "clouds_and_meshes"),
+    ("Canonical orientation", "vision_section", "canonical"),
+    ("Image analysis with morphological operators", "image_section", "morphology"),
+    ("3D analysis pipeline", "vision_section", "analysis"),
+    ("Object-to-camera pose with Fiore's method", "pose_section", "section"),
 ]
 
 
@@ -97,9 +97,9 @@ def _build(title: str) -> Section:
 # The sections that take longest (seconds on this project's 2-core machine, roughly), handed
 # out first when the report is drawn in several processes; the others take a few seconds.
 _COST: dict[str, float] = {
-    "3D model creation from photos (report 2.1)": 110.0,
+    "3D model creation from photos": 110.0,
     "Jerk-limited and time-optimal motion": 60.0,
-    "Scan, then pick and place four cubes (report 1.7)": 50.0,
+    "Scan, then pick and place four cubes": 50.0,
 }
 
 

@@ -92,7 +92,7 @@ def _shape_measures(analysis: a2.Analysis) -> _Shapes:
 
 def morphology() -> Section:
     sec = Section(
-        "Image analysis with morphological operators (report 2.4)",
+        "Image analysis with morphological operators",
         "rvc.image.morphology and rvc.image.regionprops: the background is estimated by an opening with an exact "
         "disk larger than the objects and subtracted (white top-hat), the result binarised by Otsu's method, "
         "closed, hole-filled, smoothed by a small opening and cleaned by area opening; labelled regions get "

@@ -139,7 +139,7 @@ def _marker_study():
 
 def section() -> Section:
     sec = Section(
-        "Object-to-camera pose with Fiore's method (report 2.6)",
+        "Object-to-camera pose with Fiore's method",
         "rvc.camera.reference: a reference image with known intrinsics and pose gets a 3D model point for "
         "each SIFT keypoint (back-projected through the model's z-buffer); a new image is located by SIFT "
         "matching with Lowe's ratio test and rvc.vision.pnp_ransac (Fiore's linear exterior orientation on "

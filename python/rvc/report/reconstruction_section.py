@@ -82,7 +82,7 @@ def _points_image(ax, P, colors, K, pose, W, H, title, size=0.3):
 
 def section() -> Section:
     sec = Section(
-        "3D model creation from photos (report 2.1)",
+        "3D model creation from photos",
         "rvc.camera.reconstruction on the CPU: pycolmap's SIFT, exhaustive matching and incremental mapping "
         "give the cameras and a sparse cloud, exported with every image's K, R, t and the point visibility in "
         "OpenCV's conventions; each view then gets depth maps from three neighbours (rectified by rvc onto a "

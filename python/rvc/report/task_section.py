@@ -26,7 +26,7 @@ def section() -> Section:
     from rvc.tasks import cell, outputs, pick_and_place
 
     sec = Section(
-        "Scan, then pick and place four cubes (report 1.7)",
+        "Scan, then pick and place four cubes",
         "rvc.tasks.pick_and_place in a MuJoCo cell built by rvc.tasks.cell: the UR5's bodies follow "
         "rvc.robot.UR5's DH table (the simulated TCP equals rvc's forward kinematics), a two-finger gripper "
         "grasps by contact and friction only, and a wrist camera renders through EGL. The scan path is lines "

@@ -65,7 +65,7 @@ def _scatter(ax, pts, colors=None, s=1.0):
 
 def clouds_and_meshes() -> Section:
     sec = Section(
-        "RGB-D to point cloud and mesh (report 2.2)",
+        "RGB-D to point cloud and mesh",
         "rvc.vision.cloud_from_depth back-projects a range image, x = (u - cx) z / fx, y = (v - cy) z / fy, "
         "keeping zmin <= z <= zmax; rvc.vision.mesh_from_organized triangulates each 2 x 2 pixel cell of "
         "valid pixels (two triangles, or one when a corner is missing) and skips depth discontinuities. "
@@ -166,7 +166,7 @@ def clouds_and_meshes() -> Section:
 
 def canonical() -> Section:
     sec = Section(
-        "Canonical orientation (report 2.3)",
+        "Canonical orientation",
         "rvc.vision.canonical_frame: PCA of the covariance in double precision (moments about a shift near "
         "the centroid), axes by decreasing variance, signed so the third central moment along the first two "
         "is positive, the third their cross product: the same shape under any rigid motion gets the same pose.",
@@ -402,7 +402,7 @@ def _example(sec: Section, kind: str, seed: int, first: int) -> None:
 
 def analysis() -> Section:
     sec = Section(
-        "3D analysis pipeline (report 2.5)",
+        "3D analysis pipeline",
         "rvc.vision.pipeline.analyze: the table is the largest RANSAC plane; pixels more than 12 mm above it "
         "form the objects' 2D mask, split into components; in each, planes parallel to the table are top "
         "faces; each face gets a least-squares plane, a PCA frame, and a boundary: the outer contour of its "
