@@ -273,7 +273,7 @@ class Trajectory:
     def plot(self, *args, **kwargs) -> matplotlib.figure.Figure:
         """
         Plots q, qd, qdd, qddd in four stacked axes (matplotlib) and returns the figure;
-        arguments as rvc.traj.plot.plot_trajectory (n, fig=, label=, labels=, title=, breaks=).
+        arguments as rvc.traj.plot.plot_trajectory (n, fig=, label=, labels=, title=, breaks=, unit=).
         """
     def sample(self, t: numpy.typing.ArrayLike | None = None, *, n: int = 501) -> Sample:
         """

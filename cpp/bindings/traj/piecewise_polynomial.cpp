@@ -268,7 +268,7 @@ equal breaks, one piece: a constant position) is allowed.
             return call_plot("rvc.traj.plot", "plot_trajectory", self, args, kwargs);
           },
           "Plots q, qd, qdd, qddd in four stacked axes (matplotlib) and returns the figure;\n"
-          "arguments as rvc.traj.plot.plot_trajectory (n, fig=, label=, labels=, title=, breaks=).")
+          "arguments as rvc.traj.plot.plot_trajectory (n, fig=, label=, labels=, title=, breaks=, unit=).")
       .def("__repr__", [](const PiecewisePolynomial& p) {
         return str("Trajectory(dof=", p.dof(), ", degree=", p.degree(), ", pieces=", p.pieces(), ", t0=", p.t0(),
                    ", t1=", p.t1(), ")");

@@ -78,7 +78,7 @@ def section() -> Section:
     track = float(np.max(np.linalg.norm(ur5.fk(res.trajectory(t))[:, :3, 3] - ct.sample(t).p, axis=1)))
 
     def joints():
-        fig = res.trajectory.plot(labels=[f"q{i + 1}" for i in range(6)], title="Figure K.2", breaks=False)
+        fig = res.trajectory.plot(labels=[f"q{i + 1}" for i in range(6)], title="Figure K.2", breaks=False, unit="rad")
         return fig
 
     def manip():

@@ -15,6 +15,14 @@ if TYPE_CHECKING:  # pragma: no cover
 _ROWS = (("q", "position"), ("qd", "velocity"), ("qdd", "acceleration"), ("qddd", "jerk"))
 
 
+def _with_unit(name: str, unit: str | None, power: int) -> str:
+    """'velocity [rad/s]' for ('velocity', 'rad', 1); the bare name without a unit."""
+    if unit is None:
+        return name
+    per = "" if power == 0 else "/s" if power == 1 else f"/s^{power}"
+    return f"{name} [{unit}{per}]"
+
+
 def plot_trajectory(
     tr: Trajectory,
     n: int = 1001,
@@ -24,12 +32,14 @@ def plot_trajectory(
     labels: Sequence[str] | None = None,
     title: str | None = None,
     breaks: bool = True,
+    unit: str | None = None,
 ) -> Figure:
     """Plot q, qd, qdd, qddd of `tr` in four stacked axes and return the figure.
 
     Pass `fig` (from an earlier call) to overlay several trajectories; `label` names this
     one in the legend (for several dof, `labels` names each axis). Break times are marked
-    with thin vertical lines.
+    with thin vertical lines. `unit` (for example "rad" or "m") labels the axes in unit,
+    unit/s, unit/s^2 and unit/s^3.
     """
     import matplotlib.pyplot as plt
 
@@ -39,7 +49,7 @@ def plot_trajectory(
     # Sample the pieces densely and include every break so that corners are drawn exactly.
     t = np.union1d(np.linspace(tr.t0, tr.t1, n), tr.breaks)
     s = tr.sample(t)
-    for ax, (field, name) in zip(axes, _ROWS):
+    for power, (ax, (field, name)) in enumerate(zip(axes, _ROWS)):
         y = np.asarray(getattr(s, field)).reshape(len(t), -1)
         for i in range(y.shape[1]):
             if y.shape[1] > 1:
@@ -47,7 +57,7 @@ def plot_trajectory(
             else:
                 lab = label
             ax.plot(t, y[:, i], label=lab)
-        ax.set_ylabel(name)
+        ax.set_ylabel(_with_unit(name, unit, power))
         ax.grid(True, alpha=0.3)
         if breaks:
             for b in tr.breaks[1:-1]:
@@ -116,11 +126,11 @@ def plot_cartesian(ct, n: int = 1001, *, fig=None, label: str | None = None, tit
     t = np.union1d(np.linspace(ct.t0, ct.t1, n), ct.timing.breaks)
     s = ct.sample(t)
     rows = (("p", "position"), ("v", "velocity"), ("a", "acceleration"), ("j", "jerk"))
-    for ax, (field, name) in zip(fig.axes, rows):
+    for power, (ax, (field, name)) in enumerate(zip(fig.axes, rows)):
         y = getattr(s, field)
         for i, axis in enumerate("xyz"):
             ax.plot(t, y[:, i], label=f"{label + ' ' if label else ''}{axis}")
-        ax.set_ylabel(name)
+        ax.set_ylabel(_with_unit(name, "m", power))
         ax.grid(True, alpha=0.3)
     fig.axes[0].legend(loc="best", fontsize="small", ncol=3)
     fig.axes[-1].set_xlabel("t [s]")

@@ -249,3 +249,18 @@ def test_property_random_polylines(pts):
     np.testing.assert_allclose(p, pts, atol=1e-9)
     F = path.frenet(np.linspace(0, path.length, 33))
     assert np.all(np.isfinite(F)) and np.allclose(np.linalg.det(F), 1.0, atol=1e-9)
+
+
+def test_cartesian_plot_labels_its_axes_in_metres():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    p = traj.line([0, 0, 0], [1, 0, 0])
+    fig = traj.cartesian(p, traj.polynomial(0, p.length, duration=1.0)).plot()
+    labels = [ax.get_ylabel() for ax in fig.axes]
+    assert labels == ["position [m]", "velocity [m/s]", "acceleration [m/s^2]", "jerk [m/s^3]"]
+    x, y = fig.axes[0].lines[0].get_data()  # x of the line runs from 0 to 1 m
+    assert abs(y[0]) < 1e-12 and abs(y[-1] - 1.0) < 1e-12
+    plt.close(fig)

@@ -118,6 +118,14 @@ def test_plot_returns_four_stacked_axes():
     import matplotlib.pyplot as plt
 
     plt.close(fig)
+    fig = tr.plot(unit="rad")
+    assert [ax.get_ylabel() for ax in fig.axes] == [
+        "position [rad]",
+        "velocity [rad/s]",
+        "acceleration [rad/s^2]",
+        "jerk [rad/s^3]",
+    ]
+    plt.close(fig)
 
 
 def test_evaluate_in_one_pass_and_into_out_arrays():
