@@ -245,10 +245,11 @@ def _example(sec: Section, kind: str, seed: int, first: int) -> None:
 
         fig, ax = plt.subplots(1, 2, figsize=(9.6, 3.8), constrained_layout=True)
         ax[0].imshow(frame.rgb)
-        ax[1].imshow(np.where(frame.valid, frame.depth, np.nan), cmap="viridis")
+        im = ax[1].imshow(np.where(frame.valid, frame.depth, np.nan), cmap="viridis")
         for a, t in zip(ax, ["RGB image", "range image"]):
             a.set_title(t)
             a.axis("off")
+        fig.colorbar(im, ax=ax[1], label="z [m]")
         fig.suptitle(f"Figure {n[0]}")
         return fig
 
