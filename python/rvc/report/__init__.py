@@ -43,13 +43,13 @@ class Section:
 # selection (``rvc demo --only``) is checked and made before any section runs its work;
 # :func:`sections` checks them against the built sections.
 SECTIONS = [
-    ("1.1 Polynomial trajectories", "traj_section", "polynomials"),
-    ("1.2 Trapezoidal velocity profiles", "traj_section", "trapezoids"),
-    ("1.2 Multipoint trapezoidal trajectories", "traj_section", "multipoint"),
-    ("1.3-1.4 Cubic splines", "traj_section", "splines"),
-    ("1.4 Smoothing cubic splines", "traj_section", "smoothing"),
-    ("1.5 Operational-space trajectories", "cartesian_section", "section"),
-    ("1.6 Geodesics on a sphere", "cartesian_section", "sphere_section"),
+    ("Polynomial trajectories", "traj_section", "polynomials"),
+    ("Trapezoidal velocity profiles", "traj_section", "trapezoids"),
+    ("Multipoint trapezoidal trajectories", "traj_section", "multipoint"),
+    ("Cubic splines", "traj_section", "splines"),
+    ("Smoothing cubic splines", "traj_section", "smoothing"),
+    ("Operational-space trajectories", "cartesian_section", "section"),
+    ("Geodesics on a sphere", "cartesian_section", "sphere_section"),
     ("Jerk-limited and time-optimal motion", "jerk_section", "section"),
     ("B-splines and blends through via points", "bspline_section", "section"),
     ("Orientation through waypoint rotations", "orientation_section", "section"),
@@ -193,17 +193,18 @@ def build_report(out_dir: str, *, only: Sequence[str] | None = None, stream=None
         "figure.wide{display:block;width:auto}"
         "figure img{width:100%}figcaption{font-size:0.9em}"
         "table.p{font-size:0.8em;border-collapse:collapse}table.p td{padding:0 0.6em 0 0}"
-        "nav ol{columns:2}"
+        "nav ul{columns:2}"
         "</style></head><body>",
         "<h1>rvc — Robotics, Vision and Control</h1>",
         f"<p class='run'>rvc {html.escape(rvc.__version__)}, {stamp}: every figure below was computed by rvc in "
         f"this run ({len(todo)} figures, {elapsed:.1f} s). Click a figure for its full size.</p>",
-        "<nav><h2>Contents</h2><ol>"
+        # The contents are not numbered: figures keep the numbers of the document they reproduce.
+        "<nav><h2>Contents</h2><ul>"
         + "".join(f"<li><a href='#section-{i}'>{html.escape(s.title)}</a></li>" for i, s in enumerate(secs, 1))
-        + "</ol></nav>",
+        + "</ul></nav>",
     ]
     for i, s in enumerate(secs, 1):
-        parts.append(f"<h2 id='section-{i}'>{i}. {html.escape(s.title)}</h2><p>{html.escape(s.intro)}</p>")
+        parts.append(f"<h2 id='section-{i}'>{html.escape(s.title)}</h2><p>{html.escape(s.intro)}</p>")
         for f in s.figures:
             rows = "".join(
                 f"<tr><td>{html.escape(k)}</td><td>{html.escape(_fmt(v))}</td></tr>" for k, v in f.params.items()

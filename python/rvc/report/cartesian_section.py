@@ -52,7 +52,7 @@ def comparison():
 
 def section() -> Section:
     sec = Section(
-        "1.5 Operational-space trajectories",
+        "Operational-space trajectories",
         "A composite path of lines and arcs (rvc.traj.compose with corners blended by arcs of radius "
         f"{BLEND} m) followed with a trapezoidal timing law s(t) (amax = {AMAX} m/s^2, vmax = {VMAX} m/s), "
         "compared with cubic smoothing splines per axis through points of the path (w = inf, mu = 1), "
@@ -131,7 +131,7 @@ def section() -> Section:
 
 def sphere_section() -> Section:
     sec = Section(
-        "1.6 Geodesics on a sphere",
+        "Geodesics on a sphere",
         "rvc.traj.sphere_path: great-circle arcs through three points of a sphere, followed with a "
         "trapezoidal timing law; with orientation='normal' the end effector's z axis is the principal "
         "normal, which points to the centre at every sample.",

@@ -36,7 +36,7 @@ def _peaks(tr: traj.Trajectory) -> dict[str, Any]:
 
 def polynomials() -> Section:
     sec = Section(
-        "1.1 Polynomial trajectories",
+        "Polynomial trajectories",
         "Orders 3, 5 and 7 meet velocities, then accelerations, then jerks at both ends "
         "(rvc.traj.polynomial). Each figure overlays the three orders; the cubic takes only "
         "the velocities of the case, the quintic velocities and accelerations.",
@@ -56,7 +56,7 @@ def polynomials() -> Section:
 
 def trapezoids() -> Section:
     sec = Section(
-        "1.2 Trapezoidal velocity profiles",
+        "Trapezoidal velocity profiles",
         "Every constraint case of rvc.traj.trapezoidal: (duration, tc), (duration, vmax), "
         "(duration, amax), (amax, vmax), with zero and nonzero end velocities, q0 > q1 and t0 != 0. "
         "The caption's parameters are completed with q0 = 0, q1 = 10, duration = 10 s where the "
@@ -76,7 +76,7 @@ def trapezoids() -> Section:
 
 def multipoint() -> Section:
     sec = Section(
-        "1.2 Multipoint trapezoidal trajectories",
+        "Multipoint trapezoidal trajectories",
         "rvc.traj.multipoint_trapezoidal: one minimum-time trapezoid per segment; with the "
         "heuristic the waypoint velocity is sign(dq) * vmax where the motion keeps its direction.",
     )
@@ -101,7 +101,7 @@ def multipoint() -> Section:
 
 def splines() -> Section:
     sec = Section(
-        "1.3-1.4 Cubic splines",
+        "Cubic splines",
         "rvc.traj.cubic_spline through t = [0 2 4 8 10]: with given waypoint velocities, with the "
         "report's heuristic velocities, with continuous accelerations (Thomas algorithm on the "
         "velocities), and computed on the accelerations, which gives the same curve.",
@@ -139,7 +139,7 @@ def splines() -> Section:
 
 def smoothing() -> Section:
     sec = Section(
-        "1.4 Smoothing cubic splines",
+        "Smoothing cubic splines",
         "rvc.traj.smoothing_spline minimises mu * sum w_k (q_k - s(t_k))^2 + (1 - mu) * integral s''^2 "
         "with the end velocities imposed (B&M 4.4.5), as one banded system.",
     )

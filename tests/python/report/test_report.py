@@ -69,9 +69,9 @@ def test_page_has_contents_anchors_and_full_size_links(tmp_path):
     assert f"rvc {rvc.__version__}, " in page and " UTC: every figure" in page
     links = re.findall(r"<li><a href='#(section-\d+)'>", page)
     assert links == ["section-1", "section-2"]
-    for a in links:  # every contents entry has its heading, numbered once
+    for a in links:  # every contents entry has its one heading
         assert page.count(f"id='{a}'") == 1
-    assert re.search(r"<h2 id='section-1'>1\. ", page) and re.search(r"<h2 id='section-2'>2\. ", page)
+    assert "<h2 id='section-1'>Polynomial trajectories</h2>" in page
     images = re.findall(r"<a href='([^']+)'><img src='([^']+)'", page)
     assert len(images) == page.count("<img ") == 6 and all(a == b for a, b in images)
     for _, src in images:
