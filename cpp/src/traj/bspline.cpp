@@ -340,7 +340,7 @@ PiecewisePolynomial bspline(Times t, Points q, int k, Times U, const BSplineEnd&
     }
   };
   rvc::detail::for_parts(rvc::detail::parts_for(N, kParallelRows), N, 1, assemble);
-  if (!A.solve(B.data(), dof, 64 * std::numeric_limits<double>::epsilon())) throw singular_interpolation();
+  if (!A.solve(B.data(), dof, kSingularPivot)) throw singular_interpolation();
   return to_pieces(U.data(), W, k, N, dof, B.data());
 }
 

@@ -6,10 +6,11 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
-#include "rvc/traj/piecewise_polynomial.hpp"
+#include "rvc/traj/cubic_spline.hpp"
 
 // Loops over the degree, unrolled in full so that their small tables stay in registers.
 #if defined(__GNUC__) && !defined(__clang__)
@@ -23,7 +24,9 @@ namespace rvc::traj::bspline_detail {
 constexpr int kMaxDegree = PiecewisePolynomial::kMaxDegree;
 constexpr std::size_t kParallelRows = 16384;  // rows or spans per thread below which one thread is faster
 constexpr int kBlock = 32;                    // consecutive spans per vectorised block
-using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using Rows = RowMatrix;
+// A pivot at or below this, in rows of largest entry about 1, marks a singular interpolation system.
+constexpr double kSingularPivot = 64 * std::numeric_limits<double>::epsilon();
 
 // The span s (k <= s < n_ctrl) with U[s] <= x < U[s + 1], the last non-empty one at the end.
 inline int find_span(const double* U, int n_ctrl, int k, double x) {
@@ -128,8 +131,7 @@ inline void basis_block(const double* U, const InverseWidths& W, int s0, const d
 // (n + k + 1 of them) through the points (t, q), with no derivative conditions: the
 // collocation system solved without pivoting (its matrix is totally positive). False for a
 // singular system. (bspline_collocation.cpp)
-bool collocation_solve(const double* U, const InverseWidths& W, int k, const Eigen::Ref<const Eigen::VectorXd>& t,
-                       const Eigen::Ref<const Rows>& q, double* P);
+bool collocation_solve(const double* U, const InverseWidths& W, int k, Times t, Points q, double* P);
 
 // The pieces of the spline of degree k with control points P (n_ctrl x dof, row-major) on
 // every non-empty span of the knots U. Throws rvc::InvalidInput if a piece overflows double

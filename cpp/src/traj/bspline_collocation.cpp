@@ -14,8 +14,6 @@
 namespace rvc::traj::bspline_detail {
 namespace {
 
-constexpr double kTiny = 64 * std::numeric_limits<double>::epsilon();
-
 // Rows r in [begin, end) of the collocation matrix, with the right-hand sides: rows[r * (K +
 // 2)] is s_r - r (s_r the span of t[r]), then the K + 1 basis values at t[r] (columns s_r - K
 // .. s_r); P row r is q row r. Runs of rows whose span is a fixed distance from the row are
@@ -83,7 +81,7 @@ bool eliminate(const double* rows, int n, int m, double* P, double* u) {
         for (int a = 0; a < m; ++a) pr[a] -= l * pi[a];
       }
     }
-    if (!(std::abs(w[K]) > kTiny)) return false;
+    if (!(std::abs(w[K]) > kSingularPivot)) return false;
     const double inv = 1.0 / w[K];
     RVC_UNROLL for (int j = 0; j < K; ++j) u[std::size_t(r) * K + j] = prev[j] = w[K + 1 + j] * inv;
     if constexpr (kOne) {
@@ -118,11 +116,10 @@ bool eliminate(const double* rows, int n, int m, double* P, double* u) {
 // The matrix is totally positive (Karlin; de Boor 1976), so Gaussian elimination without
 // pivoting is stable (de Boor and Pinkus 1977) and keeps the band: U has a unit diagonal and
 // K superdiagonals. Schoenberg-Whitney puts every s_r in r .. r + K; outside that the system
-// is singular. A row of basis values sums to 1, so a pivot at or below kTiny marks a singular
+// is singular. A row of basis values sums to 1, so a pivot at or below kSingularPivot marks a singular
 // system too. The rows are formed in parallel.
 template <int K>
-bool solve(const double* U, const InverseWidths& W, const Eigen::Ref<const Eigen::VectorXd>& t,
-           const Eigen::Ref<const Rows>& q, double* P) {
+bool solve(const double* U, const InverseWidths& W, Times t, Points q, double* P) {
   const int n = static_cast<int>(t.size()), m = static_cast<int>(q.cols());
   constexpr int kRow = K + 2;
   double* rows = scratch(2, std::size_t(n) * kRow, false).data();  // every entry written
@@ -222,8 +219,7 @@ PiecewisePolynomial pieces_of(const double* U, const InverseWidths& W, int n_ctr
 
 }  // namespace
 
-bool collocation_solve(const double* U, const InverseWidths& W, int k, const Eigen::Ref<const Eigen::VectorXd>& t,
-                       const Eigen::Ref<const Rows>& q, double* P) {
+bool collocation_solve(const double* U, const InverseWidths& W, int k, Times t, Points q, double* P) {
   return with_degree(k, [&](auto K) { return solve<K()>(U, W, t, q, P); });
 }
 
