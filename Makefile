@@ -9,7 +9,7 @@ BUILD_ASAN := build/asan
 OUT ?= out
 export CMAKE_BUILD_PARALLEL_LEVEL := $(JOBS)
 
-.PHONY: all deps venv build install-cpp test-install test test-fast test-cpp test-asan test-python test-python-fast check-stubs stubs lint format tidy demo bench clean
+.PHONY: all deps venv build docs install-cpp test-install test test-fast test-cpp test-asan test-python test-python-fast check-stubs stubs lint format tidy demo bench clean
 
 all: build
 
@@ -23,11 +23,11 @@ deps:
 	fi
 
 # The virtualenv holds the build requirements, the runtime and the test dependencies (with
-# the optional Dask integration, which the tests cover), all read from pyproject.toml.
+# the optional Dask integration and the documentation tools, which the tests cover), all read from pyproject.toml.
 $(VENV)/.stamp: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q ninja $$($(PY) tools/requirements.py build runtime test dask)
+	$(PY) -m pip install -q ninja $$($(PY) tools/requirements.py build runtime test dask docs)
 	touch $@
 
 venv: deps $(VENV)/.stamp
@@ -90,10 +90,10 @@ CXX_SOURCES = $(shell git ls-files '*.cpp' '*.hpp')
 
 # Lint: ruff (rules and format), clang-format, spelling (codespell).
 lint: venv
-	$(VENV)/bin/ruff check python tests bench tools
-	$(VENV)/bin/ruff format --check python tests bench tools
+	$(VENV)/bin/ruff check python tests bench tools docs/conf.py docs/reference_pages.py docs/examples
+	$(VENV)/bin/ruff format --check python tests bench tools docs/conf.py docs/reference_pages.py docs/examples
 	@$(VENV)/bin/clang-format --dry-run -Werror $(CXX_SOURCES) && echo "clang-format: $(words $(CXX_SOURCES)) files formatted"
-	$(VENV)/bin/codespell python cpp tests bench tools apps examples cmake README.md
+	$(VENV)/bin/codespell python cpp tests bench tools apps examples cmake docs/*.py docs/*.md docs/guides docs/examples README.md
 
 # Rewrite the sources in the project's style.
 format: venv
@@ -110,6 +110,13 @@ tidy: build
 test: lint test-cpp test-asan test-install check-stubs test-python
 
 test-fast: lint test-cpp check-stubs test-python-fast
+
+# The documentation site (Sphinx): guides, the examples gallery (run while building) and the
+# API reference from the docstrings, into docs/_build/html. Warnings are errors.
+DOCS_OUT := docs/_build/html
+docs: build
+	$(PY) -m sphinx -W --keep-going -q -b html -j $(JOBS) docs $(DOCS_OUT)
+	@echo "docs: $(abspath $(DOCS_OUT))/index.html"
 
 demo: build
 	$(VENV)/bin/rvc demo --out $(OUT)

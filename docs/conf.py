@@ -1,0 +1,161 @@
+"""Sphinx configuration of the rvc documentation (``make docs``; warnings are errors)."""
+
+from __future__ import annotations
+
+import inspect
+import re
+import shutil
+import sys
+from pathlib import Path
+
+import rvc
+import sphinx.ext.autosummary as autosummary_ext
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+import reference_pages  # noqa: E402  (docs/reference_pages.py writes the API reference sources)
+
+project = "rvc"
+author = "the rvc developers"
+copyright = "rvc developers"
+release = rvc.__version__
+version = ".".join(release.split(".")[:2])
+
+extensions = [
+    "myst_parser",
+    "sphinx.ext.autodoc",
+    "sphinx.ext.autosummary",
+    "sphinx.ext.napoleon",
+    "sphinx.ext.mathjax",
+    "sphinx.ext.viewcode",
+    "sphinx_gallery.gen_gallery",
+]
+
+source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
+exclude_patterns = ["_build", "examples/README.rst", "**.ipynb_checkpoints"]
+templates_path = ["_templates"]
+
+myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist"]
+myst_heading_anchors = 3
+
+autosummary_generate = True
+autosummary_imported_members = True
+autodoc_default_options = {"members": True, "undoc-members": True, "member-order": "bysource"}
+autodoc_typehints = "signature"
+autodoc_docstring_signature = True
+autodoc_inherit_docstrings = False
+napoleon_numpy_docstring = True
+napoleon_google_docstring = False
+napoleon_use_ivar = True  # an Attributes section lists fields, which autodoc also documents
+# Attribute docstrings read "(K, 2) int64: ...", whose type napoleon cross-references; short
+# names such as K or t are attributes of several classes, which is no error in the text.
+suppress_warnings = ["ref.python"]
+add_module_names = False
+
+# Formulas are typeset by MathJax 2 from Debian's libjs-mathjax (deps/apt.txt), copied into
+# the site with its SVG output only, so the pages work without a network.
+MATHJAX = Path("/usr/share/javascript/mathjax")
+MATHJAX_PARTS = [
+    "MathJax.js",
+    "config/TeX-AMS_SVG-full.js",
+    "jax/input/TeX",
+    "jax/element",
+    "jax/output/SVG/jax.js",
+    "jax/output/SVG/config.js",
+    "jax/output/SVG/autoload",
+    "jax/output/SVG/fonts/TeX",
+    "extensions",
+]
+mathjax_path = "mathjax/MathJax.js?config=TeX-AMS_SVG-full"
+
+sphinx_gallery_conf = {
+    "examples_dirs": "examples",
+    "gallery_dirs": "auto_examples",
+    "filename_pattern": r"/plot_",
+    "download_all_examples": False,
+    "remove_config_comments": True,
+    "within_subsection_order": "FileNameSortKey",
+    "show_signature": False,
+    "matplotlib_animations": False,
+}
+
+html_theme = "furo"
+html_title = f"rvc {release}"
+html_static_path = ["_static"]
+html_show_sourcelink = False
+html_last_updated_fmt = "%Y-%m-%d"
+
+nitpicky = False
+# `x` in a docstring is code, as in the rest of the scientific Python documentation.
+default_role = "literal"
+
+# The docstrings are written to read well in help() too: pybind11 puts the signature on
+# their first line, and |x| means an absolute value. Both are made into reST here.
+_SIGNATURE = re.compile(r"^\s*[A-Za-z_][\w.]*\(.*\)(\s*->\s*.+)?\s*$")
+_BAR = re.compile(r"(?<![\\`|])\|(?=[^|`\n]*\|)([^|`\n]+)\|(?![`|])")
+_STAR = re.compile(r"(?<![\\*\w`])(\*\*?)(?=[,)]|args\b|kwargs\b)")  # *, *args, **kwargs
+_TRAILING_UNDERSCORE = re.compile(r"(?<=\w)_(?=[\s\"',.;:)]|$)")  # DICT_ is a word, not a link
+
+
+# Most functions of the package are pybind11 functions behind a thin C wrapper of the type
+# rvc.CheckedFunction (clearer keyword errors, no Python frame). autosummary would take them
+# for data; they are documented as the functions they are, with the signature that pybind11
+# writes on the first line of their docstring.
+_best_object_type = autosummary_ext._best_object_type_for_member
+
+
+def _object_type(member, *args, **kwargs):
+    if type(member).__name__ == "CheckedFunction":
+        return "function"
+    return _best_object_type(member, *args, **kwargs)
+
+
+autosummary_ext._best_object_type_for_member = _object_type
+
+
+def tidy_docstring(app, what, name, obj, options, lines):
+    if lines and _SIGNATURE.match(lines[0]) and lines[0].lstrip().startswith(name.rsplit(".", 1)[-1] + "("):
+        del lines[0]
+        while lines and not lines[0].strip():
+            del lines[0]
+    if what in ("data", "attribute") and obj is not None and not callable(obj):
+        own = type(obj).__doc__
+        own = own.strip() if isinstance(own, str) else ""
+        if own and "\n".join(lines).strip() == inspect.cleandoc(own):
+            lines[:] = []  # the docstring of the value's type (dict, tuple), not of the name
+    literal = None  # indentation of the literal block being read, if any
+    for i, line in enumerate(lines):
+        indent = len(line) - len(line.lstrip())
+        if literal is not None and (not line.strip() or indent > literal):
+            continue
+        literal = indent if line.rstrip().endswith("::") else None
+        text = line.strip()
+        if text.startswith(("| ", "+-", "+=", ">>>", "..")) or (len(text) > 1 and text[0] == text[-1] == "|"):
+            continue  # a table, a line block, a doctest or a directive
+        line = _BAR.sub(lambda m: "\\|" + m.group(1) + "\\|", line)
+        line = _STAR.sub(lambda m: "\\*" * len(m.group(1)), line)
+        parts = re.split(r"(`[^`]*`_?)", line)  # leave code and links as they are
+        line = "".join(p if p.startswith("`") else _TRAILING_UNDERSCORE.sub(r"\\_", p) for p in parts)
+        lines[i] = line
+
+
+def copy_mathjax(app, exception):
+    if exception is not None or app.builder.format != "html":
+        return
+    if not MATHJAX.is_dir():
+        raise RuntimeError(f"{MATHJAX} is missing: install Debian's libjs-mathjax (deps/apt.txt)")
+    target = Path(app.outdir) / "_static" / "mathjax"
+    for part in MATHJAX_PARTS:
+        source, dest = MATHJAX / part, target / part
+        if source.is_dir():
+            shutil.copytree(source, dest, dirs_exist_ok=True)
+        else:
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(source, dest)
+
+
+def setup(app):
+    app.connect("autodoc-process-docstring", tidy_docstring)
+    app.connect("config-inited", lambda app, config: reference_pages.write(HERE / "reference"))
+    app.connect("build-finished", copy_mathjax)
