@@ -23,11 +23,11 @@ deps:
 	fi
 
 # The virtualenv holds the build requirements, the runtime and the test dependencies (with
-# the optional Dask integration and the documentation tools, which the tests cover), all read from pyproject.toml.
+# the optional Dask and Open3D integrations and the documentation tools, which the tests cover), all read from pyproject.toml.
 $(VENV)/.stamp: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q ninja $$($(PY) tools/requirements.py build runtime test dask docs)
+	$(PY) -m pip install -q ninja $$($(PY) tools/requirements.py build runtime test dask docs open3d)
 	touch $@
 
 venv: deps $(VENV)/.stamp
@@ -90,8 +90,8 @@ CXX_SOURCES = $(shell git ls-files '*.cpp' '*.hpp')
 
 # Lint: ruff (rules and format), clang-format, spelling (codespell).
 lint: venv
-	$(VENV)/bin/ruff check python tests bench tools docs/conf.py docs/reference_pages.py docs/examples
-	$(VENV)/bin/ruff format --check python tests bench tools docs/conf.py docs/reference_pages.py docs/examples
+	$(VENV)/bin/ruff check python tests bench tools docs/*.py docs/examples
+	$(VENV)/bin/ruff format --check python tests bench tools docs/*.py docs/examples
 	@$(VENV)/bin/clang-format --dry-run -Werror $(CXX_SOURCES) && echo "clang-format: $(words $(CXX_SOURCES)) files formatted"
 	$(VENV)/bin/codespell python cpp tests bench tools apps examples cmake docs/*.py docs/*.md docs/guides docs/examples README.md
 

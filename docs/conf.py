@@ -15,6 +15,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
 import reference_pages  # noqa: E402  (docs/reference_pages.py writes the API reference sources)
+import views  # noqa: E402  (docs/views.py writes the interactive 3D views)
 
 project = "rvc"
 author = "the rvc developers"
@@ -28,7 +29,6 @@ extensions = [
     "sphinx.ext.autosummary",
     "sphinx.ext.napoleon",
     "sphinx.ext.mathjax",
-    "sphinx.ext.viewcode",
     "sphinx_gallery.gen_gallery",
 ]
 
@@ -59,15 +59,29 @@ MATHJAX = Path("/usr/share/javascript/mathjax")
 MATHJAX_PARTS = [
     "MathJax.js",
     "config/TeX-AMS_SVG-full.js",
-    "jax/input/TeX",
+    "extensions",
     "jax/element",
+    "jax/input/TeX",
+    "jax/output/PreviewHTML",
     "jax/output/SVG/jax.js",
     "jax/output/SVG/config.js",
     "jax/output/SVG/autoload",
     "jax/output/SVG/fonts/TeX",
-    "extensions",
+    "localization/en",
 ]
 mathjax_path = "mathjax/MathJax.js?config=TeX-AMS_SVG-full"
+# MyST marks its pages' text as not math (so that a dollar sign stays a dollar) and Sphinx
+# puts each formula in an element of class "math": MathJax 2 is told to typeset those only.
+myst_update_mathjax = False
+mathjax2_config = {
+    "tex2jax": {
+        "ignoreClass": "tex2jax_ignore|mathjax_ignore",
+        "processClass": "math|tex2jax_process",
+        "inlineMath": [["\\(", "\\)"]],
+        "displayMath": [["\\[", "\\]"]],
+        "processEscapes": True,
+    }
+}
 
 sphinx_gallery_conf = {
     "examples_dirs": "examples",
@@ -83,6 +97,7 @@ sphinx_gallery_conf = {
 html_theme = "furo"
 html_title = f"rvc {release}"
 html_static_path = ["_static"]
+html_css_files = ["rvc.css"]
 html_show_sourcelink = False
 html_last_updated_fmt = "%Y-%m-%d"
 
@@ -158,4 +173,5 @@ def copy_mathjax(app, exception):
 def setup(app):
     app.connect("autodoc-process-docstring", tidy_docstring)
     app.connect("config-inited", lambda app, config: reference_pages.write(HERE / "reference"))
+    app.connect("builder-inited", lambda app: views.write(HERE / "_static" / "views"))
     app.connect("build-finished", copy_mathjax)

@@ -133,6 +133,10 @@ CASES = {
     "vision.fit_plane": (vision.fit_plane, (PLANE,), dict(threshold=0.01, seed=1)),
     "vision.fit_planes": (vision.fit_planes, (PLANE, 2), dict(threshold=0.01, min_inliers=10)),
     "vision.fit_line": (vision.fit_line, (PLANE,), dict(threshold=0.01, max_iterations=50)),
+    "vision.show": (vision.show, (PLANE,), dict(max_points=50, point_size=2.0)),
+    "vision.show/cameras": (vision.show, (PLANE,), dict(cameras=[(K, np.eye(4), 64, 48)], frustum_depth=0.1)),
+    "vision.show/lines": (vision.show, (), dict(lines=[PLANE], frames=[np.eye(4)])),
+    "vision.frustum": (vision.frustum, (K, np.eye(4), 64, 48), dict(depth=0.1)),
     "image.binarize": (image.binarize, (GREY,), {}),
     "image.erode": (image.erode, (GREY, 2), {}),
     "image.tophat": (image.tophat, (GREY, 2), {}),
@@ -281,6 +285,8 @@ def test_every_public_function_is_in_the_campaign_or_excused():
         "as_intrinsics",
         "IntrinsicsLike",
         "checked",
+        "to_open3d",  # conversions of rvc's own types, tested against Open3D in test_show.py
+        "from_open3d",
     }
     covered = {name.split(".")[-1].split("/")[0] for name in CASES}
     import inspect

@@ -33,8 +33,6 @@ BLOCKS = python_blocks(README)
 TOUR_BLOCKS = 20  # "A short tour": one block per topic
 # End-to-end runs (the project marks them slow; make test-fast skips them).
 SLOW = {"The pick-and-place cell"}  # about 20 s: four cubes scanned, picked and placed in MuJoCo
-# Blocks that show a call against resources no test has; each with the reason.
-NOT_RUN = {"Architecture": "a fragment for a remote Dask scheduler (tcp://scheduler:8786) and one's own files"}
 
 
 def _id(title: str) -> str:
@@ -47,17 +45,15 @@ def _params() -> list:
         marks = []
         if title in SLOW:
             marks.append(pytest.mark.slow)
-        if title in NOT_RUN:
-            marks.append(pytest.mark.skip(reason=NOT_RUN[title]))
         params.append(pytest.param(code, line, id=_id(title), marks=marks))
     return params
 
 
 def test_the_readme_has_its_blocks():
     titles = [title for title, _, _ in BLOCKS]
-    assert len(titles) - len(NOT_RUN) >= TOUR_BLOCKS, titles
+    assert len(titles) >= TOUR_BLOCKS, titles
     assert len({_id(t) for t in titles}) == len(titles), "test ids must be unique"
-    assert SLOW <= set(titles) and set(NOT_RUN) <= set(titles), "SLOW and NOT_RUN name blocks of the README"
+    assert SLOW <= set(titles), "SLOW names blocks of the README"
 
 
 @pytest.mark.parametrize(("code", "line"), _params())

@@ -30,6 +30,10 @@ class Figure:
     # file and returns its path relative to it; the caption links to it.
     media: Callable[[str], str] | None = None
     media_file: str = ""
+    # Optional interactive 3D view (a plotly figure, as rvc.vision.show makes), written as its
+    # own page beside the figures and shown in the report in a frame.
+    view: Callable[[], object] | None = None
+    view_file: str = ""
 
 
 @dataclass
@@ -129,8 +133,32 @@ def _render(title: str, out_dir: str) -> tuple[Section, float]:
         plt.close(fig)
         if f.media is not None:
             f.media_file = f.media(out_dir)
-        f.draw, f.media = None, None
+        if f.view is not None:
+            f.view_file = _write_view(f.view(), out_dir, f.number)
+        f.draw, f.media, f.view = None, None, None
     return sec, time.perf_counter() - start
+
+
+def _write_view(fig, out_dir: str, number: str) -> str:
+    """Write an interactive view as ``figures/view_<number>.html``, loading plotly's JavaScript
+    (from the installed package, so no network is needed) from ``figures/plotly.min.js``."""
+    from plotly.offline import get_plotlyjs
+
+    js = os.path.join(out_dir, "figures", "plotly.min.js")
+    if not os.path.exists(js):  # written once, atomically: sections may run in several processes
+        tmp = f"{js}.{os.getpid()}"
+        with open(tmp, "w", encoding="utf-8") as fh:
+            fh.write(get_plotlyjs())
+        os.replace(tmp, js)
+    rel = f"figures/view_{number.replace('.', '_')}.html"
+    fig.write_html(
+        os.path.join(out_dir, rel),
+        include_plotlyjs="plotly.min.js",
+        full_html=True,
+        config={"displaylogo": False, "responsive": True},
+        default_height="100%",
+    )
+    return rel
 
 
 def _png_width(path: str) -> int:
@@ -194,6 +222,7 @@ def build_report(out_dir: str, *, only: Sequence[str] | None = None, stream=None
         "figure img{width:100%}figcaption{font-size:0.9em}"
         "table.p{font-size:0.8em;border-collapse:collapse}table.p td{padding:0 0.6em 0 0}"
         "nav ul{columns:2}"
+        "iframe.view{display:block;width:100%;height:440px;border:1px solid #ccc;margin-top:0.3em}"
         "</style></head><body>",
         "<h1>rvc — Robotics, Vision and Control</h1>",
         f"<p class='run'>rvc {html.escape(rvc.__version__)}, {stamp}: every figure below was computed by rvc in "
@@ -213,9 +242,18 @@ def build_report(out_dir: str, *, only: Sequence[str] | None = None, stream=None
             if f.media_file:
                 notes += f"<br><a href='{html.escape(f.media_file)}'>{html.escape(f.media_file)}</a>"
             wide = " class='wide'" if _png_width(os.path.join(out_dir, f.file)) > 1000 else ""
+            view = ""
+            if f.view_file:
+                view = (
+                    f"<iframe class='view' src='{html.escape(f.view_file)}' title='Figure {f.number} in 3D'></iframe>"
+                )
+                notes += (
+                    f"<br>Above the caption, the same in 3D: drag to turn, scroll to zoom, double-click to reset "
+                    f"(<a href='{html.escape(f.view_file)}'>full page</a>)."
+                )
             parts.append(
                 f"<figure id='figure-{html.escape(f.number)}'{wide}><a href='{f.file}'>"
-                f"<img src='{f.file}' alt='Figure {f.number}'></a><figcaption><b>Figure {f.number}.</b> "
+                f"<img src='{f.file}' alt='Figure {f.number}'></a>{view}<figcaption><b>Figure {f.number}.</b> "
                 f"{html.escape(f.caption)}{notes}<table class='p'>{rows}</table></figcaption></figure>"
             )
     parts.append("</body></html>")

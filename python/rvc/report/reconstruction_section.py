@@ -80,6 +80,19 @@ def _points_image(ax, P, colors, K, pose, W, H, title, size=0.3):
     ax.set_title(title, fontsize=9)
 
 
+def _model_view(rec, sim, Vw, F, C, dense, names):
+    """The textured mesh, a subset of the dense cloud and the reconstructed cameras, in the
+    true frame (after the similarity alignment), to turn in 3D."""
+    cams = []
+    for n in names:
+        c = rec.cameras[n]
+        R = c.R @ sim.R.T  # world-to-camera rotation in the aligned frame
+        t = -R @ sim.apply(c.center[None])[0]
+        cams.append((c.K, (R, t), c.width, c.height))
+    step = max(1, len(dense) // 20_000)
+    return vision.show(vision.Mesh(Vw, F, C), dense[::step], cameras=cams, frustum_depth=0.08)
+
+
 def section() -> Section:
     sec = Section(
         "3D model creation from photos",
@@ -169,6 +182,7 @@ def section() -> Section:
             },
             f21,
             media=export,
+            view=lambda: _model_view(rec, sim, Vw, F, C, dense, names),
         )
     )
 

@@ -110,11 +110,27 @@ def section() -> Section:
             params,
             joints,
             notes=notes,
+            view=lambda: _line_view(ur5, res, t, ct),
         ),
         Figure("K.3", "Manipulability and distance to a singularity along the path", params, manip),
     ]
     sec.figures += [_family(), _redundant(), _animation(ur5, res, t)]
     return sec
+
+
+def _line_view(ur5, res, t, ct):
+    """The UR5 at the start, middle and end of the Cartesian line and arc, the path and the
+    tool frames, to turn in 3D."""
+    from rvc import vision
+    from rvc.robot.plot import skeleton
+
+    Q = res.trajectory(t)
+    picks = [0, len(t) // 2, len(t) - 1]
+    return vision.show(
+        lines=[ct.sample(t).p] + [skeleton(ur5, Q[k]) for k in picks],
+        frames=[np.eye(4)] + [ur5.fk(Q[k]) for k in picks],
+        title="UR5 along the line and arc (line 0: the path; lines 1-3: the arm at start, middle, end)",
+    )
 
 
 def _family() -> Figure:

@@ -63,6 +63,12 @@ def _scatter(ax, pts, colors=None, s=1.0):
     ax.scatter(pts[idx, 0], pts[idx, 1], pts[idx, 2], s=s, c=c if c is not None else "0.4", depthshade=False)
 
 
+def _camera_frame_view(fig):
+    """A 3D view of camera coordinates (y down, z forward) seen from behind the camera."""
+    fig.update_layout(scene_camera=dict(up=dict(x=0, y=-1, z=0), eye=dict(x=0.4, y=-0.9, z=-1.6)))
+    return fig
+
+
 def clouds_and_meshes() -> Section:
     sec = Section(
         "RGB-D to point cloud and mesh",
@@ -122,6 +128,14 @@ def clouds_and_meshes() -> Section:
             "Point cloud from the range image by back-projection, coloured by the RGB image",
             {"zmin [m]": ZMIN, "zmax [m]": ZMAX, "valid points": cloud.count},
             cloud_fig,
+            view=lambda: _camera_frame_view(
+                vision.show(
+                    cloud,
+                    cameras=[(K, np.eye(4), frame.depth.shape[1], frame.depth.shape[0])],
+                    max_points=60_000,
+                    frustum_depth=0.15,
+                )
+            ),
         )
     )
 
@@ -159,6 +173,7 @@ def clouds_and_meshes() -> Section:
             "none across occlusion edges (shaded by face normal)",
             {"full-resolution faces": len(full_mesh.faces), "max_depth_jump": 0.05, "shown": f"every {step}th pixel"},
             mesh_fig,
+            view=lambda: _camera_frame_view(vision.show(mesh)),
         )
     )
     return sec

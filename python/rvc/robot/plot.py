@@ -15,7 +15,7 @@ from rvc.progress import ProgressLike, track
 if TYPE_CHECKING:  # pragma: no cover
     from rvc._robot import SerialRobot
 
-__all__ = ["plot_robot", "animate_robot"]
+__all__ = ["plot_robot", "animate_robot", "skeleton"]
 
 _TRIAD = ("#d62728", "#2ca02c", "#1f77b4")  # x, y, z
 
@@ -34,6 +34,16 @@ def _skeleton(robot: SerialRobot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray
     if np.linalg.norm(tcp[:3, 3] - pts[-1]) > 1e-9:
         pts.append(tcp[:3, 3])
     return np.array(pts), axes.points, axes.directions, tcp
+
+
+def skeleton(robot: SerialRobot, q) -> np.ndarray:
+    """The robot's stick figure at joint positions ``q`` (dof,), as the polyline (P, 3) that
+    :func:`plot_robot` draws: the base, each joint axis' foot and link frame origin, the TCP
+    (world frame, metres). For :func:`rvc.vision.show` (``lines=``)."""
+    q = as_array(q, "q", np.float64)
+    if q.shape != (robot.dof,):
+        raise rvc.InvalidInputError(f"q must have shape ({robot.dof},), got {q.shape}")
+    return _skeleton(robot, q)[0]
 
 
 def _scale(robot: SerialRobot, pts: np.ndarray) -> float:

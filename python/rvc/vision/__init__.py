@@ -1,8 +1,9 @@
 """Vision: RGB-D back-projection (:mod:`~rvc.vision.cloud`), organised meshes
 (:mod:`~rvc.vision.mesh`), PCA canonical frames (:mod:`~rvc.vision.pca`), robust plane and
 line fitting (:mod:`~rvc.vision.fitting`), object boundaries with corners
-(:mod:`~rvc.vision.boundary`), cloud and mesh files (:mod:`~rvc.vision.io`) and the RGB-D
-box pipeline (:mod:`~rvc.vision.pipeline`).
+(:mod:`~rvc.vision.boundary`), cloud and mesh files (:mod:`~rvc.vision.io`), interactive 3D
+views and Open3D conversions (:mod:`~rvc.vision.show`) and the RGB-D box pipeline
+(:mod:`~rvc.vision.pipeline`).
 
 The 2D analysis of :mod:`rvc.image` and the cameras of :mod:`rvc.camera` are re-exported
 here too, so ``rvc.vision.regionprops`` and ``rvc.vision.pnp_fiore`` work; each lives, by
@@ -21,6 +22,7 @@ from rvc.vision.fitting import Line, Plane, fit_line, fit_plane, fit_planes, int
 from rvc.vision.io import Cloud, read_cloud, read_mesh, write_cloud, write_mesh
 from rvc.vision.mesh import Mesh, mesh_from_organized
 from rvc.vision.pca import Frame, canonical_frame, canonicalize
+from rvc.vision.show import from_open3d, frustum, show, to_open3d
 
 # The camera names, re-exported: the eager ones now, the lazy ones (reconstruction) on use.
 _camera_all = [n for n in camera.__all__ if n not in camera._LAZY]
@@ -47,6 +49,10 @@ __all__ = [
     "write_cloud",
     "read_mesh",
     "write_mesh",
+    "show",
+    "frustum",
+    "to_open3d",
+    "from_open3d",
     "camera",
     "image",
     *_camera_all,

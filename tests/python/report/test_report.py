@@ -1,8 +1,11 @@
 """`rvc demo` writes every figure of the report with its caption and parameters."""
 
+import importlib.util
 import io
 import os
 import re
+import sys
+from pathlib import Path
 
 from rvc.cli import main
 from rvc.report import SECTIONS, build_report
@@ -40,6 +43,28 @@ def test_report_has_every_trajectory_figure(tmp_path):
     assert (tmp_path / "reconstruction" / "mesh.ply").stat().st_size > 100_000
     n = len(SECTIONS)
     assert f"{n}/{n}" in log.getvalue()  # the progress bar reached the end
+
+    # Interactive 3D views, each a page of its own beside the figures, shown in frames.
+    views = sorted(p.name for p in (tmp_path / "figures").glob("view_*.html"))
+    assert views == ["view_2_1.html", "view_K_2.html", "view_V_2.html", "view_V_3.html"], views
+    assert (tmp_path / "figures" / "plotly.min.js").stat().st_size > 1_000_000  # offline: no CDN
+    assert all("cdn.plot.ly" not in (tmp_path / "figures" / v).read_text(encoding="utf-8") for v in views)
+    # Headless Chromium opens the page: no console error, every image and link resolves, and
+    # each of the four 3D views drew into its WebGL canvas.
+    check = _browser_check()
+    with check.Browser() as browser:
+        r = browser.check(Path(path), settle=3.0)
+    assert r.ok, (r.errors, r.broken_images, r.broken_links, r.blank_views)
+    assert r.views == 4 and check._drawn(r.screenshot)
+
+
+def _browser_check():
+    path = Path(__file__).resolve().parents[3] / "tools" / "browser_check.py"
+    spec = importlib.util.spec_from_file_location("browser_check", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["browser_check"] = module  # dataclasses look their module up
+    spec.loader.exec_module(module)
+    return module
 
 
 def test_cli_demo_only_one_section(tmp_path, capsys):
