@@ -34,6 +34,35 @@ def _peaks(tr: traj.Trajectory) -> dict[str, Any]:
     }
 
 
+_DERIVATIVES = ("position", "velocity", "acceleration", "jerk")
+
+
+def _joins(tr: traj.Trajectory) -> str:
+    """A note on the first derivative that steps at the segment joins (measured just left and
+    right of every interior break), so that a reader takes the step for what it is: the
+    continuity the planner is built to have, not a numerical fault."""
+    b = np.asarray(tr.breaks)[1:-1]
+    if len(b) == 0:
+        return ""
+    eps = 1e-7 * max(1.0, tr.duration)
+    for k in (1, 2, 3):
+        jump = float(np.max(np.abs(tr(b + eps, k) - tr(b - eps, k))))
+        # A jump of about the derivative above times eps is the curve's own slope, not a step.
+        slope = float(np.max(np.abs(tr(b, k + 1)))) * 2 * eps if k < 3 else 0.0
+        if jump > max(1e-6, 10 * slope):
+            below = " and ".join(
+                [", ".join(_DERIVATIVES[: k - 1]), _DERIVATIVES[k - 1]] if k > 1 else [_DERIVATIVES[0]]
+            )
+            note = (
+                f"The {_DERIVATIVES[k]} steps at the joins of the segments (by up to {jump:.3g}): this "
+                f"trajectory is continuous in {below} only, by construction, not by a numerical fault."
+            )
+            if k == 2:
+                note += " Its jerk is an impulse at each step, which the sampled jerk (zero between joins) cannot show."
+            return note
+    return "Position, velocity, acceleration and jerk are continuous at the joins of the segments."
+
+
 def polynomials() -> Section:
     sec = Section(
         "Polynomial trajectories",
@@ -70,7 +99,7 @@ def trapezoids() -> Section:
 
         params = dict(case.kwargs)
         params.update(_peaks(tr))
-        sec.figures.append(Figure(case.figure, case.caption, params, draw))
+        sec.figures.append(Figure(case.figure, case.caption, params, draw, notes=_joins(tr)))
     return sec
 
 
@@ -95,7 +124,7 @@ def multipoint() -> Section:
 
         params = dict(case.kwargs)
         params.update(_peaks(tr))
-        sec.figures.append(Figure(case.figure, case.caption, params, draw))
+        sec.figures.append(Figure(case.figure, case.caption, params, draw, notes=_joins(tr)))
     return sec
 
 
@@ -130,7 +159,8 @@ def splines() -> Section:
                 _mark_waypoints(fig, case.kwargs["t"], case.kwargs["q"])
                 return fig
 
-            notes = "Waypoint velocities: " + ", ".join(f"{v:.3g}" for v in tr(np.asarray(kw["t"]), 1))
+            notes = "Waypoint velocities: " + ", ".join(f"{v:.3g}" for v in tr(np.asarray(kw["t"]), 1)) + "."
+        notes = f"{notes} {_joins(tr)}"
         params = dict(kw)
         params.update(_peaks(tr))
         sec.figures.append(Figure(case.figure, case.caption, params, draw, notes=notes))
@@ -159,6 +189,7 @@ def smoothing() -> Section:
         notes = "; ".join(
             f"{name}: max |s(t_k) - q_k| = {np.max(np.abs(tr(t) - q)):.3f}" for name, tr in zip(("w1", "w2"), fits)
         )
+        notes = f"{notes}. {_joins(fits[0])}"
         params = dict(kw)
         params["w1"], params["w2"] = case.weights
         sec.figures.append(Figure(case.figure, case.caption, params, draw, notes=notes))

@@ -45,8 +45,12 @@ def _ax3d(fig, pos=111, title=""):
 
 
 def _camera_view(ax):
-    # Camera coordinates (x right, y down, z forward) seen from above-behind the camera.
+    # Camera coordinates (x right, y down, z forward) seen from above-behind the camera. Seen
+    # so, the x axis would run along the top, under the title: it is drawn along the bottom.
     ax.view_init(elev=-60, azim=-90)
+    ax.xaxis.set_label_position("lower")
+    ax.xaxis.set_ticks_position("lower")
+    ax.set_box_aspect(None, zoom=0.88)  # room for that label inside the figure
 
 
 def _equal(ax, pts):
