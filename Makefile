@@ -97,8 +97,8 @@ lint: venv
 
 # Rewrite the sources in the project's style.
 format: venv
-	$(VENV)/bin/ruff check --fix python tests bench tools
-	$(VENV)/bin/ruff format python tests bench tools
+	$(VENV)/bin/ruff check --fix python tests bench tools docs/*.py docs/examples
+	$(VENV)/bin/ruff format python tests bench tools docs/*.py docs/examples
 	$(VENV)/bin/clang-format -i $(CXX_SOURCES)
 
 # clang-tidy with the checks of .clang-tidy on every C++ source of the build (slow: minutes).

@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 import rvc
+import sphinx
 import sphinx.ext.autosummary as autosummary_ext
 
 HERE = Path(__file__).resolve().parent
@@ -110,6 +111,10 @@ default_role = "literal"
 _SIGNATURE = re.compile(r"^\s*[A-Za-z_][\w.]*\(.*\)(\s*->\s*.+)?\s*$")
 _BAR = re.compile(r"(?<![\\`|])\|(?=[^|`\n]*\|)([^|`\n]+)\|(?![`|])")
 _STAR = re.compile(r"(?<![\\*\w`])(\*\*?)(?=[,)]|args\b|kwargs\b)")  # *, *args, **kwargs
+# Inline literals, roles and interpreted text are left as they are: split them off first.
+_PROTECTED = re.compile(r"(:[\w:.+-]+:`[^`]*`|``[^`]+``|`[^`]+`_{0,2})")
+_DIRECTIVE = re.compile(r"^\.\.\s+([\w:-]+)::")
+_CODE_DIRECTIVES = {"code-block", "code", "sourcecode", "literalinclude", "math", "highlight", "raw"}
 _TRAILING_UNDERSCORE = re.compile(r"(?<=\w)_(?=[\s\"',.;:)]|$)")  # DICT_ is a word, not a link
 
 
@@ -117,6 +122,11 @@ _TRAILING_UNDERSCORE = re.compile(r"(?<=\w)_(?=[\s\"',.;:)]|$)")  # DICT_ is a w
 # rvc.CheckedFunction (clearer keyword errors, no Python frame). autosummary would take them
 # for data; they are documented as the functions they are, with the signature that pybind11
 # writes on the first line of their docstring.
+if not hasattr(autosummary_ext, "_best_object_type_for_member"):
+    raise RuntimeError(
+        f"Sphinx {sphinx.__version__}: autosummary no longer has _best_object_type_for_member; "
+        "docs/conf.py needs the way this Sphinx classifies objects (the docs extra pins Sphinx 9.0.4)"
+    )
 _best_object_type = autosummary_ext._best_object_type_for_member
 
 
@@ -139,20 +149,29 @@ def tidy_docstring(app, what, name, obj, options, lines):
         own = own.strip() if isinstance(own, str) else ""
         if own and "\n".join(lines).strip() == inspect.cleandoc(own):
             lines[:] = []  # the docstring of the value's type (dict, tuple), not of the name
-    literal = None  # indentation of the literal block being read, if any
+    literal = None  # indentation of the literal block (or code directive) being read, if any
     for i, line in enumerate(lines):
         indent = len(line) - len(line.lstrip())
         if literal is not None and (not line.strip() or indent > literal):
             continue
-        literal = indent if line.rstrip().endswith("::") else None
+        literal = None
         text = line.strip()
-        if text.startswith(("| ", "+-", "+=", ">>>", "..")) or (len(text) > 1 and text[0] == text[-1] == "|"):
-            continue  # a table, a line block, a doctest or a directive
-        line = _BAR.sub(lambda m: "\\|" + m.group(1) + "\\|", line)
-        line = _STAR.sub(lambda m: "\\*" * len(m.group(1)), line)
-        parts = re.split(r"(`[^`]*`_?)", line)  # leave code and links as they are
-        line = "".join(p if p.startswith("`") else _TRAILING_UNDERSCORE.sub(r"\\_", p) for p in parts)
-        lines[i] = line
+        directive = _DIRECTIVE.match(text)
+        if directive:
+            if directive.group(1) in _CODE_DIRECTIVES:
+                literal = indent
+            continue
+        if text.endswith("::"):
+            literal = indent  # a paragraph ending in "::" opens a literal block
+        if text.startswith(("| ", "+-", "+=", ">>>")):
+            continue  # a line block, a grid table or a doctest
+        lines[i] = "".join(part if _PROTECTED.fullmatch(part) else _escape(part) for part in _PROTECTED.split(line))
+
+
+def _escape(text: str) -> str:
+    text = _BAR.sub(lambda m: "\\|" + m.group(1) + "\\|", text)
+    text = _STAR.sub(lambda m: "\\*" * len(m.group(1)), text)
+    return _TRAILING_UNDERSCORE.sub(r"\\_", text)
 
 
 def copy_mathjax(app, exception):

@@ -77,7 +77,7 @@ def write(directory: Path) -> None:
 
     directory.mkdir(parents=True, exist_ok=True)
     js = directory / "plotly.min.js"
-    if not js.exists():
+    if not js.exists() or js.read_text(encoding="utf-8") != get_plotlyjs():  # missing, or another plotly's
         js.write_text(get_plotlyjs(), encoding="utf-8")
     for name, make in VIEWS.items():
         make().write_html(

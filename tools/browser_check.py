@@ -17,6 +17,7 @@ import base64
 import html.parser
 import io
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -126,36 +127,54 @@ class Browser:
             "--remote-debugging-port=0",
             "about:blank",
         ]
-        self._proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-        url, start = None, time.monotonic()
-        while url is None:
-            line = self._proc.stderr.readline()
-            if not line:
-                raise RuntimeError(f"Chromium exited before it listened (exit {self._proc.poll()})")
-            m = re.search(r"DevTools listening on (ws://\S+)", line)
-            if m:
-                url = m.group(1)
-            elif time.monotonic() - start > 60:
-                raise RuntimeError("Chromium did not start within 60 s")
-        # Chromium keeps writing to stderr: drain it so that it never blocks.
-        self._drain = subprocess.Popen(["cat"], stdin=self._proc.stderr, stdout=subprocess.DEVNULL)
-        self._connection = connect(url, max_size=None, open_timeout=30)
-        self._ws = self._connection.__enter__()
+        # Chromium's stderr goes to a file: it says where DevTools listens, and it keeps writing.
+        self._log = tempfile.TemporaryFile(mode="w+")
+        self._proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=self._log, start_new_session=True)
+        try:
+            url = self._devtools_url(timeout=60)
+            self._connection = connect(url, max_size=None, open_timeout=30)
+            self._ws = self._connection.__enter__()
+        except BaseException:
+            self._stop()
+            raise
         self._id = 0
         self._events: list[dict] = []
         self.width, self.height = width, height
+
+    def _devtools_url(self, timeout: float) -> str:
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            self._log.seek(0)
+            m = re.search(r"DevTools listening on (ws://\S+)", self._log.read())
+            if m:
+                return m.group(1)
+            if self._proc.poll() is not None:
+                raise RuntimeError(f"Chromium exited before it listened (exit {self._proc.returncode})")
+            time.sleep(0.05)
+        raise RuntimeError(f"Chromium did not start within {timeout:.0f} s")
+
+    def _stop(self) -> None:
+        """End Chromium and every process it started, and remove its profile."""
+        import signal
+
+        for sig, wait in ((signal.SIGTERM, 10), (signal.SIGKILL, 10)):
+            try:
+                os.killpg(self._proc.pid, sig)
+            except ProcessLookupError:
+                break
+            try:
+                self._proc.wait(wait)
+                break
+            except subprocess.TimeoutExpired:
+                continue
+        self._log.close()
+        shutil.rmtree(self._profile, ignore_errors=True)
 
     def close(self) -> None:
         try:
             self._connection.__exit__(None, None, None)
         finally:
-            self._proc.terminate()
-            try:
-                self._proc.wait(10)
-            except subprocess.TimeoutExpired:
-                self._proc.kill()
-            self._drain.wait(10)
-            shutil.rmtree(self._profile, ignore_errors=True)
+            self._stop()
 
     def __enter__(self):
         return self
@@ -187,9 +206,11 @@ class Browser:
             except TimeoutError:
                 return
 
-    def wait_for(self, method: str, session: str, timeout: float) -> bool:
+    def wait_for(self, method: str, session: str, timeout: float, since: int = 0) -> bool:
+        """Whether the event ``method`` of ``session`` arrives (among the events from index
+        ``since`` on) within ``timeout`` seconds."""
         end = time.monotonic() + timeout
-        seen = 0
+        seen = since
         while True:
             for e in self._events[seen:]:
                 if e.get("method") == method and e.get("sessionId") == session:
@@ -219,12 +240,8 @@ class Browser:
         session = self.send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
         self._events.clear()
         try:
-            # Frames (the report's 3D views) are attached too, so their errors count.
-            self.send(
-                "Target.setAutoAttach",
-                {"autoAttach": True, "waitForDebuggerOnStart": False, "flatten": True},
-                session,
-            )
+            # Frames of file:// pages (the report's 3D views) run in the page's process: their
+            # console messages and exceptions arrive through the page's Runtime domain.
             for domain in ("Page", "Runtime", "Log", "Network"):
                 self.send(f"{domain}.enable", {}, session)
             self.send(
@@ -232,6 +249,8 @@ class Browser:
                 {"width": self.width, "height": self.height, "deviceScaleFactor": 1, "mobile": False},
                 session,
             )
+            self.pump(0.2)
+            self._events.clear()  # about:blank's own events are not the page's
             self.send("Page.navigate", {"url": report.url}, session)
             if not self.wait_for("Page.loadEventFired", session, 120):
                 report.errors.append("the page did not finish loading within 120 s")
@@ -245,14 +264,16 @@ class Browser:
             shot = self.send("Page.captureScreenshot", {"format": "png"}, session)
             report.screenshot = base64.b64decode(shot["data"])
             self.pump(0.2)
-            report.errors += self._errors()
+            report.errors += self._errors(session)
         finally:
             self.send("Target.closeTarget", {"targetId": target})
         return report
 
-    def _errors(self) -> list[str]:
+    def _errors(self, session: str) -> list[str]:
         out = []
         for e in self._events:
+            if e.get("sessionId") != session:
+                continue
             m, p = e.get("method"), e.get("params", {})
             if m == "Runtime.exceptionThrown":
                 d = p["exceptionDetails"]
@@ -299,12 +320,17 @@ class Browser:
             shots.append(base64.b64decode(shot["data"]))
             if not _drawn(shots[-1]):
                 blank.append(f"{b['name']}: blank")
-        # Every graph, in the page or in a frame, must have drawn into a WebGL canvas.
+        # Every graph, in the page or in a frame, must have made its WebGL scene (plotly keeps it
+        # as _fullLayout.scene._scene.glplot) and must not show plotly's "WebGL is not supported".
         counts = self.evaluate(
             """(() => {
-                const count = d => [d.querySelectorAll('.js-plotly-plot').length,
-                    [...d.querySelectorAll('canvas')].filter(c => c.width > 0 &&
-                        (c.getContext('webgl2') || c.getContext('webgl'))).length];
+                const count = d => {
+                    const plots = [...d.querySelectorAll('.js-plotly-plot')];
+                    const gl = plots.filter(p => p._fullLayout && p._fullLayout.scene &&
+                        p._fullLayout.scene._scene && p._fullLayout.scene._scene.glplot).length;
+                    const refused = /WebGL is not supported/i.test(d.body ? d.body.innerText : '');
+                    return [plots.length, gl, refused];
+                };
                 const out = {page: count(document)};
                 document.querySelectorAll('iframe').forEach(f => {
                     out[f.getAttribute('src')] = f.contentDocument ? count(f.contentDocument) : null; });
@@ -315,10 +341,14 @@ class Browser:
         for name, c in counts.items():
             if c is None:
                 blank.append(f"{name}: the frame's document is not readable")
-            elif name != "page" and (c[0] < 1 or c[1] < 1):
-                blank.append(f"{name}: {c[0]} plotly graphs, {c[1]} WebGL canvases")
-            elif name == "page" and c[0] > c[1]:
-                blank.append(f"page: {c[0]} plotly graphs but {c[1]} WebGL canvases")
+                continue
+            plots, gl, refused = c
+            if refused:
+                blank.append(f"{name}: plotly says WebGL is not supported")
+            if name != "page" and plots < 1:
+                blank.append(f"{name}: no plotly graph")
+            if gl < plots:
+                blank.append(f"{name}: {plots} plotly graphs, {gl} with a WebGL scene")
         return len(boxes), blank, shots
 
 

@@ -165,7 +165,7 @@ class SerialRobot:
         """
         A robot from a DH table (n, 4), one row [a, alpha, d, theta] per joint.
         
-        convention="standard": T_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i) (B&M 2.8.2; the joint
+        convention="standard": T_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i) (Siciliano et al. 2.8.2; the joint
         moves about z of frame i-1). convention="modified" (Craig): T_i = Rx(alpha_{i-1})
         Tx(a_{i-1}) Rz(theta_i) Tz(d_i) (row i holds a_{i-1}, alpha_{i-1}, d_i, theta_i; the joint
         moves about z of frame i). The joint variable adds to theta (revolute) or d (prismatic), so

@@ -285,7 +285,7 @@ def test_every_public_function_is_in_the_campaign_or_excused():
         "as_intrinsics",
         "IntrinsicsLike",
         "checked",
-        "to_open3d",  # conversions of rvc's own types, tested against Open3D in test_show.py
+        "to_open3d",  # conversions of rvc's own types, tested against Open3D in test_display.py
         "from_open3d",
     }
     covered = {name.split(".")[-1].split("/")[0] for name in CASES}

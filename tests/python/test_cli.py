@@ -117,6 +117,9 @@ def test_sigint_to_a_running_command(tmp_path):
         stderr=subprocess.PIPE,
         text=True,
         env=env,
+        # As a shell starts it: Ctrl-C at its default, whatever this test process inherited (a
+        # library run earlier in the same pytest worker may have set it to be ignored).
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     try:
         first = proc.stdout.readline()  # the first step's progress line: the work runs

@@ -55,6 +55,70 @@ def test_docs_block_runs(page, block, tmp_path, monkeypatch):
         plt.close("all")
 
 
+def _every_public_name_is_in_the_inventory(inventory: Path) -> None:
+    """Walk the packages (not the docs' own list of modules): every public name of every
+    module is documented, under its own name or, for a re-exported object, under another."""
+    import importlib
+    import inspect
+    import pkgutil
+    import types
+
+    from sphinx.util.inventory import InventoryFile
+
+    with open(inventory, "rb") as fh:
+        inv = InventoryFile.load(fh, "", lambda base, uri: uri)
+    documented = {name for kind, entries in inv.items() if kind.startswith("py:") for name in entries}
+    objects = set()
+    for name in documented:
+        module, _, attr = name.rpartition(".")
+        try:
+            objects.add(id(getattr(importlib.import_module(module), attr)))
+        except (ImportError, AttributeError, ValueError):
+            pass  # a method or an attribute: its class is what counts here
+    modules = ["rvc", "rvc.geometry"]
+    for package in ("rvc.traj", "rvc.robot", "rvc.vision", "rvc.image", "rvc.camera"):
+        modules.append(package)
+        path = importlib.import_module(package).__path__
+        modules += [f"{package}.{m.name}" for m in pkgutil.iter_modules(path) if not m.name.startswith("_")]
+    missing = []
+    for name in modules:
+        module = importlib.import_module(name)
+        public = getattr(module, "__all__", None)
+        if public is None:
+            public = [
+                n
+                for n, obj in vars(module).items()
+                if not n.startswith("_")
+                and (inspect.isfunction(obj) or inspect.isclass(obj))
+                and obj.__module__ == name
+            ]
+        for n in public:
+            obj = getattr(module, n)
+            if isinstance(obj, types.ModuleType) or f"{name}.{n}" in documented:
+                continue
+            if (callable(obj) or inspect.isclass(obj)) and id(obj) in objects:
+                continue
+            missing.append(f"{name}.{n}")
+    assert len(modules) > 30 and not missing, missing
+
+
+def _unresolved_references(html_dir: Path) -> list[str]:
+    """Cross-references of the guides, the examples and the index that Sphinx could not
+    resolve: it renders them as code without a link around it."""
+    pages = [
+        *(html_dir / "guides").glob("*.html"),
+        *(html_dir / "auto_examples").glob("*.html"),
+        html_dir / "index.html",
+    ]
+    xref = re.compile(r'(<a class="reference[^>]*>)?<code class="xref py[^"]*">(.*?)</code>')
+    return [
+        f"{page.name}: {re.sub('<[^>]+>', '', m.group(2))}"
+        for page in pages
+        for m in xref.finditer(page.read_text(encoding="utf-8"))
+        if m.group(1) is None
+    ]
+
+
 @pytest.mark.slow
 def test_site_builds_without_warnings_and_renders_in_chromium(tmp_path):
     source = tmp_path / "docs"
@@ -88,7 +152,10 @@ def test_site_builds_without_warnings_and_renders_in_chromium(tmp_path):
         for name, target in aliases:
             assert (out / "reference" / "generated" / f"{target}.html").is_file(), (module, name, target)
     assert pages >= 250, pages
+    _every_public_name_is_in_the_inventory(out / "objects.inv")
     assert len(list((out / "auto_examples").glob("plot_*.html"))) >= 8
+    unresolved = _unresolved_references(out)
+    assert not unresolved, unresolved  # every {func}`...` of the guides is a link
     print(f"docs: {pages} reference pages, built in {took:.0f} s")
 
     check = _load(ROOT / "tools" / "browser_check.py")

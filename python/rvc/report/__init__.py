@@ -145,10 +145,12 @@ def _write_view(fig, out_dir: str, number: str) -> str:
     from plotly.offline import get_plotlyjs
 
     js = os.path.join(out_dir, "figures", "plotly.min.js")
-    if not os.path.exists(js):  # written once, atomically: sections may run in several processes
+    code = get_plotlyjs()
+    # Written when missing or from another plotly, atomically: sections run in several processes.
+    if not os.path.exists(js) or os.path.getsize(js) != len(code.encode("utf-8")):
         tmp = f"{js}.{os.getpid()}"
         with open(tmp, "w", encoding="utf-8") as fh:
-            fh.write(get_plotlyjs())
+            fh.write(code)
         os.replace(tmp, js)
     rel = f"figures/view_{number.replace('.', '_')}.html"
     fig.write_html(

@@ -44,12 +44,14 @@ def _joins(tr: traj.Trajectory) -> str:
     b = np.asarray(tr.breaks)[1:-1]
     if len(b) == 0:
         return ""
-    eps = 1e-7 * max(1.0, tr.duration)
+    # Close to the breaks, but well above the resolution of the times there.
+    eps = max(1e-6 * max(1.0, tr.duration), 64 * float(np.spacing(np.max(np.abs(b)))))
     for k in (1, 2, 3):
         jump = float(np.max(np.abs(tr(b + eps, k) - tr(b - eps, k))))
-        # A jump of about the derivative above times eps is the curve's own slope, not a step.
-        slope = float(np.max(np.abs(tr(b, k + 1)))) * 2 * eps if k < 3 else 0.0
-        if jump > max(1e-6, 10 * slope):
+        # A step stays as it is when the probes close in; a jump that comes from the curve's
+        # own slope across the 2 eps between them halves with eps.
+        closer = float(np.max(np.abs(tr(b + eps / 2, k) - tr(b - eps / 2, k))))
+        if jump > 1e-6 * max(1.0, float(np.max(np.abs(tr.sample(n=201).q)))) and closer > 0.75 * jump:
             below = " and ".join(
                 [", ".join(_DERIVATIVES[: k - 1]), _DERIVATIVES[k - 1]] if k > 1 else [_DERIVATIVES[0]]
             )

@@ -2,7 +2,7 @@
 (:mod:`~rvc.vision.mesh`), PCA canonical frames (:mod:`~rvc.vision.pca`), robust plane and
 line fitting (:mod:`~rvc.vision.fitting`), object boundaries with corners
 (:mod:`~rvc.vision.boundary`), cloud and mesh files (:mod:`~rvc.vision.io`), interactive 3D
-views and Open3D conversions (:mod:`~rvc.vision.show`) and the RGB-D box pipeline
+views and Open3D conversions (:mod:`~rvc.vision.display`) and the RGB-D box pipeline
 (:mod:`~rvc.vision.pipeline`).
 
 The 2D analysis of :mod:`rvc.image` and the cameras of :mod:`rvc.camera` are re-exported
@@ -18,11 +18,11 @@ from rvc.image import *  # noqa: F403 - and the 2D analysis names
 from rvc.image import __all__ as _image_all
 from rvc.vision.boundary import Boundary, fit_boundary
 from rvc.vision.cloud import OrganizedCloud, cloud_from_depth
+from rvc.vision.display import from_open3d, frustum, show, to_open3d
 from rvc.vision.fitting import Line, Plane, fit_line, fit_plane, fit_planes, intersect_lines
 from rvc.vision.io import Cloud, read_cloud, read_mesh, write_cloud, write_mesh
 from rvc.vision.mesh import Mesh, mesh_from_organized
 from rvc.vision.pca import Frame, canonical_frame, canonicalize
-from rvc.vision.show import from_open3d, frustum, show, to_open3d
 
 # The camera names, re-exported: the eager ones now, the lazy ones (reconstruction) on use.
 _camera_all = [n for n in camera.__all__ if n not in camera._LAZY]

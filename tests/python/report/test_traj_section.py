@@ -22,3 +22,16 @@ def test_a_cubic_spline_steps_in_jerk_by_the_change_of_its_cubic_coefficients():
 def test_a_single_polynomial_has_no_joins_and_a_double_s_steps_in_jerk_only():
     assert _joins(traj.polynomial(0, 1, duration=1)) == ""
     assert _joins(traj.double_s(0, 10, vmax=5, amax=10, jmax=30)).startswith("The jerk steps")
+
+
+def test_a_c1_spline_steps_in_acceleration_and_a_quintic_bspline_not_at_all():
+    # Given waypoint velocities: C1 (B&M 4.4.1), the acceleration steps.
+    assert _joins(traj.cubic_spline([0, 1, 2], [0, 10, 30], velocities=[0, 20, 20])).startswith(
+        "The acceleration steps"
+    )
+    t = np.linspace(0, 1, 30)
+    assert _joins(traj.bspline(t, 100 * np.sin(20 * t), 5)).startswith("Position, velocity, acceleration and jerk")
+
+
+def test_joins_far_from_the_origin_of_time():
+    assert "by up to 0.625)" in _joins(traj.trapezoidal(0, 10, duration=10, tc=2, t0=1e10))

@@ -36,7 +36,7 @@ struct Joint {
 };
 
 enum class DhConvention {
-  Standard,  ///< T_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i) (Denavit-Hartenberg, B&M 2.8)
+  Standard,  ///< T_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i) (Denavit-Hartenberg; Siciliano et al., Robotics, 2.8.2)
   Modified   ///< T_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i) (Craig)
 };
 

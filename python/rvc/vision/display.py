@@ -41,10 +41,12 @@ def _colors(colors, n: int, name: str) -> np.ndarray | None:
     if colors is None:
         return None
     c = as_array(colors, name)
+    if c.dtype.kind == "b":
+        raise InvalidInputError(f"{name} must be colours (uint8, or floats in [0, 1]), got booleans")
     if c.shape != (n, 3):
         raise InvalidInputError(f"{name} must be ({n}, 3) colours, got shape {c.shape}")
     if c.dtype.kind == "f":
-        if not np.isfinite(c).all() or c.min() < 0 or c.max() > 1:
+        if not np.isfinite(c).all() or c.min(initial=0) < 0 or c.max(initial=0) > 1:
             raise InvalidInputError(f"{name}: float colours must lie in [0, 1]")
         c = np.round(c * 255)
     elif c.min(initial=0) < 0 or c.max(initial=0) > 255:
@@ -115,9 +117,9 @@ def show(
     Each item is an (N, 3) array of points, an :class:`~rvc.vision.OrganizedCloud` (its valid
     points, in their colours when it has them), a :class:`~rvc.vision.Cloud` or a
     :class:`~rvc.vision.Mesh` (in its vertex colours, or grey). ``colors`` colours the first
-    item when it is an array of points: (N, 3) uint8, or floats in [0, 1]. ``cameras`` are
+    item, which must then be an array of points: (N, 3) uint8, or floats in [0, 1]. ``cameras`` are
     (K, pose, width, height) tuples, drawn as viewing pyramids ``frustum_depth`` metres deep
-    (by default a tenth of the scene's extent) with a label; the pose is world-to-camera
+    (by default a tenth of the scene's extent), named in the legend; the pose is world-to-camera
     (OpenCV axes). Clouds of more than ``max_points`` points are shown through a random
     subset of that many (seeded by ``seed``), so that the page stays light. ``lines`` are
     polylines, (N, 3) each (a path, or a robot's links: :func:`rvc.robot.plot.skeleton`);
@@ -131,6 +133,9 @@ def show(
 
     if isinstance(max_points, bool) or not isinstance(max_points, (int, np.integer)) or max_points < 1:
         raise InvalidInputError(f"max_points must be a positive integer, got {max_points!r}")
+    if colors is not None and (not items or isinstance(items[0], (Mesh, OrganizedCloud, Cloud))):
+        what = type(items[0]).__name__ if items else "nothing"
+        raise InvalidInputError(f"colors= colours a first item that is an (N, 3) array of points; it is {what}")
     lines, frames = _sequence(lines, "lines", 2), _sequence(frames, "frames", 2)
     cameras = _sequence(cameras, "cameras", 1)
     point_size = _positive(point_size, "point_size")
@@ -147,8 +152,16 @@ def show(
     for i, item in enumerate(items):
         name = f"item {i}"
         if isinstance(item, Mesh):
-            v = np.asarray(item.vertices, np.float64)
-            f = np.asarray(item.faces)
+            v = as_array(item.vertices, f"{name}.vertices", np.float64)
+            f = as_array(item.faces, f"{name}.faces")
+            if v.ndim != 2 or v.shape[1] != 3 or f.ndim != 2 or f.shape[1] != 3:
+                raise InvalidInputError(
+                    f"{name}: a mesh has (N, 3) vertices and (M, 3) faces, got {v.shape}, {f.shape}"
+                )
+            if not np.isfinite(v).all():
+                raise InvalidInputError(
+                    f"{name}: vertex {int(np.flatnonzero(~np.isfinite(v).all(axis=1))[0])} is not finite"
+                )
             if len(f) and (f.min() < 0 or f.max() >= len(v)):
                 raise InvalidInputError(f"{name}: face indices must lie in [0, {len(v)})")
             c = _colors(item.colors, len(v), f"{name}.colors")
@@ -163,8 +176,9 @@ def show(
             continue
         pts, c = _points_and_colors(item, name)
         if i == 0 and colors is not None:
-            c = colors
-        c = _colors(c, len(pts), "colors" if i == 0 and colors is not None else f"{name}.colors")
+            c = _colors(colors, len(pts), "colors")
+        else:
+            c = _colors(c, len(pts), f"{name}.colors")
         finite = np.isfinite(pts).all(axis=1)
         if not finite.all():
             raise InvalidInputError(f"{name}: point {int(np.flatnonzero(~finite)[0])} is not finite")

@@ -114,6 +114,12 @@ def test_bad_input_is_named():
         vision.show(_points(3), cameras=[(np.eye(3), np.eye(4))])
     with pytest.raises(rvc.InvalidInputError, match="width must be a positive"):
         vision.frustum(np.eye(3), np.eye(4), 0, 10)
+    with pytest.raises(rvc.InvalidInputError, match="got booleans"):
+        vision.show(_points(3), colors=np.ones((3, 3), bool))
+    with pytest.raises(rvc.InvalidInputError, match="it is Mesh"):
+        vision.show(vision.Mesh(np.zeros((3, 3), np.float32), np.array([[0, 1, 2]], np.int32)), colors=[[1, 1, 1]])
+    with pytest.raises(rvc.InvalidInputError, match="vertex 1 is not finite"):
+        vision.show(vision.Mesh(np.array([[0, 0, 0], [np.nan, 0, 0], [0, 1, 0]], np.float32), np.array([[0, 1, 2]])))
     with pytest.raises(rvc.InvalidInputError, match="max_points"):
         vision.show(_points(3), max_points=0)
     with pytest.raises(rvc.InvalidInputError, match=r"frames\[0\] must be a finite 4 x 4"):
