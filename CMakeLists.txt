@@ -204,19 +204,20 @@ if(RVC_BUILD_TESTS)
   rvc_add_demo(stereo "stereo depth ok" rvc::camera)
 
   # The benchmarks (make bench), only in optimised builds: a sanitised one never runs them.
+  # Not part of the default build: make bench builds them when it runs them.
   if(NOT RVC_SANITIZE)
-    add_executable(rvc_vision_bench bench/vision_bench.cpp)
+    add_executable(rvc_vision_bench EXCLUDE_FROM_ALL bench/vision_bench.cpp)
     target_link_libraries(rvc_vision_bench PRIVATE rvc::vision rvc::camera pcl_surface pcl_segmentation)
     target_include_directories(rvc_vision_bench PRIVATE ${PCL_INCLUDE_DIRS})
 
-    add_executable(rvc_traj_bench bench/traj_bench.cpp)
+    add_executable(rvc_traj_bench EXCLUDE_FROM_ALL bench/traj_bench.cpp)
     target_link_libraries(rvc_traj_bench PRIVATE rvc::traj)
 
-    add_executable(rvc_robot_bench bench/robot_bench.cpp)
+    add_executable(rvc_robot_bench EXCLUDE_FROM_ALL bench/robot_bench.cpp)
     target_link_libraries(rvc_robot_bench PRIVATE rvc::robot ${orocos_kdl_LIBRARIES})
     target_include_directories(rvc_robot_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 
-    add_executable(rvc_time_optimal_bench bench/time_optimal_bench.cpp)
+    add_executable(rvc_time_optimal_bench EXCLUDE_FROM_ALL bench/time_optimal_bench.cpp)
     target_link_libraries(rvc_time_optimal_bench PRIVATE rvc::traj)
   endif()
 endif()

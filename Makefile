@@ -9,32 +9,49 @@ BUILD_ASAN := build/asan
 OUT ?= out
 export CMAKE_BUILD_PARALLEL_LEVEL := $(JOBS)
 
-.PHONY: all deps venv build docs install-cpp test-install test test-fast test-cpp test-asan test-python test-python-fast check-stubs stubs lint format tidy demo bench clean
+.PHONY: all deps deps-python venv setup build docs install-cpp test-install test test-fast test-cpp test-asan test-python test-python-fast check-stubs stubs lint format tidy demo bench clean
 
 all: build
 
-deps:
-	@missing=$$(grep -v -e '^\s*#' -e '^\s*$$' deps/apt.txt | while read -r p; do \
+# apt-get install of the packages among $(1) that dpkg does not list as installed.
+define apt_install
+	@missing=$$(for p in $(1); do \
 	  dpkg-query -W -f='$${Status}' "$$p" 2>/dev/null | grep -q 'ok installed' || echo "$$p"; done); \
 	if [ -n "$$missing" ]; then \
 	  echo "deps: installing" $$missing; \
 	  SUDO=; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
 	fi
+endef
 
-# The virtualenv holds the build requirements, the runtime and the test dependencies (with
-# the optional Dask and Open3D integrations and the documentation tools, which the tests cover), all read from pyproject.toml.
-$(VENV)/.stamp: pyproject.toml
+# What the virtualenv needs (Python, its headers, a compiler), then the rest of deps/apt.txt.
+PY_DEPS := build-essential python3 python3-dev python3-venv
+deps-python:
+	$(call apt_install,$(PY_DEPS))
+
+APT_PACKAGES = $(shell sed -e 's/\#.*//' deps/apt.txt)
+deps: deps-python
+	$(call apt_install,$(APT_PACKAGES))
+
+# The virtualenv holds the build requirements, the runtime and the test dependencies (with the
+# optional Dask and Open3D integrations and the documentation tools, which the tests cover),
+# all read from pyproject.toml.
+$(VENV)/.stamp: pyproject.toml | deps-python
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
 	$(PY) -m pip install -q ninja $$($(PY) tools/requirements.py build runtime test dask docs open3d)
 	touch $@
 
-venv: deps $(VENV)/.stamp
+venv: deps-python $(VENV)/.stamp
+
+# The Debian packages and the virtualenv at once: both wait on the network more than on the
+# CPU, and pip needs only Python and a compiler from apt.
+setup:
+	@$(MAKE) --no-print-directory -j2 deps venv
 
 # Non-editable install with a persistent build directory: CMake and Ninja rebuild only
 # what changed.
-build: venv
+build: setup
 	$(PY) -m pip install -q --no-build-isolation --no-deps \
 	  -Cbuild-dir=$(BUILD_PY) -Ccmake.define.RVC_BUILD_TESTS=ON .
 
@@ -61,7 +78,7 @@ test-cpp: build
 
 # The C++ tests once more under AddressSanitizer + UndefinedBehaviorSanitizer, built at -O1
 # with line tables only (-g1): stack traces keep file and line, the build takes half the time.
-test-asan: venv
+test-asan: setup
 	cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_MAKE_PROGRAM=$(abspath $(VENV)/bin/ninja) \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DRVC_SANITIZE=ON -DRVC_BUILD_TESTS=ON -DRVC_BUILD_PYTHON=OFF > /dev/null
 	cmake --build $(BUILD_ASAN) -j$(JOBS)
@@ -123,6 +140,7 @@ demo: build
 
 bench: build
 	$(PY) -m pip install -q $$($(PY) tools/requirements.py bench)
+	cmake --build $(BUILD_PY) --target rvc_traj_bench rvc_time_optimal_bench rvc_robot_bench rvc_vision_bench
 	$(BUILD_PY)/rvc_traj_bench
 	$(BUILD_PY)/rvc_time_optimal_bench
 	$(BUILD_PY)/rvc_robot_bench

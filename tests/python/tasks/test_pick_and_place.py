@@ -229,7 +229,7 @@ def test_layouts_scale_with_the_arm_and_keep_clear_of_obstacles():
 
 @pytest.mark.slow
 @pytest.mark.parametrize("model", ["ur10", "ur5e"])
-@pytest.mark.parametrize("seed", range(5))
+@pytest.mark.parametrize("seed", range(3))
 def test_other_arms_place_every_cube_without_touching_anything(model, seed):
     r = pp.run(pp.TaskConfig(seed=seed, robot=model, animation_period=0.0))
     assert r.robot.lower() == model

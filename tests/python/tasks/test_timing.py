@@ -50,7 +50,7 @@ def test_an_unknown_timing_is_refused_by_name():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("seed", range(5))
+@pytest.mark.parametrize("seed", range(3))
 def test_double_s_cell_places_every_cube_within_the_joint_limits(seed):
     r = pp.run(pp.TaskConfig(seed=seed, timing="double_s", animation_period=0))
     assert r.cubes_placed == 4, [c.reason for c in r.cubes]

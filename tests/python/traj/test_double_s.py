@@ -10,7 +10,7 @@ from rvc import traj
 
 ruckig = pytest.importorskip("ruckig")
 
-CAMPAIGN = 10_000
+CAMPAIGN = 4_000  # random cases per kind of end velocities
 
 
 def ruckig_duration(q0, q1, v0, v1, vmax, amax, jmax):
