@@ -36,7 +36,7 @@ def surface_distance(P):
 @pytest.fixture(scope="module")
 def views(tmp_path_factory):
     folder = tmp_path_factory.mktemp("photos")
-    poses = models.orbit_poses(24, distance=DIST, elevation_deg=(20, 45), seed=0)
+    poses = models.orbit_poses(16, distance=DIST, elevation_deg=(20, 45), seed=0)
     mesh = scene()
     truth = {}
     for k, p in enumerate(poses):

@@ -19,7 +19,7 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 DOCS = ROOT / "docs"
 
 
@@ -32,7 +32,7 @@ def _load(path: Path):
     return module
 
 
-python_blocks = _load(Path(__file__).with_name("markdown_snippets.py")).python_blocks
+python_blocks = _load(Path(__file__).parents[1] / "markdown_snippets.py").python_blocks
 PAGES = sorted(DOCS.glob("*.md")) + sorted((DOCS / "guides").glob("*.md"))
 BLOCKS = [(page, block) for page in PAGES for block in python_blocks(page)]
 
