@@ -171,6 +171,15 @@ if(RVC_BUILD_PYTHON)
     target_link_libraries(_${domain} PRIVATE rvc::${domain} rvc_bindings_common)
     install(TARGETS _${domain} LIBRARY DESTINATION rvc COMPONENT python)
   endforeach()
+  # The commit the module was built from (git describe, "-dirty" with uncommitted changes;
+  # empty outside a checkout), for the report's first line. Written at every configure,
+  # which every pip install of the package runs.
+  execute_process(
+    COMMAND git -C ${PROJECT_SOURCE_DIR} describe --always --dirty --abbrev=12
+    OUTPUT_VARIABLE RVC_GIT_COMMIT
+    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  file(WRITE ${PROJECT_BINARY_DIR}/_build_info.py "commit = \"${RVC_GIT_COMMIT}\"\n")
+  install(FILES ${PROJECT_BINARY_DIR}/_build_info.py DESTINATION rvc COMPONENT python)
 endif()
 
 if(RVC_BUILD_TESTS)

@@ -59,7 +59,7 @@ def _robot():
     ur5 = robot.UR5()
     q = np.array([0.3, -1.2, 1.4, -1.8, -1.57, 0.4])
     fig = vision.show(lines=[skeleton(ur5, q)], frames=[np.eye(4), ur5.fk(q)])
-    for trace, name in zip(fig.data, ["UR5 links", "base x", "base y", "base z", "tool x", "tool y", "tool z"]):
+    for trace, name in zip(fig.data, ["UR5 links"] + ["base frame"] * 3 + ["tool frame"] * 3):
         trace.name = name
     return fig
 

@@ -300,3 +300,28 @@ def test_every_public_function_is_in_the_campaign_or_excused():
             if n not in covered and n not in excused:
                 missing.append(f"{module.__name__}.{n}")
     assert not missing, missing
+
+
+class _Interrupting:
+    """An argument whose conversion is cut short by Ctrl-C."""
+
+    def __array__(self, dtype=None, copy=None):
+        raise KeyboardInterrupt
+
+    def __index__(self):
+        raise KeyboardInterrupt
+
+    def __float__(self):
+        raise KeyboardInterrupt
+
+
+def test_ctrl_c_while_an_argument_converts_stays_a_keyboard_interrupt():
+    # A failed conversion is the input's fault (rvc.InvalidInputError naming it), but an
+    # interrupt that arrives meanwhile must reach the caller as the interrupt it is.
+    for call in (
+        lambda: traj.line(_Interrupting(), [1.0, 0.0, 0.0]),  # an array argument
+        lambda: traj.trapezoidal(0.0, 1.0, duration=_Interrupting(), tc=0.2),  # a number
+        lambda: traj.trapezoidal(0.0, 1.0, amax=1.0, vmax=1.0).sample(n=_Interrupting()),  # an integer
+    ):
+        with pytest.raises(KeyboardInterrupt):
+            call()

@@ -77,14 +77,40 @@ using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecas
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 using ByteArray = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>;
 
+/// A::ensure(h), but a failed conversion leaves numpy's error set (pybind11's ensure()
+/// clears it), so that the caller can report it or, for an interrupt, pass it on.
+template <class A>
+struct RawArray;
+template <>
+struct RawArray<py::array> : py::array {
+  static PyObject* make(PyObject* h) { return raw_array(h); }
+};
+template <class T, int Flags>
+struct RawArray<py::array_t<T, Flags>> : py::array_t<T, Flags> {
+  static PyObject* make(PyObject* h) { return py::array_t<T, Flags>::raw_array_t(h); }
+};
+template <class A>
+A convert_array(py::handle h) {
+  return py::reinterpret_steal<A>(RawArray<A>::make(h.ptr()));
+}
+
+/// After a conversion that failed: an error of the input (TypeError, ValueError, ...) is
+/// dropped, so that the caller raises its InvalidInput naming the argument. A
+/// KeyboardInterrupt or SystemExit raised meanwhile (Ctrl-C while numpy converts) goes on.
+inline void clear_conversion_error() {
+  if (PyErr_Occurred() && !PyErr_ExceptionMatches(PyExc_Exception)) throw py::error_already_set();
+  PyErr_Clear();
+}
+
 /// A::ensure(h) that never returns an empty handle: when numpy's conversion raises (an
 /// overflowing cast under a warnings filter, memory), InvalidInput carries its message.
 template <class A>
 A ensured(py::handle h, const char* name = "array") {
-  A a = A::ensure(h);
+  A a = convert_array<A>(h);
   if (!a) {
     std::string why = "it cannot be converted";
     if (PyErr_Occurred()) {
+      if (!PyErr_ExceptionMatches(PyExc_Exception)) throw py::error_already_set();
       py::error_already_set e;
       why = e.what();
     }
@@ -102,9 +128,9 @@ inline std::string shape_of(const py::array& a) {
 
 /// `h` as an array of a numeric or bool dtype, or InvalidInput naming `name`.
 inline py::array as_numeric(py::handle h, const char* name) {
-  py::array a = py::array::ensure(h);
+  py::array a = convert_array<py::array>(h);
   if (!a) {
-    PyErr_Clear();
+    clear_conversion_error();
     throw InvalidInput(str(name, " must be an array"));
   }
   const char k = a.dtype().kind();
@@ -116,9 +142,9 @@ inline py::array as_numeric(const ArrayLike& x, const char* name) { return as_nu
 
 /// `h` as C-contiguous doubles (no copy for float64 input).
 inline DoubleArray as_array(py::handle h, const char* name) {
-  DoubleArray a = DoubleArray::ensure(h);
+  DoubleArray a = convert_array<DoubleArray>(h);
   if (!a) {
-    PyErr_Clear();
+    clear_conversion_error();
     throw InvalidInput(str(name, " must be a number or an array of numbers"));
   }
   return a;
@@ -148,8 +174,8 @@ inline double as_double(py::handle h, const char* name) {
     return v;
   }
   if (h.is_none()) throw InvalidInput(str(name, " must be a number, got None"));  // numpy would make it NaN
-  DoubleArray a = DoubleArray::ensure(h);
-  if (!a) PyErr_Clear();
+  DoubleArray a = convert_array<DoubleArray>(h);
+  if (!a) clear_conversion_error();
   if (!a || a.size() != 1) throw InvalidInput(str(name, " must be a number"));
   return *a.data();
 }
@@ -159,7 +185,7 @@ inline double as_double(const Number& x, const char* name) { return as_double(x.
 inline long long as_int(const Integer& x, const char* name, long long lo, long long hi) {
   PyObject* index = PyNumber_Index(x.h.ptr());  // int, numpy integer; not float
   if (!index) {
-    PyErr_Clear();
+    clear_conversion_error();
     throw InvalidInput(
         str(name, " must be an integer, got ", std::string(py::str(py::type::of(x.h).attr("__name__")))));
   }

@@ -163,6 +163,15 @@ def _write_view(fig, out_dir: str, number: str) -> str:
     return rel
 
 
+def _commit() -> str:
+    """The build's commit as " (commit ...)" when it was built from a git checkout, else ""."""
+    try:
+        from rvc._build_info import commit
+    except ImportError:
+        return ""
+    return f" (commit {html.escape(commit)})" if commit else ""
+
+
 def _png_width(path: str) -> int:
     """The width in pixels from a PNG's header (0 for another file): figures of several panels
     side by side are shown at the page's full width."""
@@ -227,8 +236,8 @@ def build_report(out_dir: str, *, only: Sequence[str] | None = None, stream=None
         "iframe.view{display:block;width:100%;height:440px;border:1px solid #ccc;margin-top:0.3em}"
         "</style></head><body>",
         "<h1>rvc — Robotics, Vision and Control</h1>",
-        f"<p class='run'>rvc {html.escape(rvc.__version__)}, {stamp}: every figure below was computed by rvc in "
-        f"this run ({len(todo)} figures, {elapsed:.1f} s). Click a figure for its full size.</p>",
+        f"<p class='run'>rvc {html.escape(rvc.__version__)}{_commit()}, {stamp}: every figure below was computed by "
+        f"rvc in this run ({len(todo)} figures, {elapsed:.1f} s). Click a figure for its full size.</p>",
         # The contents are not numbered: figures keep the numbers of the document they reproduce.
         "<nav><h2>Contents</h2><ul>"
         + "".join(f"<li><a href='#section-{i}'>{html.escape(s.title)}</a></li>" for i, s in enumerate(secs, 1))

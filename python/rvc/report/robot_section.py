@@ -126,11 +126,19 @@ def _line_view(ur5, res, t, ct):
 
     Q = res.trajectory(t)
     picks = [0, len(t) // 2, len(t) - 1]
-    return vision.show(
+    fig = vision.show(
         lines=[ct.sample(t).p] + [skeleton(ur5, Q[k]) for k in picks],
         frames=[np.eye(4)] + [ur5.fk(Q[k]) for k in picks],
-        title="UR5 along the line and arc (line 0: the path; lines 1-3: the arm at start, middle, end)",
     )
+    names = ["tool path", "arm at the start", "arm half-way", "arm at the end", "base frame"]
+    names += [f"tool frame, {w}" for w in ("start", "half-way", "end")]
+    lines = fig.data[:4]
+    axes = fig.data[4:]  # three axes per frame
+    for trace, name in zip(lines, names[:4]):
+        trace.name = name
+    for k, trace in enumerate(axes):
+        trace.name = names[4 + k // 3]
+    return fig
 
 
 def _family() -> Figure:

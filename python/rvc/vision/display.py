@@ -246,7 +246,8 @@ def show(
                 z=p[edges, 2],
                 mode="lines",
                 line=dict(color="rgb(214,39,40)", width=3),
-                name=f"camera {k}",
+                name="cameras",
+                hovertext=f"camera {k}",
                 showlegend=k == 0,
                 legendgroup="cameras",
             )
@@ -262,7 +263,8 @@ def show(
             yaxis=dict(title="y [m]", **axis),
             zaxis=dict(title="z [m]", **axis),
         ),
-        legend=dict(itemsizing="constant"),
+        # Top left, clear of plotly's tool bar at the top right.
+        legend=dict(itemsizing="constant", x=0.01, y=0.99, bgcolor="rgba(255,255,255,0.7)"),
     )
     return fig
 

@@ -4,6 +4,7 @@ import importlib.util
 import io
 import os
 import re
+import subprocess
 import sys
 from pathlib import Path
 
@@ -91,7 +92,13 @@ def test_page_has_contents_anchors_and_full_size_links(tmp_path):
         page = fh.read()
     import rvc
 
-    assert f"rvc {rvc.__version__}, " in page and " UTC: every figure" in page
+    assert " UTC: every figure" in page
+    # The version, and the commit of the build when it was made from a git checkout, as git tells it.
+    root = Path(__file__).resolve().parents[3]
+    describe = ["git", "-C", str(root), "describe", "--always", "--dirty", "--abbrev=12"]
+    git = subprocess.run(describe, capture_output=True)
+    commit = f" (commit {git.stdout.decode().strip()})" if git.returncode == 0 else ""
+    assert f"rvc {rvc.__version__}{commit}, " in page
     links = re.findall(r"<li><a href='#(section-\d+)'>", page)
     assert links == ["section-1", "section-2"]
     for a in links:  # every contents entry has its one heading
